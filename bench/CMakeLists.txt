@@ -1,0 +1,1 @@
+# The bench binary (issue 4) is built here.
