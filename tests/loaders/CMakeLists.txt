@@ -1,0 +1,18 @@
+# Unit tests of the mesh loaders in tools/mesh.h (issue 4).  The test writes
+# its good and malformed files into a folder of the build tree; the real
+# meshes are checked too when ../shared/meshes exists.
+add_executable(test_loaders test_loaders.c)
+target_link_libraries(test_loaders PRIVATE rtri_dev_flags)
+if(RTRI_LIBM)
+  target_link_libraries(test_loaders PRIVATE m)
+endif()
+set_target_properties(test_loaders PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+set(_rtri_loader_tmp ${CMAKE_CURRENT_BINARY_DIR}/loader_files)
+file(MAKE_DIRECTORY ${_rtri_loader_tmp})
+set(_rtri_meshes ${PROJECT_SOURCE_DIR}/../shared/meshes)
+if(EXISTS ${_rtri_meshes}/SOURCES.md)
+  add_test(NAME loaders COMMAND test_loaders ${_rtri_loader_tmp} ${_rtri_meshes})
+else()
+  message(STATUS "rtri: ${_rtri_meshes} not found: the loader test skips the real meshes")
+  add_test(NAME loaders COMMAND test_loaders ${_rtri_loader_tmp})
+endif()
