@@ -68,13 +68,17 @@
                       unsigned flags, rtri_hitf *hit);
        The method of the classic answer "precompute the plane and an in-plane
        frame": prepare stores the unit normal n, the anchor vertex v0 and two
-       in-plane vectors n1, n2 (the dual basis of the edges, i.e. the
-       barycentric coordinates as two more planes, Havel & Herout 2010) in
-       48 bytes (float) or 96 (double).  A test is then two dot products for
-       t = n.(v0-org) / n.dir, which rejects triangles behind the ray or past
-       tmax early, and two more for u, v.  Pick it when the same triangles are
-       tested many times.  prepare returns 0 for a zero-area or non-finite
-       triangle, and such a prepared triangle never hits.  Not watertight.
+       in-plane vectors n1, n2 (the dual basis of the edges: the barycentric
+       coordinates as two more planes, as in Havel & Herout 2010, in place of
+       the answer's orthonormal frame and slopes) in 48 bytes (float) or 96
+       (double).  A test is two dot products and a division for
+       t = n.(v0-org) / n.dir, then two dot products for u, v: the fewest
+       operations of the three and no cross product.  Unlike the answer's
+       code it evaluates n.(v0-org) rather than n_d - n.org (which cancels
+       for a triangle far from the coordinate origin) and moves the hit point
+       along dir, not along n.  Pick it when the same triangles are tested
+       many times.  prepare returns 0 for a zero-area or non-finite triangle,
+       and such a prepared triangle never hits.  Not watertight.
 
      int rtri_watertight_f(const rtri_rayf *ray, rtri_vec3f v0, rtri_vec3f v1,
                            rtri_vec3f v2, unsigned flags, rtri_hitf *hit);
@@ -155,6 +159,10 @@
 RTRI_DEF float rtri__abs_f(float x) { return fabsf(x); }
 RTRI_DEF double rtri__abs_d(double x) { return fabs(x); }
 RTRI_DEF float rtri__sqrt_f(float x) { return sqrtf(x); }
+/* +-1 with the sign of x, without a branch (a data-dependent select on the
+   facing of random triangles mispredicts half the time) */
+RTRI_DEF float rtri__sign_f(float x) { return copysignf(1.0f, x); }
+RTRI_DEF double rtri__sign_d(double x) { return copysign(1.0, x); }
 RTRI_DEF double rtri__sqrt_d(double x) { return sqrt(x); }
 
 /* a*b - c*d with the exact sign (and exactly 0 only when the exact value is 0).
@@ -209,15 +217,17 @@ RTRI__DEFINE_TYPES(double, d)
 /* private per-ray setup of the watertight test, shared with batch forms */
 #define RTRI__DEFINE_WT_TYPES(T, S)                                           \
     typedef struct rtri__wtray##S {                                           \
-        int kx, ky, kz; /* permutation: kz is the dominant axis of dir */     \
+        int kx, ky, kz; /* kz: dominant axis of dir; kx, ky follow it cyclically */ \
+        int flip;       /* dir[kz] < 0: the 2D frame is mirrored */           \
         T sx, sy, sz;   /* shear: x' = x - sx z, y' = y - sy z, z' = sz z */  \
-        T ox, oy, oz;   /* permuted origin */                                 \
+        T ox, oy, oz;   /* origin, permuted */                                \
     } rtri__wtray##S;
 
 RTRI__DEFINE_WT_TYPES(float, f)
 RTRI__DEFINE_WT_TYPES(double, d)
 
 #define RTRI__COMP(v, k) ((k) == 0 ? (v).x : ((k) == 1 ? (v).y : (v).z))
+#define RTRI__WT_ARGS(X, Y, Z) v0.X, v0.Y, v0.Z, v1.X, v1.Y, v1.Z, v2.X, v2.Y, v2.Z
 
 #define RTRI__DEFINE_FUNCS(T, S)                                              \
                                                                               \
@@ -282,28 +292,32 @@ RTRI_DEF T rtri_hit_distance_##S(const rtri_ray##S *ray,                      \
 }                                                                             \
                                                                               \
 /* ---------------- Moller-Trumbore ---------------- */                       \
+/* Branch-light: everything is computed, then one combined test, which a     \
+   closest-hit loop predicts well (most triangles miss); the divisions are   \
+   done for hits only. */                                                     \
 RTRI_DEF int rtri_moller_##S(const rtri_ray##S *ray, rtri_vec3##S v0,         \
                              rtri_vec3##S v1, rtri_vec3##S v2,                \
                              unsigned flags, rtri_hit##S *hit)                \
 {                                                                             \
     rtri_vec3##S e1 = rtri__sub_##S(v1, v0), e2 = rtri__sub_##S(v2, v0);      \
     rtri_vec3##S p = rtri__cross_##S(ray->dir, e2);                           \
+    rtri_vec3##S s = rtri__sub_##S(ray->org, v0);                             \
+    rtri_vec3##S q = rtri__cross_##S(s, e1);                                  \
     T det = rtri__dot_##S(e1, p); /* = -dot(dir, e1 x e2): > 0 on the front */ \
     int front = det > 0;                                                      \
-    T sgn = front ? (T)1 : (T)-1, adet = det * sgn;                           \
-    rtri_vec3##S s, q;                                                        \
-    T u, v, t;                                                                \
-    if ((flags & RTRI_CULL_BACK) && !front) return 0;                         \
-    if ((flags & RTRI_CULL_FRONT) && front) return 0;                         \
-    /* parallel (exactly zero), NaN or infinite determinant */                \
-    if (!(adet > 0 && adet <= RTRI__MAX_##S)) return 0;                       \
-    s = rtri__sub_##S(ray->org, v0);                                          \
-    u = sgn * rtri__dot_##S(s, p); /* u * adet */                             \
-    if (!(u >= 0 && u <= adet)) return 0;                                     \
-    q = rtri__cross_##S(s, e1);                                               \
-    v = sgn * rtri__dot_##S(ray->dir, q); /* v * adet */                      \
-    if (!(v >= 0 && u + v <= adet)) return 0;                                 \
-    t = sgn * rtri__dot_##S(e2, q) / adet;                                    \
+    T sgn = rtri__sign_##S(det), adet = rtri__abs_##S(det);                   \
+    T u = sgn * rtri__dot_##S(s, p);        /* u * adet */                    \
+    T v = sgn * rtri__dot_##S(ray->dir, q); /* v * adet */                    \
+    T tn = sgn * rtri__dot_##S(e2, q);      /* t * adet */                    \
+    T t;                                                                      \
+    /* adet: exactly zero (parallel), NaN and infinity fail; NaN anywhere     \
+       else fails its comparison */                                           \
+    int ok = (adet > 0) & (adet <= RTRI__MAX_##S) & (u >= 0) & (v >= 0) &     \
+             (u + v <= adet) & (tn > ray->tmin * adet) & (tn < ray->tmax * adet); \
+    if (flags & RTRI_CULL_BACK) ok &= front;                                  \
+    if (flags & RTRI_CULL_FRONT) ok &= !front;                                \
+    if (!ok) return 0;                                                        \
+    t = tn / adet; /* the products above may round: test t itself again */    \
     if (!(t > ray->tmin && t < ray->tmax)) return 0;                          \
     hit->t = t; hit->u = u / adet; hit->v = v / adet; hit->front = front;     \
     return 1;                                                                 \
@@ -350,24 +364,24 @@ RTRI_DEF int rtri_plane_##S(const rtri_ray##S *ray, const rtri_plane##S *tri, \
                             unsigned flags, rtri_hit##S *hit)                 \
 {                                                                             \
     rtri_vec3##S q = rtri__sub_##S(tri->a, ray->org), p;                      \
-    T num = rtri__dot_##S(tri->n, q);        /* t = num / det */              \
+    T num = rtri__dot_##S(tri->n, q);                                         \
     T det = rtri__dot_##S(tri->n, ray->dir); /* < 0 on the front face */      \
-    int front = det < 0;                                                      \
-    T sgn = front ? (T)-1 : (T)1, adet = det * sgn, snum = num * sgn, u, v, t; \
-    if ((flags & RTRI_CULL_BACK) && !front) return 0;                         \
-    if ((flags & RTRI_CULL_FRONT) && front) return 0;                         \
-    if (!(adet > 0 && adet <= RTRI__MAX_##S)) return 0;                       \
-    /* the plane is behind tmin or beyond tmax: done before u, v */           \
-    if (!(snum > ray->tmin * adet && snum < ray->tmax * adet)) return 0;      \
-    /* p = det * (hit point - v0) = num*dir - det*q */                        \
-    p = rtri_vec3_##S(num * ray->dir.x - det * q.x, num * ray->dir.y - det * q.y, \
-                      num * ray->dir.z - det * q.z);                          \
-    u = sgn * rtri__dot_##S(tri->n1, p); /* u * adet */                       \
-    v = sgn * rtri__dot_##S(tri->n2, p); /* v * adet */                       \
-    if (!(u >= 0 && v >= 0 && u + v <= adet)) return 0;                       \
-    t = snum / adet;                                                          \
-    if (!(t > ray->tmin && t < ray->tmax)) return 0;                          \
-    hit->t = t; hit->u = u / adet; hit->v = v / adet; hit->front = front;     \
+    /* Divide first: a zero det gives +-inf or NaN, which fail the interval   \
+       test below, as does NaN from any non-finite input or from a prepared   \
+       degenerate triangle (n = 0).  No data-dependent branch before the one  \
+       combined test, so gcc can even vectorize a closest-hit loop. */        \
+    T t = num / det, u, v;                                                    \
+    int front = det < 0, ok;                                                  \
+    /* hit point relative to v0, then its coordinates in the dual frame */    \
+    p = rtri_vec3_##S(t * ray->dir.x - q.x, t * ray->dir.y - q.y,             \
+                      t * ray->dir.z - q.z);                                  \
+    u = rtri__dot_##S(tri->n1, p);                                            \
+    v = rtri__dot_##S(tri->n2, p);                                            \
+    ok = (t > ray->tmin) & (t < ray->tmax) & (u >= 0) & (v >= 0) & (u + v <= 1); \
+    if (flags & RTRI_CULL_BACK) ok &= front;                                  \
+    if (flags & RTRI_CULL_FRONT) ok &= !front;                                \
+    if (!ok) return 0;                                                        \
+    hit->t = t; hit->u = u; hit->v = v; hit->front = front;                   \
     return 1;                                                                 \
 }                                                                             \
                                                                               \
@@ -377,63 +391,59 @@ RTRI_DEF int rtri__wt_setup_##S(rtri__wtray##S *r, const rtri_ray##S *ray)    \
 {                                                                             \
     T ax = rtri__abs_##S(ray->dir.x), ay = rtri__abs_##S(ray->dir.y);         \
     T az = rtri__abs_##S(ray->dir.z), dz;                                     \
-    int kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2), kx, ky;         \
-    kx = kz == 2 ? 0 : kz + 1;                                                \
-    ky = kx == 2 ? 0 : kx + 1;                                                \
+    int kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);                 \
+    int kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;                 \
     dz = RTRI__COMP(ray->dir, kz);                                            \
-    if (dz < 0) { int k = kx; kx = ky; ky = k; } /* keep the winding */       \
     if (!(rtri__abs_##S(dz) > 0 && rtri__abs_##S(dz) <= RTRI__MAX_##S)) return 0; \
     r->kx = kx; r->ky = ky; r->kz = kz;                                       \
-    r->sx = RTRI__COMP(ray->dir, kx) / dz;                                    \
-    r->sy = RTRI__COMP(ray->dir, ky) / dz;                                    \
+    /* instead of swapping kx and ky to keep the winding (as the paper does), \
+       remember the mirror and flip the front/back verdict */                 \
+    r->flip = dz < 0;                                                         \
     r->sz = (T)1 / dz;                                                        \
+    r->sx = RTRI__COMP(ray->dir, kx) * r->sz;                                 \
+    r->sy = RTRI__COMP(ray->dir, ky) * r->sz;                                 \
     r->ox = RTRI__COMP(ray->org, kx);                                         \
     r->oy = RTRI__COMP(ray->org, ky);                                         \
     r->oz = RTRI__COMP(ray->org, kz);                                         \
     return 1;                                                                 \
 }                                                                             \
                                                                               \
-/* per-triangle part; tmin/tmax come from ray */                              \
-RTRI_DEF int rtri__wt_test_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
-                               rtri_vec3##S v0, rtri_vec3##S v1,              \
-                               rtri_vec3##S v2, unsigned flags,               \
+/* per-triangle part, on the vertices' (kx, ky, kz) components */             \
+RTRI_DEF int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
+                               T px0, T py0, T pz0, T px1, T py1, T pz1,      \
+                               T px2, T py2, T pz2, unsigned flags,           \
                                rtri_hit##S *hit)                              \
 {                                                                             \
-    /* vertices relative to the origin, permuted, sheared: the ray is +z */  \
-    T a0 = RTRI__COMP(v0, r->kx) - r->ox, b0 = RTRI__COMP(v0, r->ky) - r->oy; \
-    T c0 = RTRI__COMP(v0, r->kz) - r->oz;                                     \
-    T a1 = RTRI__COMP(v1, r->kx) - r->ox, b1 = RTRI__COMP(v1, r->ky) - r->oy; \
-    T c1 = RTRI__COMP(v1, r->kz) - r->oz;                                     \
-    T a2 = RTRI__COMP(v2, r->kx) - r->ox, b2 = RTRI__COMP(v2, r->ky) - r->oy; \
-    T c2 = RTRI__COMP(v2, r->kz) - r->oz;                                     \
-    T x0 = a0 - r->sx * c0, y0 = b0 - r->sy * c0;                             \
-    T x1 = a1 - r->sx * c1, y1 = b1 - r->sy * c1;                             \
-    T x2 = a2 - r->sx * c2, y2 = b2 - r->sy * c2;                             \
+    /* vertices relative to the origin, sheared: the ray is the +z axis */    \
+    T c0 = pz0 - r->oz, c1 = pz1 - r->oz, c2 = pz2 - r->oz;                   \
+    T x0 = (px0 - r->ox) - r->sx * c0, y0 = (py0 - r->oy) - r->sy * c0;       \
+    T x1 = (px1 - r->ox) - r->sx * c1, y1 = (py1 - r->oy) - r->sy * c1;       \
+    T x2 = (px2 - r->ox) - r->sx * c2, y2 = (py2 - r->oy) - r->sy * c2;       \
     /* 2D edge functions with exact signs; e0/det is the weight of v0 */      \
     double e0 = rtri__edge_##S(x2, y1, y2, x1);                               \
     double e1 = rtri__edge_##S(x0, y2, y0, x2);                               \
     double e2 = rtri__edge_##S(x1, y0, y1, x0);                               \
-    double det, sgn, adet, tn, t, mx, my, mc, mz, me, dx, dy, dz, de, dt;     \
-    int front;                                                                \
+    double det = e0 + e1 + e2;                                                \
+    /* depths z_i = sz c_i; t = sum(e_i z_i) / det */                         \
+    double tn = e0 * (double)(r->sz * c0) + e1 * (double)(r->sz * c1) +       \
+                e2 * (double)(r->sz * c2);                                    \
+    int front = (det > 0) != r->flip;                                         \
+    double sgn = rtri__sign_d(det), adet = fabs(det), stn = tn * sgn;         \
+    double t, mx, my, mc, mz, me, dx, dy, dz, de, dt;                         \
     T tf;                                                                     \
-    if (!((e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0))) \
-        return 0; /* outside, or NaN */                                       \
-    det = e0 + e1 + e2; /* > 0 on the front face */                           \
-    front = det > 0;                                                          \
-    if ((flags & RTRI_CULL_BACK) && !front) return 0;                         \
-    if ((flags & RTRI_CULL_FRONT) && front) return 0;                         \
-    sgn = front ? 1.0 : -1.0;                                                 \
-    adet = det * sgn;                                                         \
-    if (!(adet > 0 && adet <= DBL_MAX)) return 0;                             \
-    /* scaled depths z_i = sz c_i; t = sum(e_i z_i) / det */                  \
-    tn = e0 * (double)(r->sz * c0) + e1 * (double)(r->sz * c1) +              \
-         e2 * (double)(r->sz * c2);                                           \
-    t = tn * sgn / adet;                                                      \
-    if (!(t > (double)ray->tmin && t < (double)ray->tmax)) return 0;          \
-    /* Conservative bound on |t - exact t| (cf. pbrt-v4, sec. 6.8.4).         \
-       x_i = fl(fl(v-o) - fl(sx) c_i) with |sx| <= 1: at most 5 roundings on  \
-       magnitudes <= |x_i| + 2|c_i|; likewise y_i; z_i: 3 roundings.         \
-       Edge e = x y' - y x' with coordinate errors dx, dy: de below.         \
+    /* one combined test (as in rtri_moller); NaN fails every comparison */   \
+    int ok = (((e0 >= 0) & (e1 >= 0) & (e2 >= 0)) |                          \
+              ((e0 <= 0) & (e1 <= 0) & (e2 <= 0))) &                          \
+             (adet > 0) & (adet <= DBL_MAX) &                                 \
+             (stn > (double)ray->tmin * adet) & (stn < (double)ray->tmax * adet); \
+    if (flags & RTRI_CULL_BACK) ok &= front;                                  \
+    if (flags & RTRI_CULL_FRONT) ok &= !front;                                \
+    if (!ok) return 0;                                                        \
+    t = stn / adet;                                                           \
+    /* Conservative bound on |t - exact t| (after pbrt-v4, sec. 6.8.4).       \
+       x_i = fl(fl(v-o) - fl(sx) c_i), sx = fl(d fl(1/dz)), |sx| <= 1: at     \
+       most 5 roundings on magnitudes <= |x_i| + 2|c_i|; likewise y_i; z_i:   \
+       3 roundings.  Edge e = x y' - y x' with coordinate errors dx, dy: de.  \
        T = sum e_i z_i: error dt_num; det = sum e_i: error 3 de + 2 roundings; \
        t = T/det: |dt| <= (dt_num + |t| ddet)/|det| plus one rounding. */     \
     mx = fabs((double)x0); if (fabs((double)x1) > mx) mx = fabs((double)x1);  \
@@ -460,6 +470,21 @@ RTRI_DEF int rtri__wt_test_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, 
     return 1;                                                                 \
 }                                                                             \
                                                                               \
+/* per-triangle part; tmin and tmax come from ray.  One branch on the         \
+   dominant axis (the same for every triangle a ray meets) instead of         \
+   selecting components. */                                                   \
+RTRI_DEF int rtri__wt_test_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
+                               rtri_vec3##S v0, rtri_vec3##S v1,              \
+                               rtri_vec3##S v2, unsigned flags,               \
+                               rtri_hit##S *hit)                              \
+{                                                                             \
+    switch (r->kz) {                                                          \
+    case 0: return rtri__wt_core_##S(r, ray, RTRI__WT_ARGS(y, z, x), flags, hit); \
+    case 1: return rtri__wt_core_##S(r, ray, RTRI__WT_ARGS(z, x, y), flags, hit); \
+    default: return rtri__wt_core_##S(r, ray, RTRI__WT_ARGS(x, y, z), flags, hit); \
+    }                                                                         \
+}                                                                             \
+                                                                              \
 RTRI_DEF int rtri_watertight_##S(const rtri_ray##S *ray, rtri_vec3##S v0,     \
                                  rtri_vec3##S v1, rtri_vec3##S v2,            \
                                  unsigned flags, rtri_hit##S *hit)            \
@@ -471,6 +496,381 @@ RTRI_DEF int rtri_watertight_##S(const rtri_ray##S *ray, rtri_vec3##S v0,     \
 
 RTRI__DEFINE_FUNCS(float, f)
 RTRI__DEFINE_FUNCS(double, d)
+
+/* ---------------- batch: one ray against many triangles ---------------- */
+#ifndef RTRI_NO_BATCH
+#include <stddef.h>
+#include <stdint.h>
+#if !defined(RTRI_MALLOC) && !defined(RTRI_FREE)
+#include <stdlib.h>
+#define RTRI_MALLOC(n) malloc(n)
+#define RTRI_FREE(p) free(p)
+#elif !defined(RTRI_MALLOC) || !defined(RTRI_FREE)
+#error "rtri.h: define both RTRI_MALLOC and RTRI_FREE, or neither"
+#endif
+
+#define RTRI_ANY_HIT 4u /* batch: stop at the first hit (occlusion rays) */
+#define RTRI_NO_UV   8u /* batch: hit->u, hit->v are not written */
+
+#define RTRI_BATCH_VERTS 1u /* layout for rtri_batch_moller_* and _watertight_* */
+#define RTRI_BATCH_PLANE 2u /* layout for rtri_batch_plane_* */
+
+#define RTRI_BATCH_OK      0
+#define RTRI_BATCH_EARG   -1 /* NULL pointer, bad kind or stride, size overflow */
+#define RTRI_BATCH_EINDEX -2 /* an index >= nverts; set->bad names the triangle */
+#define RTRI_BATCH_ENOMEM -3 /* RTRI_MALLOC returned NULL */
+#define RTRI_BATCH_ESPACE -4 /* caller memory smaller than rtri_batch_bytes_* */
+
+RTRI_DEF const char *rtri_batch_error(int code)
+{
+    switch (code) {
+    case RTRI_BATCH_OK: return "ok";
+    case RTRI_BATCH_EARG: return "rtri batch: bad argument (NULL pointer, unknown kind, "
+                                 "stride too small or not a multiple of the element size, "
+                                 "or size overflow)";
+    case RTRI_BATCH_EINDEX: return "rtri batch: vertex index out of range (see set->bad)";
+    case RTRI_BATCH_ENOMEM: return "rtri batch: out of memory";
+    case RTRI_BATCH_ESPACE: return "rtri batch: memory given is smaller than rtri_batch_bytes_*";
+    default: return "rtri batch: unknown error code";
+    }
+}
+
+/* lanes per block: 8 floats or 4 doubles, one 256-bit register */
+#define RTRI__W_f 8
+#define RTRI__W_d 4
+/* lane masks as wide as T, so the compiler keeps masks and values in step */
+#define RTRI__M_f int
+#define RTRI__M_d long long
+/* smallest positive subnormal (FLT_TRUE_MIN is C11) */
+#define RTRI__TINY_f (FLT_MIN * FLT_EPSILON)
+#define RTRI__TINY_d (DBL_MIN * DBL_EPSILON)
+#define RTRI__ALIGN 64
+
+#define RTRI__DEFINE_BATCH(T, S)                                              \
+typedef struct rtri_batch##S {                                                \
+    T *blocks;      /* 64-byte aligned blocks of RTRI__W_##S triangles */     \
+    size_t count;   /* triangles */                                           \
+    size_t nblocks;                                                           \
+    unsigned kind;  /* RTRI_BATCH_VERTS or RTRI_BATCH_PLANE */                \
+    size_t bad;     /* after RTRI_BATCH_EINDEX: first bad triangle */         \
+    void *alloc;    /* from RTRI_MALLOC, NULL if the caller gave memory */    \
+} rtri_batch##S;                                                              \
+                                                                              \
+/* Ts per block: VERTS v0 v1 v2 (9 arrays), PLANE n a n1 n2 (12 arrays) */    \
+RTRI_DEF size_t rtri__batch_bsize_##S(unsigned kind)                          \
+{                                                                             \
+    return (kind == RTRI_BATCH_PLANE ? 12u : 9u) * (size_t)RTRI__W_##S;       \
+}                                                                             \
+                                                                              \
+RTRI_DEF size_t rtri_batch_bytes_##S(unsigned kind, size_t ntris)            \
+{                                                                             \
+    size_t w = (size_t)RTRI__W_##S, nb = ntris / w + (ntris % w != 0);        \
+    size_t per = rtri__batch_bsize_##S(kind) * sizeof(T);                     \
+    if (kind != RTRI_BATCH_VERTS && kind != RTRI_BATCH_PLANE) return 0;       \
+    if (nb > ((size_t)-1 - RTRI__ALIGN) / per) return 0;                      \
+    return nb * per + (RTRI__ALIGN - 1); /* slack to align the start */       \
+}                                                                             \
+                                                                              \
+RTRI_DEF rtri_vec3##S rtri__batch_vert_##S(const T *verts, size_t vs,         \
+                                           size_t i)                          \
+{                                                                             \
+    const T *p = (const T *)(const void *)((const unsigned char *)verts + i * vs); \
+    return rtri_vec3_##S(p[0], p[1], p[2]);                                   \
+}                                                                             \
+                                                                              \
+RTRI_DEF int rtri_batch_build_##S(rtri_batch##S *set, unsigned kind,          \
+                                  const T *verts, size_t nverts,              \
+                                  size_t vstride, const unsigned *idx,        \
+                                  size_t istride, size_t ntris, void *mem,    \
+                                  size_t mem_bytes)                           \
+{                                                                             \
+    size_t w = (size_t)RTRI__W_##S, vs = vstride ? vstride : 3 * sizeof(T);   \
+    size_t is = istride ? istride : 3 * sizeof(unsigned), need, bs, i, j, off; \
+    unsigned char *base;                                                      \
+    T *blk;                                                                   \
+    if (!set) return RTRI_BATCH_EARG;                                         \
+    set->blocks = 0; set->count = 0; set->nblocks = 0; set->kind = kind;      \
+    set->bad = 0; set->alloc = 0;                                             \
+    if ((kind != RTRI_BATCH_VERTS && kind != RTRI_BATCH_PLANE) ||             \
+        (ntris && !verts) || vs < 3 * sizeof(T) || vs % sizeof(T) ||          \
+        is < 3 * sizeof(unsigned) || is % sizeof(unsigned))                   \
+        return RTRI_BATCH_EARG;                                               \
+    need = rtri_batch_bytes_##S(kind, ntris);                                 \
+    if (!need) return RTRI_BATCH_EARG;                                        \
+    /* validate every index before anything is read or allocated */          \
+    if (!idx) {                                                               \
+        if (nverts / 3 < ntris) { set->bad = nverts / 3; return RTRI_BATCH_EINDEX; } \
+    } else {                                                                  \
+        for (i = 0; i < ntris; i++) {                                         \
+            const unsigned *t = (const unsigned *)(const void *)              \
+                ((const unsigned char *)idx + i * is);                        \
+            if (t[0] >= nverts || t[1] >= nverts || t[2] >= nverts) {         \
+                set->bad = i;                                                 \
+                return RTRI_BATCH_EINDEX;                                     \
+            }                                                                 \
+        }                                                                     \
+    }                                                                         \
+    if (mem) {                                                                \
+        if (mem_bytes < need) return RTRI_BATCH_ESPACE;                       \
+        base = (unsigned char *)mem;                                          \
+    } else {                                                                  \
+        base = (unsigned char *)RTRI_MALLOC(need);                            \
+        if (!base) return RTRI_BATCH_ENOMEM;                                  \
+        set->alloc = base;                                                    \
+    }                                                                         \
+    off = (size_t)((RTRI__ALIGN - (uintptr_t)base % RTRI__ALIGN) % RTRI__ALIGN); \
+    blk = (T *)(void *)(base + off);                                          \
+    bs = rtri__batch_bsize_##S(kind);                                         \
+    set->count = ntris;                                                       \
+    set->nblocks = ntris / w + (ntris % w != 0);                              \
+    set->blocks = blk;                                                        \
+    /* padding lanes are all zero: a zero triangle or plane never hits */     \
+    for (i = 0; i < set->nblocks * bs; i++) blk[i] = 0;                       \
+    for (i = 0; i < ntris; i++) {                                             \
+        T *b = blk + (i / w) * bs + i % w;                                    \
+        rtri_vec3##S v[3];                                                    \
+        for (j = 0; j < 3; j++) {                                             \
+            size_t vi = idx ? (size_t)((const unsigned *)(const void *)       \
+                                   ((const unsigned char *)idx + i * is))[j]  \
+                            : 3 * i + j;                                      \
+            v[j] = rtri__batch_vert_##S(verts, vs, vi);                       \
+        }                                                                     \
+        if (kind == RTRI_BATCH_VERTS) {                                       \
+            for (j = 0; j < 3; j++) {                                         \
+                b[(3 * j + 0) * w] = v[j].x;                                  \
+                b[(3 * j + 1) * w] = v[j].y;                                  \
+                b[(3 * j + 2) * w] = v[j].z;                                  \
+            }                                                                 \
+        } else {                                                              \
+            rtri_plane##S p;                                                  \
+            rtri_plane_prepare_##S(&p, v[0], v[1], v[2]); /* 0s if flat */    \
+            b[0 * w] = p.n.x;  b[1 * w] = p.n.y;  b[2 * w] = p.n.z;            \
+            b[3 * w] = p.a.x;  b[4 * w] = p.a.y;  b[5 * w] = p.a.z;            \
+            b[6 * w] = p.n1.x; b[7 * w] = p.n1.y; b[8 * w] = p.n1.z;           \
+            b[9 * w] = p.n2.x; b[10 * w] = p.n2.y; b[11 * w] = p.n2.z;         \
+        }                                                                     \
+    }                                                                         \
+    return RTRI_BATCH_OK;                                                     \
+}                                                                             \
+                                                                              \
+RTRI_DEF void rtri_batch_free_##S(rtri_batch##S *set)                         \
+{                                                                             \
+    if (!set) return;                                                         \
+    if (set->alloc) RTRI_FREE(set->alloc);                                    \
+    set->blocks = 0; set->count = 0; set->nblocks = 0; set->alloc = 0;        \
+}                                                                             \
+                                                                              \
+/* three consecutive arrays c, c+1, c+2 of a block, lane k */                 \
+RTRI_DEF rtri_vec3##S rtri__lane_##S(const T *b, size_t c, size_t k)          \
+{                                                                             \
+    return rtri_vec3_##S(b[c * RTRI__W_##S + k], b[(c + 1) * RTRI__W_##S + k], \
+                         b[(c + 2) * RTRI__W_##S + k]);                       \
+}                                                                             \
+                                                                              \
+/* Shared tail of the three queries.  m[] marks the lanes of block bl that   \
+   may hit; each is confirmed, in index order, by the scalar routine CALL    \
+   (which writes h), exactly as the loop  if (hit) ray.tmax = h.t  would.  */ \
+                                                                              \
+RTRI_DEF int rtri__batch_end_##S(int found, unsigned flags,                   \
+                                 const rtri_hit##S *best, size_t besti,       \
+                                 rtri_hit##S *hit, size_t *index)             \
+{                                                                             \
+    if (!found) return 0;                                                     \
+    hit->t = best->t; hit->front = best->front;                               \
+    if (!(flags & RTRI_NO_UV)) { hit->u = best->u; hit->v = best->v; }        \
+    if (index) *index = besti;                                                \
+    return 1;                                                                 \
+}                                                                             \
+                                                                              \
+RTRI_DEF int rtri_batch_moller_##S(const rtri_batch##S *set,                  \
+                                   const rtri_ray##S *ray0, unsigned flags,   \
+                                   rtri_hit##S *hit, size_t *index)           \
+{                                                                             \
+    const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);         \
+    const int cb = (flags & RTRI_CULL_BACK) != 0;                             \
+    const int cf = (flags & RTRI_CULL_FRONT) != 0;                            \
+    rtri_ray##S ray;                                                          \
+    rtri_hit##S h, best;                                                      \
+    size_t bl, k, besti = 0;                                                  \
+    int found = 0;                                                            \
+    if (!set || !ray0 || !hit || set->kind != RTRI_BATCH_VERTS) return 0;     \
+    ray = *ray0;                                                              \
+    best.t = best.u = best.v = 0; best.front = 0;                             \
+    for (bl = 0; bl < set->nblocks; bl++) {                                   \
+        const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_VERTS); \
+        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
+        /* the scalar routine's arithmetic, statement for statement, so a    \
+           lane and rtri_moller_##S agree to the bit under the same flags */ \
+        for (k = 0; k < RTRI__W_##S; k++) {                                   \
+            rtri_vec3##S v0 = rtri__lane_##S(b, 0, k);                        \
+            rtri_vec3##S e1 = rtri__sub_##S(rtri__lane_##S(b, 3, k), v0);     \
+            rtri_vec3##S e2 = rtri__sub_##S(rtri__lane_##S(b, 6, k), v0);     \
+            rtri_vec3##S p = rtri__cross_##S(ray.dir, e2);                    \
+            T det = rtri__dot_##S(e1, p);                                     \
+            int front = det > 0;                                              \
+            T sgn = front ? (T)1 : (T)-1, adet = det * sgn;                   \
+            rtri_vec3##S s = rtri__sub_##S(ray.org, v0);                      \
+            T u = sgn * rtri__dot_##S(s, p);                                  \
+            rtri_vec3##S q = rtri__cross_##S(s, e1);                          \
+            T v = sgn * rtri__dot_##S(ray.dir, q);                            \
+            T t = sgn * rtri__dot_##S(e2, q) / adet;                          \
+            m[k] = (adet > 0) & (adet <= RTRI__MAX_##S) & (u >= 0) &          \
+                   (u <= adet) & (v >= 0) & (u + v <= adet) &                 \
+                   (t > ray.tmin) & (t < ray.tmax) &                          \
+                   !((cb & !front) | (cf & front));                           \
+        }                                                                     \
+        for (k = 0; k < RTRI__W_##S; k++) any |= m[k];                        \
+        if (!any) continue;                                                   \
+        for (k = 0; k < RTRI__W_##S; k++) {                                   \
+            size_t i = bl * RTRI__W_##S + k;                                  \
+            if (!m[k] || i >= set->count) continue;                           \
+            if (rtri_moller_##S(&ray, rtri__lane_##S(b, 0, k),                \
+                                rtri__lane_##S(b, 3, k),                      \
+                                rtri__lane_##S(b, 6, k), cull, &h)) {         \
+                found = 1; best = h; besti = i;                               \
+                if (flags & RTRI_ANY_HIT) goto done;                          \
+                ray.tmax = h.t;                                               \
+            }                                                                 \
+        }                                                                     \
+    }                                                                         \
+done:                                                                         \
+    return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
+}                                                                             \
+                                                                              \
+RTRI_DEF int rtri_batch_plane_##S(const rtri_batch##S *set,                   \
+                                  const rtri_ray##S *ray0, unsigned flags,    \
+                                  rtri_hit##S *hit, size_t *index)            \
+{                                                                             \
+    const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);         \
+    const int cb = (flags & RTRI_CULL_BACK) != 0;                             \
+    const int cf = (flags & RTRI_CULL_FRONT) != 0;                            \
+    rtri_ray##S ray;                                                          \
+    rtri_hit##S h, best;                                                      \
+    size_t bl, k, besti = 0;                                                  \
+    int found = 0;                                                            \
+    if (!set || !ray0 || !hit || set->kind != RTRI_BATCH_PLANE) return 0;     \
+    ray = *ray0;                                                              \
+    best.t = best.u = best.v = 0; best.front = 0;                             \
+    for (bl = 0; bl < set->nblocks; bl++) {                                   \
+        const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_PLANE); \
+        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
+        /* rtri_plane_##S's arithmetic, statement for statement */            \
+        for (k = 0; k < RTRI__W_##S; k++) {                                   \
+            rtri_vec3##S n = rtri__lane_##S(b, 0, k);                         \
+            rtri_vec3##S q = rtri__sub_##S(rtri__lane_##S(b, 3, k), ray.org), p; \
+            T num = rtri__dot_##S(n, q);                                      \
+            T det = rtri__dot_##S(n, ray.dir);                                \
+            int front = det < 0;                                              \
+            T sgn = front ? (T)-1 : (T)1, adet = det * sgn, snum = num * sgn, u, v, t; \
+            p = rtri_vec3_##S(num * ray.dir.x - det * q.x,                    \
+                              num * ray.dir.y - det * q.y,                    \
+                              num * ray.dir.z - det * q.z);                   \
+            u = sgn * rtri__dot_##S(rtri__lane_##S(b, 6, k), p);              \
+            v = sgn * rtri__dot_##S(rtri__lane_##S(b, 9, k), p);              \
+            t = snum / adet;                                                  \
+            m[k] = (adet > 0) & (adet <= RTRI__MAX_##S) &                     \
+                   (snum > ray.tmin * adet) & (snum < ray.tmax * adet) &      \
+                   (u >= 0) & (v >= 0) & (u + v <= adet) &                    \
+                   (t > ray.tmin) & (t < ray.tmax) &                          \
+                   !((cb & !front) | (cf & front));                           \
+        }                                                                     \
+        for (k = 0; k < RTRI__W_##S; k++) any |= m[k];                        \
+        if (!any) continue;                                                   \
+        for (k = 0; k < RTRI__W_##S; k++) {                                   \
+            size_t i = bl * RTRI__W_##S + k;                                  \
+            rtri_plane##S tri;                                                \
+            if (!m[k] || i >= set->count) continue;                           \
+            tri.n = rtri__lane_##S(b, 0, k); tri.a = rtri__lane_##S(b, 3, k); \
+            tri.n1 = rtri__lane_##S(b, 6, k); tri.n2 = rtri__lane_##S(b, 9, k); \
+            if (rtri_plane_##S(&ray, &tri, cull, &h)) {                       \
+                found = 1; best = h; besti = i;                               \
+                if (flags & RTRI_ANY_HIT) goto done;                          \
+                ray.tmax = h.t;                                               \
+            }                                                                 \
+        }                                                                     \
+    }                                                                         \
+done:                                                                         \
+    return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
+}                                                                             \
+                                                                              \
+RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
+                                       const rtri_ray##S *ray0,               \
+                                       unsigned flags, rtri_hit##S *hit,      \
+                                       size_t *index)                         \
+{                                                                             \
+    const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);         \
+    /* Lane filter, proved conservative: it rejects a triangle only when two \
+       edge functions certainly have opposite signs in rtri__wt_test_##S.    \
+       a, b, c (vertex - origin) are single subtractions, so lane and scalar \
+       agree on them; let m = max |a|,|b|,|c|, u the unit roundoff, |sx|,    \
+       |sy| <= 1.  x = a - sx c is within 3.01 u m of its exact value fused  \
+       or not, so lane and scalar x differ by <= 6.02 u m, |x| <= 2.01 m.    \
+       The scalar edge (exact sign) and the lane's exact edge differ by      \
+       <= 2*2*2.01m*6.02um = 48.5 u m^2; the lane's rounded edge adds        \
+       <= 16.3 u m^2: 64.8 u m^2 < 80 u m^2 = the bound (16 subnormal steps  \
+       cover products that underflow; m^2 overflowing makes the bound inf). \
+       Triangles passing it go to the exact scalar test. */                   \
+    const T gam = (T)(80.0 * RTRI__U_##S), tiny = (T)(16 * RTRI__TINY_##S);   \
+    rtri_ray##S ray;                                                          \
+    rtri__wtray##S r;                                                         \
+    rtri_hit##S h, best;                                                      \
+    size_t bl, k, besti = 0, w = (size_t)RTRI__W_##S;                         \
+    size_t ox, oy, oz;                                                        \
+    int found = 0;                                                            \
+    if (!set || !ray0 || !hit || set->kind != RTRI_BATCH_VERTS) return 0;     \
+    ray = *ray0;                                                              \
+    if (!rtri__wt_setup_##S(&r, &ray)) return 0;                              \
+    if (!rtri__finite3_##S(ray.org)) return 0; /* a miss in the scalar too */ \
+    ox = (size_t)r.kx * w; oy = (size_t)r.ky * w; oz = (size_t)r.kz * w;      \
+    best.t = best.u = best.v = 0; best.front = 0;                             \
+    for (bl = 0; bl < set->nblocks; bl++) {                                   \
+        const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_VERTS); \
+        const T *X0 = b + ox, *Y0 = b + oy, *Z0 = b + oz;                     \
+        const T *X1 = X0 + 3 * w, *Y1 = Y0 + 3 * w, *Z1 = Z0 + 3 * w;         \
+        const T *X2 = X0 + 6 * w, *Y2 = Y0 + 6 * w, *Z2 = Z0 + 6 * w;         \
+        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
+        for (k = 0; k < RTRI__W_##S; k++) {                                   \
+            T a0 = X0[k] - r.ox, b0 = Y0[k] - r.oy, c0 = Z0[k] - r.oz;        \
+            T a1 = X1[k] - r.ox, b1 = Y1[k] - r.oy, c1 = Z1[k] - r.oz;        \
+            T a2 = X2[k] - r.ox, b2 = Y2[k] - r.oy, c2 = Z2[k] - r.oz;        \
+            T x0 = a0 - r.sx * c0, y0 = b0 - r.sy * c0;                       \
+            T x1 = a1 - r.sx * c1, y1 = b1 - r.sy * c1;                       \
+            T x2 = a2 - r.sx * c2, y2 = b2 - r.sy * c2;                       \
+            T e0 = x2 * y1 - y2 * x1, e1 = x0 * y2 - y0 * x2;                 \
+            T e2 = x1 * y0 - y1 * x0, mm = rtri__abs_##S(a0), g, bound;       \
+            g = rtri__abs_##S(b0); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(c0); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(a1); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(b1); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(c1); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(a2); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(b2); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(c2); mm = g > mm ? g : mm;                      \
+            bound = gam * mm * mm + tiny;                                     \
+            m[k] = !(((e0 > bound) | (e1 > bound) | (e2 > bound)) &           \
+                     ((e0 < -bound) | (e1 < -bound) | (e2 < -bound)));        \
+        }                                                                     \
+        for (k = 0; k < RTRI__W_##S; k++) any |= m[k];                        \
+        if (!any) continue;                                                   \
+        for (k = 0; k < RTRI__W_##S; k++) {                                   \
+            size_t i = bl * RTRI__W_##S + k;                                  \
+            if (!m[k] || i >= set->count) continue;                           \
+            if (rtri__wt_test_##S(&r, &ray, rtri__lane_##S(b, 0, k),          \
+                                  rtri__lane_##S(b, 3, k),                    \
+                                  rtri__lane_##S(b, 6, k), cull, &h)) {       \
+                found = 1; best = h; besti = i;                               \
+                if (flags & RTRI_ANY_HIT) goto done;                          \
+                ray.tmax = h.t;                                               \
+            }                                                                 \
+        }                                                                     \
+    }                                                                         \
+done:                                                                         \
+    return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
+}
+
+RTRI__DEFINE_BATCH(float, f)
+RTRI__DEFINE_BATCH(double, d)
+#endif /* RTRI_NO_BATCH */
 
 /* ---------------- C++: GLM overloads ---------------- */
 #if defined(__cplusplus) && !defined(RTRI_NO_GLM)
