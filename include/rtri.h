@@ -699,25 +699,24 @@ RTRI_DEF int rtri_batch_moller_##S(const rtri_batch##S *set,                  \
     for (bl = 0; bl < set->nblocks; bl++) {                                   \
         const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_VERTS); \
         RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
-        /* the scalar routine's arithmetic, statement for statement, so a    \
-           lane and rtri_moller_##S agree to the bit under the same flags */ \
+        /* rtri_moller_##S's combined test, statement for statement: a lane  \
+           and the scalar routine agree to the bit under the same flags */    \
         for (k = 0; k < RTRI__W_##S; k++) {                                   \
             rtri_vec3##S v0 = rtri__lane_##S(b, 0, k);                        \
             rtri_vec3##S e1 = rtri__sub_##S(rtri__lane_##S(b, 3, k), v0);     \
             rtri_vec3##S e2 = rtri__sub_##S(rtri__lane_##S(b, 6, k), v0);     \
             rtri_vec3##S p = rtri__cross_##S(ray.dir, e2);                    \
+            rtri_vec3##S s = rtri__sub_##S(ray.org, v0);                      \
+            rtri_vec3##S q = rtri__cross_##S(s, e1);                          \
             T det = rtri__dot_##S(e1, p);                                     \
             int front = det > 0;                                              \
-            T sgn = front ? (T)1 : (T)-1, adet = det * sgn;                   \
-            rtri_vec3##S s = rtri__sub_##S(ray.org, v0);                      \
+            T sgn = rtri__sign_##S(det), adet = rtri__abs_##S(det);           \
             T u = sgn * rtri__dot_##S(s, p);                                  \
-            rtri_vec3##S q = rtri__cross_##S(s, e1);                          \
             T v = sgn * rtri__dot_##S(ray.dir, q);                            \
-            T t = sgn * rtri__dot_##S(e2, q) / adet;                          \
+            T tn = sgn * rtri__dot_##S(e2, q);                                \
             m[k] = (adet > 0) & (adet <= RTRI__MAX_##S) & (u >= 0) &          \
-                   (u <= adet) & (v >= 0) & (u + v <= adet) &                 \
-                   (t > ray.tmin) & (t < ray.tmax) &                          \
-                   !((cb & !front) | (cf & front));                           \
+                   (v >= 0) & (u + v <= adet) & (tn > ray.tmin * adet) &      \
+                   (tn < ray.tmax * adet) & !((cb & !front) | (cf & front));  \
         }                                                                     \
         for (k = 0; k < RTRI__W_##S; k++) any |= m[k];                        \
         if (!any) continue;                                                   \
@@ -760,19 +759,14 @@ RTRI_DEF int rtri_batch_plane_##S(const rtri_batch##S *set,                   \
             rtri_vec3##S q = rtri__sub_##S(rtri__lane_##S(b, 3, k), ray.org), p; \
             T num = rtri__dot_##S(n, q);                                      \
             T det = rtri__dot_##S(n, ray.dir);                                \
+            T t = num / det, u, v;                                            \
             int front = det < 0;                                              \
-            T sgn = front ? (T)-1 : (T)1, adet = det * sgn, snum = num * sgn, u, v, t; \
-            p = rtri_vec3_##S(num * ray.dir.x - det * q.x,                    \
-                              num * ray.dir.y - det * q.y,                    \
-                              num * ray.dir.z - det * q.z);                   \
-            u = sgn * rtri__dot_##S(rtri__lane_##S(b, 6, k), p);              \
-            v = sgn * rtri__dot_##S(rtri__lane_##S(b, 9, k), p);              \
-            t = snum / adet;                                                  \
-            m[k] = (adet > 0) & (adet <= RTRI__MAX_##S) &                     \
-                   (snum > ray.tmin * adet) & (snum < ray.tmax * adet) &      \
-                   (u >= 0) & (v >= 0) & (u + v <= adet) &                    \
-                   (t > ray.tmin) & (t < ray.tmax) &                          \
-                   !((cb & !front) | (cf & front));                           \
+            p = rtri_vec3_##S(t * ray.dir.x - q.x, t * ray.dir.y - q.y,       \
+                              t * ray.dir.z - q.z);                           \
+            u = rtri__dot_##S(rtri__lane_##S(b, 6, k), p);                    \
+            v = rtri__dot_##S(rtri__lane_##S(b, 9, k), p);                    \
+            m[k] = (t > ray.tmin) & (t < ray.tmax) & (u >= 0) & (v >= 0) &    \
+                   (u + v <= 1) & !((cb & !front) | (cf & front));            \
         }                                                                     \
         for (k = 0; k < RTRI__W_##S; k++) any |= m[k];                        \
         if (!any) continue;                                                   \
@@ -803,7 +797,7 @@ RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
        edge functions certainly have opposite signs in rtri__wt_test_##S.    \
        a, b, c (vertex - origin) are single subtractions, so lane and scalar \
        agree on them; let m = max |a|,|b|,|c|, u the unit roundoff, |sx|,    \
-       |sy| <= 1.  x = a - sx c is within 3.01 u m of its exact value fused  \
+       |sy| <= 1 + 2u.  x = a - sx c is within 3.01 u m of exact, fused      \
        or not, so lane and scalar x differ by <= 6.02 u m, |x| <= 2.01 m.    \
        The scalar edge (exact sign) and the lane's exact edge differ by      \
        <= 2*2*2.01m*6.02um = 48.5 u m^2; the lane's rounded edge adds        \
