@@ -1,0 +1,488 @@
+/* rtri_accuracy.c - accuracy of every rtri routine (and of the peers that are
+   installed) against the exact answer, on every stress family of families.h,
+   in float and double.  Prints the table, optionally writes it as Markdown,
+   and fails (exit 1) when an rtri routine breaks the acceptance rules:
+     - no robust false miss and no robust false hit on any family in double,
+       on every family but grazing and near in float;
+     - no non-finite t, u or v in any hit;
+     - t backward-stable: |t - t_exact| <= 100 eps cond(t) on every hit
+       (cases whose values are near over- or underflow excluded).
+   The exact answers come from GMP (exact.h) when it was found, or from a
+   checked-in vector file (--vectors FILE, written by tools/gen_vectors).
+
+   rtri_accuracy [--cases N] [--seed S] [--vectors FILE] [--markdown FILE]
+                 [--no-peers] [--verbose] [--verify]
+   --verify (with --vectors, needs GMP): also re-solve every checked-in case
+   with exact.h and check that the stored answer is the exact one. */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rtri.h"
+#include "rtri_test.h"
+#include "families.h"
+#include "peers.h"
+#include "vectors.h"
+#ifdef RTRI_ACC_HAVE_GMP
+#include "exact.h"
+#endif
+
+#define MAX_ROUTINES 16
+
+typedef int (*acc_fn)(const rtri_exact_case *c, double out[3]);
+
+typedef struct {
+    const char *name;
+    int is_float; /* precision of the cases it gets */
+    int is_rtri;  /* acceptance rules apply */
+    int has_uv;
+    acc_fn fn;
+} acc_routine;
+
+/* ---- rtri's routines, one body for float and double ---- */
+#define ACC_DEFINE_RTRI(T, S)                                                          \
+    static void acc_load_##S(const rtri_exact_case *c, rtri_ray##S *ray, rtri_vec3##S *a, \
+                             rtri_vec3##S *b, rtri_vec3##S *e)                        \
+    {                                                                                  \
+        ray->org = rtri_vec3_##S((T)c->org[0], (T)c->org[1], (T)c->org[2]);            \
+        ray->dir = rtri_vec3_##S((T)c->dir[0], (T)c->dir[1], (T)c->dir[2]);            \
+        ray->tmin = (T)c->tmin;                                                        \
+        ray->tmax = (T)c->tmax;                                                        \
+        *a = rtri_vec3_##S((T)c->v0[0], (T)c->v0[1], (T)c->v0[2]);                     \
+        *b = rtri_vec3_##S((T)c->v1[0], (T)c->v1[1], (T)c->v1[2]);                     \
+        *e = rtri_vec3_##S((T)c->v2[0], (T)c->v2[1], (T)c->v2[2]);                     \
+    }                                                                                  \
+    static int acc_out_##S(int r, const rtri_hit##S *h, double out[3])                 \
+    {                                                                                  \
+        if (r) { out[0] = h->t; out[1] = h->u; out[2] = h->v; }                        \
+        return r;                                                                      \
+    }                                                                                  \
+    static int acc_moller_##S(const rtri_exact_case *c, double out[3])                 \
+    {                                                                                  \
+        rtri_ray##S ray; rtri_vec3##S a, b, e; rtri_hit##S h;                          \
+        acc_load_##S(c, &ray, &a, &b, &e);                                             \
+        return acc_out_##S(rtri_moller_##S(&ray, a, b, e, 0, &h), &h, out);            \
+    }                                                                                  \
+    static int acc_plane_##S(const rtri_exact_case *c, double out[3])                  \
+    {                                                                                  \
+        rtri_ray##S ray; rtri_vec3##S a, b, e; rtri_hit##S h; rtri_plane##S p;         \
+        acc_load_##S(c, &ray, &a, &b, &e);                                             \
+        rtri_plane_prepare_##S(&p, a, b, e); /* 0: "never hits", tested as such */     \
+        return acc_out_##S(rtri_plane_##S(&ray, &p, 0, &h), &h, out);                  \
+    }                                                                                  \
+    static int acc_watertight_##S(const rtri_exact_case *c, double out[3])             \
+    {                                                                                  \
+        rtri_ray##S ray; rtri_vec3##S a, b, e; rtri_hit##S h;                          \
+        acc_load_##S(c, &ray, &a, &b, &e);                                             \
+        return acc_out_##S(rtri_watertight_##S(&ray, a, b, e, 0, &h), &h, out);        \
+    }
+ACC_DEFINE_RTRI(float, f)
+ACC_DEFINE_RTRI(double, d)
+
+static acc_routine routines[MAX_ROUTINES];
+static int nroutines;
+
+static void add_routine(const char *name, int is_float, int is_rtri, int has_uv, acc_fn fn)
+{
+    acc_routine r;
+    r.name = name; r.is_float = is_float; r.is_rtri = is_rtri; r.has_uv = has_uv; r.fn = fn;
+    routines[nroutines++] = r;
+}
+
+/* ---- statistics of one routine on one family ---- */
+typedef struct {
+    long cases, exact_hits, robust, fm_robust, fm_edge, fh_robust, fh_edge, nonfinite;
+    long t_checked, t_unstable, uv_bad;
+    double max_ulps, max_cond_ratio;
+    double *ulps; /* for the median */
+    long nulps, capulps;
+    char first_fail[1200];
+} acc_stats;
+
+static acc_stats stats[MAX_ROUTINES][RTRI_FAM_COUNT];
+
+static void push_ulps(acc_stats *s, double x)
+{
+    if (s->nulps == s->capulps) {
+        long nc = s->capulps ? 2 * s->capulps : 1024;
+        double *p = (double *)realloc(s->ulps, (size_t)nc * sizeof *p);
+        if (!p) { fprintf(stderr, "out of memory\n"); exit(2); }
+        s->ulps = p;
+        s->capulps = nc;
+    }
+    s->ulps[s->nulps++] = x;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+static double median(acc_stats *s)
+{
+    if (!s->nulps) return 0;
+    qsort(s->ulps, (size_t)s->nulps, sizeof(double), cmp_double);
+    return s->ulps[s->nulps / 2];
+}
+
+static void describe_case(char *buf, size_t n, const rtri_acc_case *c, const rtri_exact *e,
+                          int got, const double out[3])
+{
+    const rtri_exact_case *x = &c->ex;
+    snprintf(buf, n,
+             "%s/%s: org (%a, %a, %a) dir (%a, %a, %a) v0 (%a, %a, %a) v1 (%a, %a, %a) "
+             "v2 (%a, %a, %a) tmin %a tmax %a | exact %s hit %d t %.17g u %.17g v %.17g "
+             "margin_edge %.3g margin_t %.3g | got hit %d t %.17g u %.9g v %.9g",
+             rtri_acc_family_name(c->family), rtri_acc_kind_name(c->family, c->kind), x->org[0],
+             x->org[1], x->org[2], x->dir[0], x->dir[1], x->dir[2], x->v0[0], x->v0[1], x->v0[2],
+             x->v1[0], x->v1[1], x->v1[2], x->v2[0], x->v2[1], x->v2[2], x->tmin, x->tmax,
+             rtri_exact_verdict_name(e->verdict), e->hit, e->t, e->u, e->v, e->margin_edge,
+             e->margin_t, got, got ? out[0] : 0.0, got ? out[1] : 0.0, got ? out[2] : 0.0);
+}
+
+/* bitwise-equal doubles, NaN equal to NaN */
+static int same(double a, double b) { return a == b ? (a != 0 || signbit(a) == signbit(b)) : (a != a && b != b); }
+
+/* is a float-or-double value finite (NaN-safe) */
+static int finite_d(double x) { return fabs(x) <= DBL_MAX; }
+
+static void score(int ri, const rtri_acc_case *c, const rtri_exact *e)
+{
+    const acc_routine *r = &routines[ri];
+    acc_stats *s = &stats[ri][c->family];
+    double out[3] = {0, 0, 0}, u = r->is_float ? FLT_EPSILON * 0.5 : DBL_EPSILON * 0.5;
+    int got = r->fn(&c->ex, out);
+    int robust = rtri_exact_robust(e, u);
+    const char *fail = NULL;
+    s->cases++;
+    s->exact_hits += e->hit;
+    s->robust += robust;
+    if (got) {
+        if (!finite_d(out[0]) || (r->has_uv && (!finite_d(out[1]) || !finite_d(out[2])))) {
+            s->nonfinite++;
+            fail = "non-finite hit";
+        } else if (r->has_uv) {
+            /* u, v of a hit in [0, 1] up to a few roundings of the precision */
+            double tol = 8 * u;
+            if (!(out[1] >= -tol && out[2] >= -tol && out[1] + out[2] <= 1 + tol)) s->uv_bad++;
+        }
+    }
+    if (got && !e->hit) {
+        if (robust) { s->fh_robust++; if (!fail) fail = "robust false hit"; }
+        else s->fh_edge++;
+    }
+    if (!got && e->hit) {
+        if (robust && !c->range_limited) { s->fm_robust++; if (!fail) fail = "robust false miss"; }
+        else s->fm_edge++;
+    }
+    if (got && finite_d(out[0]) && !c->range_limited &&
+        (e->verdict == RTRI_EX_INSIDE || e->verdict == RTRI_EX_EDGE || e->verdict == RTRI_EX_OUTSIDE)) {
+        /* t_exact = e->t + e->t_lo: the difference is exact when close (Sterbenz) */
+        double err = fabs((out[0] - e->t) - e->t_lo);
+        double ulp = e->t != 0 ? ldexp(1.0, ilogb(e->t) - (r->is_float ? 23 : 52))
+                               : (r->is_float ? (double)FLT_TRUE_MIN : DBL_TRUE_MIN);
+        double eps = 2 * u, ratio = e->cond_t > 0 ? err / (eps * e->cond_t) : (err > 0 ? HUGE_VAL : 0);
+        s->t_checked++;
+        if (err / ulp > s->max_ulps) s->max_ulps = err / ulp;
+        if (ratio > s->max_cond_ratio) s->max_cond_ratio = ratio;
+        push_ulps(s, err / ulp);
+        if (ratio > 100) {
+            s->t_unstable++;
+            if (!fail) fail = "t not backward-stable";
+        }
+    }
+    if (fail && !s->first_fail[0]) {
+        char buf[1100];
+        describe_case(buf, sizeof buf, c, e, got, out);
+        snprintf(s->first_fail, sizeof s->first_fail, "%s: %s", fail, buf);
+    }
+}
+
+static int excused(const acc_routine *r, int fam)
+{
+    /* float on grazing and near: reported, not required (issue 3) */
+    return r->is_float && (fam == RTRI_FAM_GRAZING || fam == RTRI_FAM_NEAR);
+}
+
+static void write_table(FILE *f, int markdown, int is_float)
+{
+    int ri, fam;
+    if (markdown) {
+        fprintf(f, "\n### %s\n\n", is_float ? "float" : "double");
+        fprintf(f, "| routine | family | cases | exact hits | robust | false miss robust | "
+                   "false miss near edge | false hit robust | false hit near edge | non-finite | "
+                   "t median ulp | t max ulp | max err/(eps cond) |\n");
+        fprintf(f, "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
+    } else {
+        fprintf(f, "\n%-18s %-10s %7s %6s %6s %6s %6s %6s %6s %5s %9s %9s %9s\n",
+                is_float ? "FLOAT" : "DOUBLE", "family", "cases", "hits", "FMrob", "FMedge",
+                "FHrob", "FHedge", "nonfin", "uvbad", "t med ulp", "t max ulp", "err/cond");
+    }
+    for (ri = 0; ri < nroutines; ri++) {
+        if (routines[ri].is_float != is_float) continue;
+        for (fam = 0; fam < RTRI_FAM_COUNT; fam++) {
+            acc_stats *s = &stats[ri][fam];
+            double med = median(s);
+            if (!s->cases) continue;
+            if (markdown)
+                fprintf(f, "| %s | %s%s | %ld | %ld | %ld | %s%ld%s | %ld | %s%ld%s | %ld | %ld | %.3g | %.3g | %.3g |\n",
+                        routines[ri].name, rtri_acc_family_name(fam), excused(&routines[ri], fam) ? " (reported)" : "",
+                        s->cases, s->exact_hits, s->robust, s->fm_robust ? "**" : "", s->fm_robust,
+                        s->fm_robust ? "**" : "", s->fm_edge, s->fh_robust ? "**" : "", s->fh_robust,
+                        s->fh_robust ? "**" : "", s->fh_edge, s->nonfinite, med, s->max_ulps,
+                        s->max_cond_ratio);
+            else
+                fprintf(f, "%-18s %-10s %7ld %6ld %6ld %6ld %6ld %6ld %6ld %5ld %9.3g %9.3g %9.3g\n",
+                        routines[ri].name, rtri_acc_family_name(fam), s->cases, s->exact_hits,
+                        s->fm_robust, s->fm_edge, s->fh_robust, s->fh_edge, s->nonfinite, s->uv_bad,
+                        med, s->max_ulps, s->max_cond_ratio);
+        }
+    }
+}
+
+
+/* Known failures of include/rtri.h, found by this suite and reported to the
+   owner of the header (see the issue 3 report).  A listed check that fails
+   prints "KNOWN FAILURE" with the first failing case and does not fail the
+   run; every other failing check does.  Remove an entry once it is fixed. */
+static const struct {
+    const char *routine;
+    int family;
+    const char *check;
+    const char *why;
+} known_failures[] = {
+    {"rtri_watertight_f", RTRI_FAM_SLIVER, "robust false miss",
+     "the bound dt on the rounding error of t grows like 1/det, so on needles it exceeds t "
+     "and the final test t - dt > tmin rejects hits well inside the triangle"},
+    {"rtri_watertight_d", RTRI_FAM_SLIVER, "t stability",
+     "t = sum(e_i z_i) / sum(e_i) divides by a det that is tiny on needles while the edge "
+     "functions e_i carry absolute errors of order u S^2: t loses up to 1e6 ulps although "
+     "it is well-conditioned (Moller-Trumbore and plane stay below 20 eps cond)"},
+};
+
+static int is_known(const acc_routine *r, int fam, const char *check)
+{
+    size_t i;
+    for (i = 0; i < sizeof known_failures / sizeof known_failures[0]; i++)
+        if (!strcmp(known_failures[i].routine, r->name) && known_failures[i].family == fam &&
+            !strcmp(known_failures[i].check, check))
+            return (int)i + 1;
+    return 0;
+}
+
+#define ACC_CHECK(r, fam, check, cond, ...)                                                     \
+    do {                                                                                        \
+        int kn_ = is_known(r, fam, check);                                                      \
+        if (kn_ && !(cond)) {                                                                   \
+            printf("KNOWN FAILURE %s %s %s (%s): ", (r)->name, rtri_acc_family_name(fam), check, \
+                   known_failures[kn_ - 1].why);                                                \
+            printf(__VA_ARGS__);                                                                \
+            printf("\n");                                                                       \
+            n_known++;                                                                          \
+        } else {                                                                                \
+            CHECK(cond, "%s %s %s: ", (r)->name, rtri_acc_family_name(fam), check);             \
+            if (!(cond)) { printf("    "); printf(__VA_ARGS__); printf("\n"); }                 \
+        }                                                                                       \
+    } while (0)
+
+static long n_known;
+
+static void cpu_name(char *buf, size_t n)
+{
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    char line[512];
+    snprintf(buf, n, "unknown CPU");
+    if (!f) return;
+    while (fgets(line, sizeof line, f))
+        if (!strncmp(line, "model name", 10) && strchr(line, ':')) {
+            char *p = strchr(line, ':') + 1, *q;
+            while (*p == ' ') p++;
+            if ((q = strchr(p, '\n'))) *q = 0;
+            snprintf(buf, n, "%s", p);
+            break;
+        }
+    fclose(f);
+}
+
+static void rtri_acc_markdown_header(FILE *f, int argc, char **argv, long ncases,
+                                     unsigned long long seed, const char *vectors)
+{
+    char cpu[256];
+    int a;
+    cpu_name(cpu, sizeof cpu);
+    fprintf(f, "# rtri accuracy table\n\n");
+    fprintf(f, "Generated by `");
+    for (a = 0; a < argc; a++) fprintf(f, "%s%s", a ? " " : "", argv[a]);
+    fprintf(f, "` (tests/accuracy/rtri_accuracy.c); do not edit by hand.\n\n");
+    fprintf(f, "- machine: %s; compiler: %s\n", cpu,
+#ifdef __VERSION__
+            __VERSION__
+#else
+            "unknown"
+#endif
+    );
+    if (vectors)
+        fprintf(f, "- exact answers: checked-in vectors `%s`\n", vectors);
+    else
+        fprintf(f, "- exact answers: GMP rationals (tests/accuracy/exact.h); %ld cases per family "
+                   "and precision, seed %llu (tests/accuracy/families.h)\n", ncases, seed);
+    fprintf(f, "- **robust** case: the exact verdict survives any perturbation of %g unit roundoffs "
+               "of the problem size S (largest distance from the ray origin to a vertex): the hit "
+               "point of the line is farther than %g u S from every edge line, and t farther than "
+               "%g u S / |dir| from tmin and tmax; invalid input and repeated vertices are robust "
+               "misses; exactly-on-edge, parallel and collinear cases are never robust.  "
+               "A false answer on a robust case is a bug; other false answers are *near edge* "
+               "(within rounding).  Values near over/underflow (family degenerate, kinds "
+               "subnormal, near max, extreme dir) may miss without counting as robust false misses.\n",
+            RTRI_EXACT_K, RTRI_EXACT_K, RTRI_EXACT_K);
+    fprintf(f, "- t error: |t - t_exact| in ulps of t_exact (median and max over hits where the "
+               "line meets the plane), and the largest |t - t_exact| / (eps cond(t)), cond(t) the "
+               "condition number of t under componentwise relative perturbations of every input; "
+               "rtri must stay <= 100.\n");
+    fprintf(f, "- acceptance (rtri only, tests fail otherwise): no robust false miss or hit on any "
+               "family in double and on every family but grazing and near in float (marked "
+               "\"reported\"), no non-finite hit, t error <= 100 eps cond(t).\n");
+    fprintf(f, "- peers are called as documented and not corrected: GLM's intersectRayTriangle "
+               "has no ray interval (hits behind the origin are false hits), cglm's "
+               "glm_ray_triangle has an absolute epsilon 1e-6 on the determinant and on t, "
+               "Embree runs rtcIntersect1 on a one-triangle scene (float only).\n");
+}
+
+int main(int argc, char **argv)
+{
+    long ncases = 2000, i;
+    unsigned long long seed = 1;
+    const char *vectors = NULL, *markdown = NULL;
+    int peers = 1, verbose = 0, verify = 0, a, pf, fam, ri;
+    for (a = 1; a < argc; a++) {
+        if (!strcmp(argv[a], "--cases") && a + 1 < argc) ncases = atol(argv[++a]);
+        else if (!strcmp(argv[a], "--seed") && a + 1 < argc) seed = strtoull(argv[++a], NULL, 0);
+        else if (!strcmp(argv[a], "--vectors") && a + 1 < argc) vectors = argv[++a];
+        else if (!strcmp(argv[a], "--markdown") && a + 1 < argc) markdown = argv[++a];
+        else if (!strcmp(argv[a], "--no-peers")) peers = 0;
+        else if (!strcmp(argv[a], "--verbose")) verbose = 1;
+        else if (!strcmp(argv[a], "--verify")) verify = 1;
+        else {
+            fprintf(stderr, "usage: %s [--cases N] [--seed S] [--vectors FILE] [--markdown FILE] [--no-peers] [--verbose] [--verify]\n", argv[0]);
+            return 2;
+        }
+    }
+#ifndef RTRI_ACC_HAVE_GMP
+    (void)verify;
+    if (!vectors) {
+        fprintf(stderr, "rtri_accuracy: built without GMP: pass --vectors FILE (tests/accuracy/vectors.txt)\n");
+        return 2;
+    }
+#endif
+    add_routine("rtri_moller_f", 1, 1, 1, acc_moller_f);
+    add_routine("rtri_plane_f", 1, 1, 1, acc_plane_f);
+    add_routine("rtri_watertight_f", 1, 1, 1, acc_watertight_f);
+    add_routine("rtri_moller_d", 0, 1, 1, acc_moller_d);
+    add_routine("rtri_plane_d", 0, 1, 1, acc_plane_d);
+    add_routine("rtri_watertight_d", 0, 1, 1, acc_watertight_d);
+    if (peers) {
+#ifdef RTRI_ACC_HAVE_GLM
+        add_routine("glm (float)", 1, 0, 1, acc_glm_f);
+        add_routine("glm (double)", 0, 0, 1, acc_glm_d);
+#endif
+#ifdef RTRI_ACC_HAVE_CGLM
+        add_routine("cglm", 1, 0, 0, acc_cglm);
+#endif
+#ifdef RTRI_ACC_HAVE_EMBREE
+        add_routine("embree", 1, 0, 1, acc_embree_default);
+        add_routine("embree robust", 1, 0, 1, acc_embree_robust);
+#endif
+    }
+
+    if (vectors) {
+        rtri_acc_vectors vf;
+        rtri_acc_case c;
+        rtri_exact e;
+        if (!rtri_acc_vectors_open(&vf, vectors)) {
+            fprintf(stderr, "rtri_accuracy: %s\n", vf.error);
+            return 2;
+        }
+        while (rtri_acc_vectors_next(&vf, &c, &e)) {
+#ifdef RTRI_ACC_HAVE_GMP
+            if (verify) { /* the checked-in answer is the exact one */
+                rtri_exact x;
+                rtri_exact_solve(&c.ex, &x);
+                CHECK(x.verdict == e.verdict && x.hit == e.hit && x.repeated == e.repeated &&
+                          x.vertex == e.vertex && same(x.t, e.t) && same(x.t_lo, e.t_lo) &&
+                          same(x.u, e.u) && same(x.v, e.v),
+                      "%s:%ld: checked-in answer differs from exact.h (%s %d t %a / %s %d t %a)",
+                      vectors, vf.line, rtri_exact_verdict_name(e.verdict), e.hit, e.t,
+                      rtri_exact_verdict_name(x.verdict), x.hit, x.t);
+            }
+#endif
+            for (ri = 0; ri < nroutines; ri++)
+                if (routines[ri].is_float == vf.is_float) score(ri, &c, &e);
+        }
+        if (vf.error[0]) {
+            fprintf(stderr, "rtri_accuracy: %s\n", vf.error);
+            return 2;
+        }
+        rtri_acc_vectors_close(&vf);
+    } else {
+#ifdef RTRI_ACC_HAVE_GMP
+        for (pf = 1; pf >= 0; pf--)
+            for (fam = 0; fam < RTRI_FAM_COUNT; fam++)
+                for (i = 0; i < ncases; i++) {
+                    rtri_acc_case c;
+                    rtri_exact e;
+                    rtri_acc_family_case(fam, pf, seed, (unsigned long long)i, &c);
+                    rtri_exact_solve(&c.ex, &e);
+                    for (ri = 0; ri < nroutines; ri++)
+                        if (routines[ri].is_float == pf) score(ri, &c, &e);
+                }
+#endif
+    }
+
+    for (pf = 1; pf >= 0; pf--) write_table(stdout, 0, pf);
+    printf("\n");
+    /* acceptance: rtri routines only */
+    for (ri = 0; ri < nroutines; ri++) {
+        const acc_routine *r = &routines[ri];
+        for (fam = 0; fam < RTRI_FAM_COUNT; fam++) {
+            acc_stats *s = &stats[ri][fam];
+            if (!s->cases) continue;
+            if (!r->is_rtri) {
+                if (verbose && s->first_fail[0]) printf("peer %s: first %s\n", r->name, s->first_fail);
+                continue;
+            }
+            ACC_CHECK(r, fam, "non-finite", s->nonfinite == 0, "%ld non-finite hits; %s", s->nonfinite, s->first_fail);
+            ACC_CHECK(r, fam, "t stability", s->t_unstable == 0, "%ld hits with t error > 100 eps cond(t); %s", s->t_unstable, s->first_fail);
+            ACC_CHECK(r, fam, "u v range", s->uv_bad == 0, "%ld hits with u, v outside [0,1] by more than 8u", s->uv_bad);
+            if (excused(r, fam)) {
+                if (s->fm_robust || s->fh_robust)
+                    printf("reported (not required): %s %s: %ld robust false misses, %ld robust false hits\n",
+                           r->name, rtri_acc_family_name(fam), s->fm_robust, s->fh_robust);
+                continue;
+            }
+            ACC_CHECK(r, fam, "robust false miss", s->fm_robust == 0, "%ld robust false misses; %s", s->fm_robust, s->first_fail);
+            ACC_CHECK(r, fam, "robust false hit", s->fh_robust == 0, "%ld robust false hits; %s", s->fh_robust, s->first_fail);
+        }
+    }
+    if (markdown) {
+        FILE *f = fopen(markdown, "w");
+        if (!f) { fprintf(stderr, "cannot write %s\n", markdown); return 2; }
+        rtri_acc_markdown_header(f, argc, argv, ncases, seed, vectors);
+        for (pf = 1; pf >= 0; pf--) write_table(f, 1, pf);
+        fprintf(f, "\n### Known failures of include/rtri.h (listed in rtri_accuracy.c)\n\n");
+        for (a = 0; a < (int)(sizeof known_failures / sizeof known_failures[0]); a++)
+            fprintf(f, "- %s, family %s, check \"%s\": %s\n", known_failures[a].routine,
+                    rtri_acc_family_name(known_failures[a].family), known_failures[a].check,
+                    known_failures[a].why);
+        fclose(f);
+        printf("wrote %s\n", markdown);
+    }
+    for (ri = 0; ri < nroutines; ri++)
+        for (fam = 0; fam < RTRI_FAM_COUNT; fam++) free(stats[ri][fam].ulps);
+#ifdef RTRI_ACC_HAVE_EMBREE
+    acc_embree_shutdown();
+#endif
+    if (n_known) printf("%ld known failures of include/rtri.h (see above)\n", n_known);
+    return rtri_test_summary("rtri_accuracy");
+}
