@@ -11,7 +11,10 @@
    checked-in vector file (--vectors FILE, written by tools/gen_vectors).
 
    rtri_accuracy [--cases N] [--seed S] [--vectors FILE] [--markdown FILE]
-                 [--no-peers] [--verbose] [--verify]
+                 [--no-peers] [--verbose] [--verify] [--no-families]
+                 [--leaks] [--meshes DIR]
+   --leaks: also the watertightness test of leaks.h (icospheres, and the
+   meshes of DIR = ../shared/meshes when given); --no-families: only that.
    --verify (with --vectors, needs GMP): also re-solve every checked-in case
    with exact.h and check that the stored answer is the exact one. */
 #include <float.h>
@@ -29,67 +32,8 @@
 #include "exact.h"
 #endif
 
-#define MAX_ROUTINES 16
-
-typedef int (*acc_fn)(const rtri_exact_case *c, double out[3]);
-
-typedef struct {
-    const char *name;
-    int is_float; /* precision of the cases it gets */
-    int is_rtri;  /* acceptance rules apply */
-    int has_uv;
-    acc_fn fn;
-} acc_routine;
-
-/* ---- rtri's routines, one body for float and double ---- */
-#define ACC_DEFINE_RTRI(T, S)                                                          \
-    static void acc_load_##S(const rtri_exact_case *c, rtri_ray##S *ray, rtri_vec3##S *a, \
-                             rtri_vec3##S *b, rtri_vec3##S *e)                        \
-    {                                                                                  \
-        ray->org = rtri_vec3_##S((T)c->org[0], (T)c->org[1], (T)c->org[2]);            \
-        ray->dir = rtri_vec3_##S((T)c->dir[0], (T)c->dir[1], (T)c->dir[2]);            \
-        ray->tmin = (T)c->tmin;                                                        \
-        ray->tmax = (T)c->tmax;                                                        \
-        *a = rtri_vec3_##S((T)c->v0[0], (T)c->v0[1], (T)c->v0[2]);                     \
-        *b = rtri_vec3_##S((T)c->v1[0], (T)c->v1[1], (T)c->v1[2]);                     \
-        *e = rtri_vec3_##S((T)c->v2[0], (T)c->v2[1], (T)c->v2[2]);                     \
-    }                                                                                  \
-    static int acc_out_##S(int r, const rtri_hit##S *h, double out[3])                 \
-    {                                                                                  \
-        if (r) { out[0] = h->t; out[1] = h->u; out[2] = h->v; }                        \
-        return r;                                                                      \
-    }                                                                                  \
-    static int acc_moller_##S(const rtri_exact_case *c, double out[3])                 \
-    {                                                                                  \
-        rtri_ray##S ray; rtri_vec3##S a, b, e; rtri_hit##S h;                          \
-        acc_load_##S(c, &ray, &a, &b, &e);                                             \
-        return acc_out_##S(rtri_moller_##S(&ray, a, b, e, 0, &h), &h, out);            \
-    }                                                                                  \
-    static int acc_plane_##S(const rtri_exact_case *c, double out[3])                  \
-    {                                                                                  \
-        rtri_ray##S ray; rtri_vec3##S a, b, e; rtri_hit##S h; rtri_plane##S p;         \
-        acc_load_##S(c, &ray, &a, &b, &e);                                             \
-        rtri_plane_prepare_##S(&p, a, b, e); /* 0: "never hits", tested as such */     \
-        return acc_out_##S(rtri_plane_##S(&ray, &p, 0, &h), &h, out);                  \
-    }                                                                                  \
-    static int acc_watertight_##S(const rtri_exact_case *c, double out[3])             \
-    {                                                                                  \
-        rtri_ray##S ray; rtri_vec3##S a, b, e; rtri_hit##S h;                          \
-        acc_load_##S(c, &ray, &a, &b, &e);                                             \
-        return acc_out_##S(rtri_watertight_##S(&ray, a, b, e, 0, &h), &h, out);        \
-    }
-ACC_DEFINE_RTRI(float, f)
-ACC_DEFINE_RTRI(double, d)
-
-static acc_routine routines[MAX_ROUTINES];
-static int nroutines;
-
-static void add_routine(const char *name, int is_float, int is_rtri, int has_uv, acc_fn fn)
-{
-    acc_routine r;
-    r.name = name; r.is_float = is_float; r.is_rtri = is_rtri; r.has_uv = has_uv; r.fn = fn;
-    routines[nroutines++] = r;
-}
+#include "routines.h"
+#include "leaks.h"
 
 /* ---- statistics of one routine on one family ---- */
 typedef struct {
@@ -355,7 +299,8 @@ int main(int argc, char **argv)
     long ncases = 2000, i;
     unsigned long long seed = 1;
     const char *vectors = NULL, *markdown = NULL;
-    int peers = 1, verbose = 0, verify = 0, a, pf, fam, ri;
+    int peers = 1, verbose = 0, verify = 0, families = 1, leaks = 0, a, pf, fam, ri;
+    const char *meshdir = NULL;
     for (a = 1; a < argc; a++) {
         if (!strcmp(argv[a], "--cases") && a + 1 < argc) ncases = atol(argv[++a]);
         else if (!strcmp(argv[a], "--seed") && a + 1 < argc) seed = strtoull(argv[++a], NULL, 0);
@@ -364,14 +309,17 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[a], "--no-peers")) peers = 0;
         else if (!strcmp(argv[a], "--verbose")) verbose = 1;
         else if (!strcmp(argv[a], "--verify")) verify = 1;
+        else if (!strcmp(argv[a], "--no-families")) families = 0;
+        else if (!strcmp(argv[a], "--leaks")) leaks = 1;
+        else if (!strcmp(argv[a], "--meshes") && a + 1 < argc) meshdir = argv[++a];
         else {
-            fprintf(stderr, "usage: %s [--cases N] [--seed S] [--vectors FILE] [--markdown FILE] [--no-peers] [--verbose] [--verify]\n", argv[0]);
+            fprintf(stderr, "usage: %s [--cases N] [--seed S] [--vectors FILE] [--markdown FILE] [--no-peers] [--verbose] [--verify] [--no-families] [--leaks] [--meshes DIR]\n", argv[0]);
             return 2;
         }
     }
 #ifndef RTRI_ACC_HAVE_GMP
     (void)verify;
-    if (!vectors) {
+    if (!vectors && families) {
         fprintf(stderr, "rtri_accuracy: built without GMP: pass --vectors FILE (tests/accuracy/vectors.txt)\n");
         return 2;
     }
@@ -396,7 +344,8 @@ int main(int argc, char **argv)
 #endif
     }
 
-    if (vectors) {
+    if (!families) {
+    } else if (vectors) {
         rtri_acc_vectors vf;
         rtri_acc_case c;
         rtri_exact e;
@@ -440,8 +389,18 @@ int main(int argc, char **argv)
 #endif
     }
 
-    for (pf = 1; pf >= 0; pf--) write_table(stdout, 0, pf);
+    if (families) for (pf = 1; pf >= 0; pf--) write_table(stdout, 0, pf);
     printf("\n");
+    if (leaks) {
+        int li;
+        if (acc_leaks_run(meshdir, seed) < 0) CHECK(0, "a mesh of %s failed to load", meshdir);
+        acc_leaks_table(stdout, 0);
+        for (li = 0; li < n_leak_rows; li++)
+            for (ri = 0; ri < nroutines; ri++)
+                if (routines[ri].is_float == leak_rows[li].is_float && !strncmp(routines[ri].name, "rtri_watertight", 15))
+                    CHECK(leak_rows[li].leaks[ri] == 0, "%s leaks %ld rays on %s (%s)", routines[ri].name,
+                          leak_rows[li].leaks[ri], leak_rows[li].mesh, leak_rows[li].is_float ? "float" : "double");
+    }
     /* acceptance: rtri routines only */
     for (ri = 0; ri < nroutines; ri++) {
         const acc_routine *r = &routines[ri];
@@ -469,7 +428,8 @@ int main(int argc, char **argv)
         FILE *f = fopen(markdown, "w");
         if (!f) { fprintf(stderr, "cannot write %s\n", markdown); return 2; }
         rtri_acc_markdown_header(f, argc, argv, ncases, seed, vectors);
-        for (pf = 1; pf >= 0; pf--) write_table(f, 1, pf);
+        if (families) for (pf = 1; pf >= 0; pf--) write_table(f, 1, pf);
+        if (leaks) acc_leaks_table(f, 1);
         fprintf(f, "\n### Known failures of include/rtri.h (listed in rtri_accuracy.c)\n\n");
         for (a = 0; a < (int)(sizeof known_failures / sizeof known_failures[0]); a++)
             fprintf(f, "- %s, family %s, check \"%s\": %s\n", known_failures[a].routine,

@@ -1,0 +1,483 @@
+/* leaks.h - the watertightness test of rtri_accuracy (private to it).
+
+   Meshes whose vertices are shared exactly: icospheres of 1,280 and 20,480
+   triangles, randomly rotated, stretched and moved so that no coordinate is
+   round, and (when ../shared/meshes is there) spot.obj and fandisk.obj
+   (closed) and the Stanford bunny (open: targets on its boundary are
+   skipped).  Positions are rounded to the working precision once; every
+   triangle refers to them by index, so neighbours share vertices bit for bit.
+
+   Targets: every vertex, and one point A + s (B - A) (s in [0.05, 0.95],
+   computed in the working precision, so within rounding of the edge) on
+   every edge.  The ray comes from O = target + 2 L n, L the mean edge length
+   around the target and n the mean unit normal of the triangles around it,
+   and has dir = target - O (rounded).  Only targets whose triangles all face
+   O (dot(n_i, n) >= 0.25) and whose neighbourhood is a disc (every edge
+   used by exactly two triangles, in opposite directions) are used.
+
+   Why a hit is certain: seen from O, the triangles around a vertex (or the
+   two triangles of an edge) all face O, so their projections from O cover a
+   neighbourhood of the target's direction whose angular size is about the
+   size of the triangles over 2 L; the ray's direction differs from the
+   target's by a few roundings, far less.  So the exact ray crosses one of
+   those triangles at t within a few roundings of 1.  A ray that misses all
+   of them (tmax = 1.001, hits "at or before the target") is a leak.
+   rtri_watertight_f/_d must have zero leaks. */
+#ifndef RTRI_ACC_LEAKS_H
+#define RTRI_ACC_LEAKS_H
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "families.h"
+#include "routines.h"
+#ifdef RTRI_ACC_HAVE_MESH_H
+/* tools/mesh.h (not ours) draws a false -Wmaybe-uninitialized from gcc 12 at
+   -O3 when inlined here (idx[2] in the OBJ face parser); reported to its owner */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include "mesh.h"
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+#endif
+
+typedef struct {
+    char name[64];
+    double *pos; /* 3 per vertex, in the working precision */
+    unsigned nv, nt;
+    unsigned *tri;
+    int closed;
+} acc_mesh;
+
+typedef struct { unsigned a, b, t; } acc_halfedge;
+
+static int acc__he_cmp(const void *x, const void *y)
+{
+    const acc_halfedge *p = (const acc_halfedge *)x, *q = (const acc_halfedge *)y;
+    unsigned pa = p->a < p->b ? p->a : p->b, pb = p->a < p->b ? p->b : p->a;
+    unsigned qa = q->a < q->b ? q->a : q->b, qb = q->a < q->b ? q->b : q->a;
+    if (pa != qa) return pa < qa ? -1 : 1;
+    if (pb != qb) return pb < qb ? -1 : 1;
+    return p->t < q->t ? -1 : p->t > q->t;
+}
+
+static void *acc__alloc(size_t n, size_t size)
+{
+    void *p = calloc(n ? n : 1, size);
+    if (!p) { fprintf(stderr, "rtri_accuracy: out of memory\n"); exit(2); }
+    return p;
+}
+
+/* 0 when two half-edges are the same edge, whatever their directions */
+static int acc__he_cmp_edge(const acc_halfedge *p, const acc_halfedge *q)
+{
+    unsigned pa = p->a < p->b ? p->a : p->b, pb = p->a < p->b ? p->b : p->a;
+    unsigned qa = q->a < q->b ? q->a : q->b, qb = q->a < q->b ? q->b : q->a;
+    return pa != qa || pb != qb;
+}
+
+/* ---- icosphere: subdivided icosahedron, midpoints shared through a sorted edge list ---- */
+static void acc_icosphere(acc_mesh *m, int levels)
+{
+    static const int f0[20][3] = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
+                                  {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                  {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
+                                  {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+    double g = (1 + sqrt(5.0)) / 2;
+    double v0[12][3] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+                        {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+    unsigned nt = 20, nv = 12, maxv = 12, i, l, k;
+    for (l = 0; l < (unsigned)levels; l++) maxv += 30u << (2 * l);
+    m->pos = (double *)acc__alloc((size_t)maxv * 3, sizeof(double));
+    m->tri = (unsigned *)acc__alloc((size_t)20 << (2 * levels), 3 * sizeof(unsigned));
+    for (i = 0; i < 12; i++) {
+        double len = sqrt(v0[i][0] * v0[i][0] + v0[i][1] * v0[i][1] + v0[i][2] * v0[i][2]);
+        for (k = 0; k < 3; k++) m->pos[3 * i + k] = v0[i][k] / len;
+    }
+    for (i = 0; i < 20; i++)
+        for (k = 0; k < 3; k++) m->tri[3 * i + k] = (unsigned)f0[i][k];
+    for (l = 0; l < (unsigned)levels; l++) {
+        /* one half-edge per triangle side; sorted, the two halves of an edge are adjacent */
+        acc_halfedge *he = (acc_halfedge *)acc__alloc((size_t)nt * 3, sizeof *he);
+        unsigned *mid = (unsigned *)acc__alloc((size_t)nt * 3, sizeof *mid), *nt_tri, j;
+        for (i = 0; i < nt; i++)
+            for (k = 0; k < 3; k++) {
+                he[3 * i + k].a = m->tri[3 * i + k];
+                he[3 * i + k].b = m->tri[3 * i + (k + 1) % 3];
+                he[3 * i + k].t = 3 * i + k; /* slot of the side */
+            }
+        qsort(he, (size_t)nt * 3, sizeof *he, acc__he_cmp);
+        for (j = 0; j < nt * 3; j++) {
+            if (j > 0 && !acc__he_cmp_edge(&he[j - 1], &he[j])) {
+                mid[he[j].t] = mid[he[j - 1].t];
+                continue;
+            }
+            for (k = 0; k < 3; k++) m->pos[3 * nv + k] = (m->pos[3 * he[j].a + k] + m->pos[3 * he[j].b + k]);
+            {
+                double *p = &m->pos[3 * nv], len = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+                p[0] /= len; p[1] /= len; p[2] /= len;
+            }
+            mid[he[j].t] = nv++;
+        }
+        nt_tri = (unsigned *)acc__alloc((size_t)nt * 4, 3 * sizeof(unsigned));
+        for (i = 0; i < nt; i++) {
+            unsigned a = m->tri[3 * i], b = m->tri[3 * i + 1], c = m->tri[3 * i + 2];
+            unsigned ab = mid[3 * i], bc = mid[3 * i + 1], ca = mid[3 * i + 2];
+            unsigned t4[12];
+            t4[0] = a; t4[1] = ab; t4[2] = ca;
+            t4[3] = ab; t4[4] = b; t4[5] = bc;
+            t4[6] = ca; t4[7] = bc; t4[8] = c;
+            t4[9] = ab; t4[10] = bc; t4[11] = ca;
+            memcpy(&nt_tri[12 * i], t4, sizeof t4);
+        }
+        free(m->tri);
+        m->tri = nt_tri;
+        nt *= 4;
+        free(he);
+        free(mid);
+    }
+    m->nv = nv;
+    m->nt = nt;
+    m->closed = 1;
+    snprintf(m->name, sizeof m->name, "icosphere %u", nt);
+}
+
+
+/* random rotation (unit quaternion), stretch 0.3 ... 3 per axis, offset:
+   coordinates stop being round numbers; then round to the precision */
+static void acc_transform(acc_mesh *m, unsigned long long seed, int is_float)
+{
+    rtri_acc__rng r;
+    double q[4], len = 0, R[3][3], s[3], off[3];
+    unsigned i;
+    int k;
+    r.s = seed * 0x9E3779B97F4A7C15ull + 12345;
+    for (k = 0; k < 4; k++) { q[k] = rtri_acc__range(&r, -1, 1); len += q[k] * q[k]; }
+    len = sqrt(len);
+    for (k = 0; k < 4; k++) q[k] /= len;
+    R[0][0] = 1 - 2 * (q[2] * q[2] + q[3] * q[3]); R[0][1] = 2 * (q[1] * q[2] - q[0] * q[3]); R[0][2] = 2 * (q[1] * q[3] + q[0] * q[2]);
+    R[1][0] = 2 * (q[1] * q[2] + q[0] * q[3]); R[1][1] = 1 - 2 * (q[1] * q[1] + q[3] * q[3]); R[1][2] = 2 * (q[2] * q[3] - q[0] * q[1]);
+    R[2][0] = 2 * (q[1] * q[3] - q[0] * q[2]); R[2][1] = 2 * (q[2] * q[3] + q[0] * q[1]); R[2][2] = 1 - 2 * (q[1] * q[1] + q[2] * q[2]);
+    for (k = 0; k < 3; k++) { s[k] = rtri_acc__logu(&r, -0.5, 0.5); off[k] = rtri_acc__range(&r, -3, 3); }
+    for (i = 0; i < m->nv; i++) {
+        double p[3], o[3];
+        for (k = 0; k < 3; k++) p[k] = m->pos[3 * i + k] * s[k];
+        for (k = 0; k < 3; k++) o[k] = R[k][0] * p[0] + R[k][1] * p[1] + R[k][2] * p[2] + off[k];
+        for (k = 0; k < 3; k++) m->pos[3 * i + k] = rtri_acc__R(is_float, o[k]);
+    }
+}
+
+
+static void acc__normal(const acc_mesh *m, unsigned t, double n[3])
+{
+    const double *a = &m->pos[3 * m->tri[3 * t]], *b = &m->pos[3 * m->tri[3 * t + 1]],
+                 *c = &m->pos[3 * m->tri[3 * t + 2]];
+    double e1[3], e2[3];
+    int k;
+    for (k = 0; k < 3; k++) { e1[k] = b[k] - a[k]; e2[k] = c[k] - a[k]; }
+    rtri_acc__cross(e1, e2, n);
+    rtri_acc__normalize(n);
+}
+
+/* leak counts of one mesh, per routine */
+typedef struct {
+    char mesh[64];
+    int is_float;
+    long vrays, erays, skipped;
+    long leaks[MAX_ROUTINES];
+    long embree_leaks[2];
+    int embree_done;
+} acc_leak_row;
+
+/* test one ray against the local triangles with every routine of the precision */
+static void acc__local_ray(const acc_mesh *m, const double org[3], const double dir[3],
+                           const unsigned *tris, unsigned ntris, int is_float, acc_leak_row *row)
+{
+    rtri_exact_case c;
+    int ri, k;
+    unsigned j;
+    for (k = 0; k < 3; k++) { c.org[k] = org[k]; c.dir[k] = dir[k]; }
+    c.tmin = 0;
+    c.tmax = 1.001; /* the hit is within a few roundings of t = 1 */
+    for (ri = 0; ri < nroutines; ri++) {
+        int hit = 0;
+        double out[3];
+        if (routines[ri].is_float != is_float) continue;
+        for (j = 0; j < ntris && !hit; j++) {
+            unsigned t = tris[j];
+            for (k = 0; k < 3; k++) {
+                c.v0[k] = m->pos[3 * m->tri[3 * t] + k];
+                c.v1[k] = m->pos[3 * m->tri[3 * t + 1] + k];
+                c.v2[k] = m->pos[3 * m->tri[3 * t + 2] + k];
+            }
+            hit = routines[ri].fn(&c, out);
+        }
+        if (!hit) row->leaks[ri]++;
+    }
+}
+
+#ifdef RTRI_ACC_HAVE_EMBREE
+static void acc__embree_ray(acc_embree_mesh *em[2], const double org[3], const double dir[3],
+                            acc_leak_row *row)
+{
+    float o[3], d[3], t;
+    int k, rb;
+    for (k = 0; k < 3; k++) { o[k] = (float)org[k]; d[k] = (float)dir[k]; }
+    for (rb = 0; rb < 2; rb++)
+        if (!acc_embree_mesh_hit(em[rb], o, d, 0, 1.001f, &t)) row->embree_leaks[rb]++;
+}
+#endif
+
+static void acc_leaks_mesh(acc_mesh *m, int is_float, unsigned long long seed, int edge_stride,
+                           acc_leak_row *row)
+{
+    acc_halfedge *he = (acc_halfedge *)acc__alloc((size_t)m->nt * 3, sizeof *he);
+    unsigned *vstart = (unsigned *)acc__alloc((size_t)m->nv + 1, sizeof(unsigned));
+    unsigned *vtris = (unsigned *)acc__alloc((size_t)m->nt * 3, sizeof(unsigned));
+    unsigned char *bad = (unsigned char *)acc__alloc(m->nv, 1); /* vertex not interior */
+    unsigned i, j, nhe = m->nt * 3, ngroup;
+    rtri_acc__rng r;
+#ifdef RTRI_ACC_HAVE_EMBREE
+    acc_embree_mesh *em[2] = {NULL, NULL};
+    if (is_float) {
+        float *fp = (float *)acc__alloc((size_t)m->nv * 3, sizeof(float));
+        for (i = 0; i < m->nv * 3; i++) fp[i] = (float)m->pos[i];
+        em[0] = acc_embree_mesh_new(fp, m->nv, m->tri, m->nt, 0);
+        em[1] = acc_embree_mesh_new(fp, m->nv, m->tri, m->nt, 1);
+        free(fp);
+        row->embree_done = 1;
+    }
+#endif
+    r.s = seed ^ 0x5851F42D4C957F2Dull;
+    memset(row->leaks, 0, sizeof row->leaks);
+    snprintf(row->mesh, sizeof row->mesh, "%s", m->name);
+    row->is_float = is_float;
+    for (i = 0; i < m->nt; i++)
+        for (j = 0; j < 3; j++) {
+            he[3 * i + j].a = m->tri[3 * i + j];
+            he[3 * i + j].b = m->tri[3 * i + (j + 1) % 3];
+            he[3 * i + j].t = i;
+        }
+    qsort(he, nhe, sizeof *he, acc__he_cmp);
+    /* an edge is good when exactly two half-edges, in opposite directions */
+    for (i = 0; i < nhe; i += ngroup) {
+        ngroup = 1;
+        while (i + ngroup < nhe && !acc__he_cmp_edge(&he[i], &he[i + ngroup])) ngroup++;
+        if (ngroup != 2 || he[i].a != he[i + 1].b) { bad[he[i].a] = 1; bad[he[i].b] = 1; }
+    }
+    /* triangles around each vertex */
+    for (i = 0; i < m->nt * 3; i++) vstart[m->tri[i] + 1]++;
+    for (i = 0; i < m->nv; i++) vstart[i + 1] += vstart[i];
+    {
+        unsigned *fill = (unsigned *)acc__alloc((size_t)m->nv, sizeof(unsigned));
+        for (i = 0; i < m->nt * 3; i++) vtris[vstart[m->tri[i]] + fill[m->tri[i]]++] = i / 3;
+        free(fill);
+    }
+    /* vertex targets */
+    for (i = 0; i < m->nv; i++) {
+        unsigned nr = vstart[i + 1] - vstart[i], *ring = &vtris[vstart[i]];
+        double n[3] = {0, 0, 0}, ni[3], L = 0, org[3], dir[3], minc = 1;
+        const double *v = &m->pos[3 * i];
+        int k;
+        if (nr == 0) continue; /* unused vertex */
+        if (bad[i] || nr < 3) { row->skipped++; continue; }
+        for (j = 0; j < nr; j++) {
+            acc__normal(m, ring[j], ni);
+            for (k = 0; k < 3; k++) n[k] += ni[k];
+            for (k = 0; k < 3; k++) {
+                unsigned w = m->tri[3 * ring[j] + k];
+                double dx = m->pos[3 * w] - v[0], dy = m->pos[3 * w + 1] - v[1], dz = m->pos[3 * w + 2] - v[2];
+                L += sqrt(dx * dx + dy * dy + dz * dz) / (2.0 * nr); /* each neighbour counted twice */
+            }
+        }
+        rtri_acc__normalize(n);
+        for (j = 0; j < nr; j++) {
+            double cs;
+            acc__normal(m, ring[j], ni);
+            cs = rtri_acc__dot(ni, n);
+            if (cs < minc) minc = cs;
+        }
+        if (!(minc >= 0.25)) { row->skipped++; continue; }
+        for (k = 0; k < 3; k++) org[k] = rtri_acc__R(is_float, v[k] + 2 * L * n[k]);
+        for (k = 0; k < 3; k++) dir[k] = rtri_acc__R(is_float, v[k] - org[k]);
+        row->vrays++;
+        acc__local_ray(m, org, dir, ring, nr, is_float, row);
+#ifdef RTRI_ACC_HAVE_EMBREE
+        if (is_float) acc__embree_ray(em, org, dir, row);
+#endif
+    }
+    /* edge targets: one point on every edge_stride-th good edge */
+    for (i = 0, j = 0; i < nhe; i += ngroup) {
+        unsigned pair[2], a, b;
+        double n1[3], n2[3], n[3], p[3], org[3], dir[3], s, L;
+        const double *A, *B;
+        int k;
+        ngroup = 1;
+        while (i + ngroup < nhe && !acc__he_cmp_edge(&he[i], &he[i + ngroup])) ngroup++;
+        if (ngroup != 2 || he[i].a != he[i + 1].b) { row->skipped++; continue; } /* boundary, non-manifold */
+        if (j++ % (unsigned)edge_stride) continue;
+        a = he[i].a; b = he[i].b;
+        pair[0] = he[i].t; pair[1] = he[i + 1].t;
+        if (bad[a] || bad[b]) { row->skipped++; continue; } /* next to a boundary */
+        acc__normal(m, pair[0], n1);
+        acc__normal(m, pair[1], n2);
+        for (k = 0; k < 3; k++) n[k] = n1[k] + n2[k];
+        rtri_acc__normalize(n);
+        if (!(rtri_acc__dot(n1, n) >= 0.25 && rtri_acc__dot(n2, n) >= 0.25)) { row->skipped++; continue; }
+        A = &m->pos[3 * a]; B = &m->pos[3 * b];
+        s = rtri_acc__R(is_float, rtri_acc__range(&r, 0.05, 0.95));
+        L = 0;
+        for (k = 0; k < 3; k++) {
+            p[k] = rtri_acc__R(is_float, A[k] + rtri_acc__R(is_float, s * rtri_acc__R(is_float, B[k] - A[k])));
+            L += (B[k] - A[k]) * (B[k] - A[k]);
+        }
+        L = sqrt(L);
+        for (k = 0; k < 3; k++) org[k] = rtri_acc__R(is_float, p[k] + 2 * L * n[k]);
+        for (k = 0; k < 3; k++) dir[k] = rtri_acc__R(is_float, p[k] - org[k]);
+        row->erays++;
+        acc__local_ray(m, org, dir, pair, 2, is_float, row);
+#ifdef RTRI_ACC_HAVE_EMBREE
+        if (is_float) acc__embree_ray(em, org, dir, row);
+#endif
+    }
+#ifdef RTRI_ACC_HAVE_EMBREE
+    acc_embree_mesh_free(em[0]);
+    acc_embree_mesh_free(em[1]);
+#endif
+    free(he);
+    free(vstart);
+    free(vtris);
+    free(bad);
+}
+
+static void acc_mesh_free(acc_mesh *m)
+{
+    free(m->pos);
+    free(m->tri);
+    m->pos = NULL;
+    m->tri = NULL;
+}
+
+#ifdef RTRI_ACC_HAVE_MESH_H
+/* 1 on success, 0 when the file is missing (skipped), -1 on a load error */
+static int acc_load_mesh(acc_mesh *m, const char *dir, const char *file, int is_float, int closed)
+{
+    char path[400]; /* short: mesh.h's messages embed it in a 600-byte buffer (gcc -Wformat-truncation) */
+    rtri_mesh rm;
+    FILE *f;
+    size_t i;
+    snprintf(path, sizeof path, "%s/%s", dir, file);
+    f = fopen(path, "rb");
+    if (!f) return 0;
+    fclose(f);
+    if (!rtri_mesh_load(&rm, path)) {
+        fprintf(stderr, "rtri_accuracy: %s\n", rm.error);
+        return -1;
+    }
+    m->nv = (unsigned)rm.nverts;
+    m->nt = (unsigned)rm.ntris;
+    m->pos = (double *)acc__alloc(rm.nverts * 3, sizeof(double));
+    m->tri = (unsigned *)acc__alloc(rm.ntris * 3, sizeof(unsigned));
+    for (i = 0; i < rm.nverts * 3; i++) m->pos[i] = rtri_acc__R(is_float, rm.pos[i]);
+    for (i = 0; i < rm.ntris * 3; i++) m->tri[i] = rm.tri[i];
+    m->closed = closed;
+    snprintf(m->name, sizeof m->name, "%s", file);
+    rtri_mesh_free(&rm);
+    return 1;
+}
+#endif
+
+#define ACC_MAX_LEAK_ROWS 16
+static acc_leak_row leak_rows[ACC_MAX_LEAK_ROWS];
+static int n_leak_rows;
+
+/* runs every mesh in both precisions; returns -1 on a mesh load error */
+static int acc_leaks_run(const char *meshdir, unsigned long long seed)
+{
+    int pf, ok = 0;
+    for (pf = 1; pf >= 0; pf--) {
+        int lv;
+        for (lv = 3; lv <= 5; lv += 2) { /* 1,280 and 20,480 triangles */
+            acc_mesh m;
+            acc_icosphere(&m, lv);
+            acc_transform(&m, seed + (unsigned long long)lv, pf);
+            acc_leaks_mesh(&m, pf, seed, 1, &leak_rows[n_leak_rows++]);
+            acc_mesh_free(&m);
+        }
+#ifdef RTRI_ACC_HAVE_MESH_H
+        if (meshdir) {
+            static const char *files[3] = {"spot.obj", "fandisk.obj", "stanford-bunny.obj"};
+            int fi;
+            for (fi = 0; fi < 3; fi++) {
+                acc_mesh m;
+                int st = acc_load_mesh(&m, meshdir, files[fi], pf, fi < 2);
+                if (st < 0) ok = -1;
+                if (st <= 0) {
+                    if (st == 0) printf("leaks: %s/%s not found: skipped\n", meshdir, files[fi]);
+                    continue;
+                }
+                /* the bunny has 104k edges: every 2nd keeps the test short */
+                acc_leaks_mesh(&m, pf, seed, fi == 2 ? 2 : 1, &leak_rows[n_leak_rows++]);
+                acc_mesh_free(&m);
+            }
+        }
+#else
+        (void)meshdir;
+        if (pf) printf("leaks: tools/mesh.h not available: real meshes skipped\n");
+#endif
+    }
+    return ok;
+}
+
+static void acc_leaks_table(FILE *f, int markdown)
+{
+    int i, ri;
+    if (markdown) {
+        fprintf(f, "\n## Leaks on closed and open meshes\n\n");
+        fprintf(f, "Rays aimed exactly at vertices and at points on edges, from the side all "
+                   "triangles around the target face (tests/accuracy/leaks.h explains why each "
+                   "must hit); a leak is a ray that hits none of them at or before the target. "
+                   "Embree is tested on the whole mesh (one scene, tfar = 1.001).  "
+                   "rtri_watertight must have 0.\n\n");
+        fprintf(f, "| mesh | precision | vertex rays | edge rays | skipped targets |");
+        for (ri = 0; ri < nroutines; ri++) fprintf(f, " %s |", routines[ri].name);
+#ifdef RTRI_ACC_HAVE_EMBREE
+        fprintf(f, " embree (mesh) | embree robust (mesh) |");
+#endif
+        fprintf(f, "\n|---|---|--:|--:|--:|");
+        for (ri = 0; ri < nroutines; ri++) fprintf(f, "--:|");
+#ifdef RTRI_ACC_HAVE_EMBREE
+        fprintf(f, "--:|--:|");
+#endif
+        fprintf(f, "\n");
+    } else
+        fprintf(f, "\nLEAKS (rays that hit nothing at or before the target)\n");
+    for (i = 0; i < n_leak_rows; i++) {
+        acc_leak_row *row = &leak_rows[i];
+        if (markdown) {
+            fprintf(f, "| %s | %s | %ld | %ld | %ld |", row->mesh, row->is_float ? "float" : "double",
+                    row->vrays, row->erays, row->skipped);
+            for (ri = 0; ri < nroutines; ri++)
+                if (routines[ri].is_float == row->is_float) fprintf(f, " %ld |", row->leaks[ri]);
+                else fprintf(f, " |");
+#ifdef RTRI_ACC_HAVE_EMBREE
+            if (row->embree_done) fprintf(f, " %ld | %ld |", row->embree_leaks[0], row->embree_leaks[1]);
+            else fprintf(f, " | |");
+#endif
+            fprintf(f, "\n");
+        } else {
+            fprintf(f, "%-20s %-6s vertex rays %6ld edge rays %6ld skipped %5ld:", row->mesh,
+                    row->is_float ? "float" : "double", row->vrays, row->erays, row->skipped);
+            for (ri = 0; ri < nroutines; ri++)
+                if (routines[ri].is_float == row->is_float) fprintf(f, " %s %ld", routines[ri].name, row->leaks[ri]);
+#ifdef RTRI_ACC_HAVE_EMBREE
+            if (row->embree_done) fprintf(f, " embree(mesh) %ld embree robust(mesh) %ld", row->embree_leaks[0], row->embree_leaks[1]);
+#endif
+            fprintf(f, "\n");
+        }
+    }
+}
+#endif
