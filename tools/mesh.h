@@ -207,7 +207,7 @@ static inline int rtri_mesh__obj(rtri_mesh *m, char *text, size_t size,
             size_t corner = 0, first = 0, prev = 0, nv = pos.n / 3;
             p++;
             for (;;) {
-                long idx[3];
+                long idx[3] = {0, 0, 0};
                 int have[3] = {0, 0, 0}, k;
                 size_t vi, scratch;
                 while (rtri_mesh__space(*p)) p++;
