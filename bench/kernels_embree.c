@@ -1,0 +1,148 @@
+/* Embree's rtcIntersect1 on a BVH of the scene's triangles, default scene
+   flags and RTC_SCENE_FLAG_ROBUST: the reference users would pick instead.
+   prepare() builds the BVH (its time is reported as prepare time); run()
+   casts one ray at a time.  Embree 3 (Debian's 3.13) and Embree 4 are both
+   supported; compiled when CMake finds either (RB_HAVE_EMBREE). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "bench.h"
+
+#ifdef RB_HAVE_EMBREE
+#if RB_EMBREE_MAJOR >= 4
+#include <embree4/rtcore.h>
+#else
+#include <embree3/rtcore.h>
+#endif
+
+typedef struct rb_embree {
+    RTCDevice dev;
+    RTCScene scene;
+} rb_embree;
+
+static void rb_embree_release(void *p)
+{
+    rb_embree *e = (rb_embree *)p;
+    if (!e) return;
+    if (e->scene) rtcReleaseScene(e->scene);
+    if (e->dev) rtcReleaseDevice(e->dev);
+    free(e);
+}
+
+static void *rb_embree_build(const rb_scene *s, int robust)
+{
+    rb_embree *e = (rb_embree *)calloc(1, sizeof *e);
+    RTCGeometry g;
+    float *vb;
+    unsigned *ib;
+    size_t i, k;
+    if (!e) return NULL;
+    if (s->ntris > 0xFFFFFFFFu / 3) { free(e); return NULL; }
+    e->dev = rtcNewDevice(NULL);
+    if (!e->dev) {
+        fprintf(stderr, "embree: rtcNewDevice failed (error %d)\n", (int)rtcGetDeviceError(NULL));
+        free(e);
+        return NULL;
+    }
+    e->scene = rtcNewScene(e->dev);
+    if (robust) rtcSetSceneFlags(e->scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(e->scene, RTC_BUILD_QUALITY_HIGH);
+    g = rtcNewGeometry(e->dev, RTC_GEOMETRY_TYPE_TRIANGLE);
+    /* a 16-byte vertex stride: Embree may load 16 bytes of the last vertex */
+    vb = (float *)rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 4 * sizeof(float),
+                                          3 * s->ntris);
+    ib = (unsigned *)rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                             s->ntris);
+    if (!vb || !ib) {
+        rtcReleaseGeometry(g);
+        rb_embree_release(e);
+        return NULL;
+    }
+    /* a triangle soup: bit-identical shared vertices stay bit-identical */
+    for (i = 0; i < 3 * s->ntris; i++) {
+        for (k = 0; k < 3; k++) vb[4 * i + k] = s->tf[3 * i + k];
+        vb[4 * i + 3] = 0;
+        ib[i] = (unsigned)i;
+    }
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(e->scene, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(e->scene);
+    if (rtcGetDeviceError(e->dev) != RTC_ERROR_NONE) {
+        fprintf(stderr, "embree: scene build failed\n");
+        rb_embree_release(e);
+        return NULL;
+    }
+    return e;
+}
+static void *rb_embree_prepare_default(const rb_scene *s) { return rb_embree_build(s, 0); }
+static void *rb_embree_prepare_robust(const rb_scene *s) { return rb_embree_build(s, 1); }
+
+static void rb_embree_run(const rb_scene *s, const void *prep, size_t r0, size_t r1, rb_hit *out)
+{
+    const rb_embree *e = (const rb_embree *)prep;
+    size_t r;
+#if RB_EMBREE_MAJOR < 4
+    struct RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+#endif
+    for (r = r0; r < r1; r++) {
+        const float *q = s->rf + 6 * r;
+        struct RTCRayHit rh;
+        rh.ray.org_x = q[0]; rh.ray.org_y = q[1]; rh.ray.org_z = q[2];
+        rh.ray.dir_x = q[3]; rh.ray.dir_y = q[4]; rh.ray.dir_z = q[5];
+        rh.ray.tnear = s->tint ? (float)s->tint[2 * r] : 0.0f;
+        rh.ray.tfar = s->tint ? (float)s->tint[2 * r + 1] : (float)HUGE_VAL;
+        rh.ray.time = 0;
+        rh.ray.mask = (unsigned)-1; /* Embree 4 needs every mask bit set */
+        rh.ray.id = 0;
+        rh.ray.flags = 0;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+#if RB_EMBREE_MAJOR >= 4
+        rtcIntersect1(e->scene, &rh, NULL);
+#else
+        rtcIntersect1(e->scene, &ctx, &rh);
+#endif
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+            out[r].prim = RB_MISS;
+            out[r].t = HUGE_VAL;
+        } else {
+            out[r].prim = rh.hit.primID;
+            out[r].t = (double)rh.ray.tfar;
+        }
+    }
+}
+#endif
+
+/* 1 with the version when Embree was built in, else 0 and why not */
+int rb_embree_info(const char **what)
+{
+#ifdef RB_HAVE_EMBREE
+    *what = "Embree " RB_EMBREE_VERSION;
+    return 1;
+#else
+    *what = RB_EMBREE_WHY;
+    return 0;
+#endif
+}
+
+void rb_register_embree(void)
+{
+#ifdef RB_HAVE_EMBREE
+    rb_kernel k;
+    memset(&k, 0, sizeof k);
+    k.group = "bvh";
+    k.precision = 32;
+    k.run = rb_embree_run;
+    k.release = rb_embree_release;
+    k.name = "embree_default"; k.prepare = rb_embree_prepare_default;
+    k.note = "Embree rtcIntersect1, BVH (prepare = build), default scene flags";
+    rb_register(&k);
+    k.name = "embree_robust"; k.prepare = rb_embree_prepare_robust;
+    k.note = "Embree rtcIntersect1, BVH, RTC_SCENE_FLAG_ROBUST (watertight)";
+    rb_register(&k);
+#endif
+}
