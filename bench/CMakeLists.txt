@@ -146,3 +146,8 @@ if(RTRI_BUILD_TESTS)
     endif()
   endif()
 endif()
+
+# issue 5's batch benchmark (its own binaries), when present
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/batch.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/batch.cmake)
+endif()
