@@ -136,15 +136,6 @@ if(RTRI_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rtri_bench> -DARGS=--only|mesh|--mesh|${CMAKE_CURRENT_BINARY_DIR}/bad_mesh.obj
                    -DRC=2 "-DMATCH=bad_mesh.obj:3: vertex index 7 out of range"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-  # Embree's TBB threads keep allocations alive at exit; LeakSanitizer would report them
-  if(RTRI_SANITIZE AND embree_FOUND)
-    set_tests_properties(bench_quick PROPERTIES ENVIRONMENT
-      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
-    if(TEST bench_crosscheck_spot)
-      set_tests_properties(bench_crosscheck_spot PROPERTIES ENVIRONMENT
-        "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
-    endif()
-  endif()
 endif()
 
 # issue 5's batch benchmark (its own binaries), when present
