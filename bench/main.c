@@ -737,6 +737,23 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
             ts[i][rep] = rb_now() - t0;
         }
     }
+    /* ratios to GLM of the same precision (> 1: faster than GLM): the median
+       over repetitions of the paired ratio GLM time / kernel time, taken
+       before the times are sorted, so slow phases of a noisy machine cancel */
+    for (i = 0; i < nk && timed; i++) {
+        rb_row *row = &g_rows[first_row + (size_t)i];
+        int j;
+        if (skip[i]) continue;
+        for (j = 0; j < nk; j++) {
+            if (skip[j] || strcmp(ks[j]->name, row->precision == 32 ? "glm_f" : "glm_d") != 0) continue;
+            {
+                double *ratio = (double *)rb_alloc((size_t)reps, sizeof(double));
+                for (rep = 0; rep < reps; rep++) ratio[rep] = ts[j][rep] / ts[i][rep];
+                row->vs_glm = rb_quantile(ratio, (size_t)reps, 0.5);
+                free(ratio);
+            }
+        }
+    }
     for (i = 0; i < nk; i++) {
         rb_row *row = &g_rows[first_row + (size_t)i];
         if (!skip[i]) {
@@ -751,18 +768,8 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
         }
         if (ks[i]->release && prep[i]) ks[i]->release(prep[i]);
         free(out[i]);
-        free(ts[i]);
     }
-    /* ratios to GLM of the same precision (> 1: faster than GLM) */
-    for (i = 0; i < nk && timed; i++) {
-        rb_row *row = &g_rows[first_row + (size_t)i];
-        int j;
-        for (j = 0; j < nk; j++) {
-            rb_row *g = &g_rows[first_row + (size_t)j];
-            if (strcmp(g->kernel, row->precision == 32 ? "glm_f" : "glm_d") == 0 && g->ns_med > 0)
-                row->vs_glm = g->ns_med / row->ns_med;
-        }
-    }
+    for (i = 0; i < nk; i++) free(ts[i]);
     free(prep);
     free(out);
     free(ts);
@@ -814,8 +821,8 @@ static void rb_section_speed(const rb_opts *o, const rb_kernel **ks, int nk)
     };
     int c, v;
     printf("== speed: closest hit over every triangle, ns per ray-triangle test ==\n");
-    printf("   median of %d repetitions [min .. max] after a warm-up; x GLM = GLM time / this time\n"
-           "   (same precision); answers checked against rtri_watertight_d on the same data:\n"
+    printf("   median of %d repetitions [min .. max] after a warm-up; x GLM = median over the\n"
+           "   repetitions of GLM time / this time (same precision, same repetition); answers checked against rtri_watertight_d on the same data:\n"
            "   agree / edge (within rounding of an edge or vertex) / dup (equal t on a duplicated\n"
            "   triangle) / REAL; t err = relative t difference on agreeing hits.\n",
            o->reps);
