@@ -429,7 +429,7 @@ RTRI_DEF int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, 
                 e2 * (double)(r->sz * c2);                                    \
     int front = (det > 0) != r->flip;                                         \
     double sgn = rtri__sign_d(det), adet = fabs(det), stn = tn * sgn;         \
-    double t, mx, my, mc, mz, me, dx, dy, dz, de, dt;                         \
+    double t;                                                                 \
     T tf;                                                                     \
     /* one combined test (as in rtri_moller); NaN fails every comparison */   \
     int ok = (((e0 >= 0) & (e1 >= 0) & (e2 >= 0)) |                          \
@@ -439,30 +439,39 @@ RTRI_DEF int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, 
     if (flags & RTRI_CULL_BACK) ok &= front;                                  \
     if (flags & RTRI_CULL_FRONT) ok &= !front;                                \
     if (!ok) return 0;                                                        \
-    t = stn / adet;                                                           \
-    /* Conservative bound on |t - exact t| (after pbrt-v4, sec. 6.8.4).       \
-       x_i = fl(fl(v-o) - fl(sx) c_i), sx = fl(d fl(1/dz)), |sx| <= 1: at     \
-       most 5 roundings on magnitudes <= |x_i| + 2|c_i|; likewise y_i; z_i:   \
-       3 roundings.  Edge e = x y' - y x' with coordinate errors dx, dy: de.  \
-       T = sum e_i z_i: error dt_num; det = sum e_i: error 3 de + 2 roundings; \
-       t = T/det: |dt| <= (dt_num + |t| ddet)/|det| plus one rounding. */     \
-    mx = fabs((double)x0); if (fabs((double)x1) > mx) mx = fabs((double)x1);  \
-    if (fabs((double)x2) > mx) mx = fabs((double)x2);                         \
-    my = fabs((double)y0); if (fabs((double)y1) > my) my = fabs((double)y1);  \
-    if (fabs((double)y2) > my) my = fabs((double)y2);                         \
-    mc = fabs((double)c0); if (fabs((double)c1) > mc) mc = fabs((double)c1);  \
-    if (fabs((double)c2) > mc) mc = fabs((double)c2);                         \
-    mz = mc * fabs((double)r->sz);                                            \
-    me = fabs(e0); if (fabs(e1) > me) me = fabs(e1);                          \
-    if (fabs(e2) > me) me = fabs(e2);                                         \
-    dx = RTRI__GAMMA(S, 5) * (mx + 2.0 * mc);                                 \
-    dy = RTRI__GAMMA(S, 5) * (my + 2.0 * mc);                                 \
-    dz = RTRI__GAMMA(S, 3) * mz;                                              \
-    de = 2.0 * (RTRI__GAMMA(S, 2) * mx * my + dy * mx + dx * my + dx * dy);   \
-    dt = 3.0 * (RTRI__GAMMA(S, 3) * me * mz + de * mz + dz * me + de * dz);   \
-    dt = (dt + fabs(t) * (3.0 * de + RTRI__GAMMA(S, 2) * 3.0 * me)) / adet;   \
-    dt = dt * (1.0 + RTRI__GAMMA(S, 4)) + RTRI__U_##S * fabs(t);              \
-    if (!(t - dt > (double)ray->tmin)) return 0;                              \
+    /* The hit is decided.  sum(e_i z_i)/det above is only a prefilter: on  \
+       needles its error grows like |org - v|^2 / area.  The reported t is    \
+       that of the plane through v0 with normal f1 x f2 (edges relative to    \
+       v0), in double, with a bound derived from its own operations:          \
+       f = fl(v - v0): 1 rounding; n_k = f1_j f2_l - f1_l f2_j: <= 4 more on  \
+       N_k = |f1_j f2_l| + |f1_l f2_j|; num = n.q with q = fl(v0 - org),      \
+       den = n.dir: 3 more each, on sum (N_k + |n_k|)|q_k| resp. |dir_k|;     \
+       t = num/den: |dt| <= (dnum + |t| dden) / (|den| - dden) + u|t|. */     \
+    {                                                                         \
+        double dxk = (double)RTRI__COMP(ray->dir, r->kx);                     \
+        double dyk = (double)RTRI__COMP(ray->dir, r->ky);                     \
+        double dzk = (double)RTRI__COMP(ray->dir, r->kz);                     \
+        double qx = (double)px0 - (double)r->ox, qy = (double)py0 - (double)r->oy; \
+        double qz = (double)pz0 - (double)r->oz;                              \
+        double f1x = (double)px1 - (double)px0, f1y = (double)py1 - (double)py0; \
+        double f1z = (double)pz1 - (double)pz0, f2x = (double)px2 - (double)px0; \
+        double f2y = (double)py2 - (double)py0, f2z = (double)pz2 - (double)pz0; \
+        double nx = f1y * f2z - f1z * f2y, ny = f1z * f2x - f1x * f2z;        \
+        double nz = f1x * f2y - f1y * f2x;                                    \
+        double bx = fabs(f1y * f2z) + fabs(f1z * f2y) + fabs(nx);             \
+        double by = fabs(f1z * f2x) + fabs(f1x * f2z) + fabs(ny);             \
+        double bz = fabs(f1x * f2y) + fabs(f1y * f2x) + fabs(nz);             \
+        double num = nx * qx + ny * qy + nz * qz;                             \
+        double den = nx * dxk + ny * dyk + nz * dzk;                          \
+        double dnum = RTRI__GAMMA(d, 9) * (bx * fabs(qx) + by * fabs(qy) + bz * fabs(qz)); \
+        double dden = RTRI__GAMMA(d, 8) * (bx * fabs(dxk) + by * fabs(dyk) + bz * fabs(dzk)); \
+        double dt;                                                            \
+        if (!(fabs(den) > dden)) return 0; /* the plane is too uncertain */   \
+        t = num / den;                                                        \
+        dt = (dnum + fabs(t) * dden) / (fabs(den) - dden) * (1.0 + RTRI__GAMMA(d, 2)) + \
+             RTRI__U_d * fabs(t);                                             \
+        if (!(t - dt > (double)ray->tmin)) return 0; /* not surely past tmin */ \
+    }                                                                         \
     tf = (T)t;                                                                \
     if (!(tf > ray->tmin && tf < ray->tmax)) return 0;                        \
     hit->t = tf; hit->u = (T)(e1 / det); hit->v = (T)(e2 / det);              \
@@ -535,9 +544,11 @@ RTRI_DEF const char *rtri_batch_error(int code)
     }
 }
 
-/* lanes per block: 8 floats or 4 doubles, one 256-bit register */
-#define RTRI__W_f 8
-#define RTRI__W_d 4
+/* lanes per block: 16 floats or 8 doubles (two AVX2 registers, one AVX-512
+   register; measured 5-10% faster than 8/4 for float with AVX2, and 3.7x for
+   the double plane test, which gcc 12 does not vectorize at 4 lanes) */
+#define RTRI__W_f 16
+#define RTRI__W_d 8
 /* lane masks as wide as T, so the compiler keeps masks and values in step */
 #define RTRI__M_f int
 #define RTRI__M_d long long
