@@ -70,6 +70,7 @@ typedef struct rb_opts {
     int no_plot, sections; /* sections: 1 speed, 2 accuracy, 4 mesh */
     size_t cases;          /* accuracy cases per family and precision */
     int mesh_res;          /* camera rays per side on meshes */
+    int raykinds, hitrates; /* speed scenes: bit 1 random / high, bit 2 camera / low */
     size_t mesh_random;    /* random rays on meshes */
 } rb_opts;
 
@@ -89,6 +90,9 @@ static void rb_help(void)
         "  --nrays N          rays at 1000 triangles (default 2000); other counts\n"
         "                     keep N*1000 tests per repetition (at least 16 rays)\n"
         "  --reps N           timed repetitions, median reported (default 7)\n"
+        "  --rays LIST        speed scenes: random, camera or both (default random,camera)\n"
+        "  --hitrate LIST     speed scenes: high (about 95%% of rays hit), low (about 5%%)\n"
+        "                     or both (default high,low)\n"
         "  --seed S           seed of every random choice (default 1)\n"
         "  --mesh FILE        a mesh for the cross-check (repeatable; OBJ or PLY;\n"
         "                     default: every mesh in " RB_MESH_DIR ")\n"
@@ -150,6 +154,7 @@ static int rb_parse_args(int argc, char **argv, rb_opts *o)
     o->cases = 2000;
     o->mesh_res = 32;
     o->mesh_random = 1024;
+    o->raykinds = o->hitrates = 3;
     memcpy(o->ntris, def, sizeof def);
     o->n_ntris = 5;
     for (i = 1; i < argc; i++) {
@@ -233,6 +238,20 @@ static int rb_parse_args(int argc, char **argv, rb_opts *o)
             }
             o->mesh_res = (int)rr[0];
             o->mesh_random = rr[1];
+        } else if (strcmp(a, "--rays") == 0) {
+            NEED_VALUE;
+            o->raykinds = (strstr(v, "random") ? 1 : 0) | (strstr(v, "camera") ? 2 : 0);
+            if (!o->raykinds) {
+                fprintf(stderr, "rtri_bench: --rays takes random, camera or random,camera, not \"%s\"\n", v);
+                return 0;
+            }
+        } else if (strcmp(a, "--hitrate") == 0) {
+            NEED_VALUE;
+            o->hitrates = (strstr(v, "high") ? 1 : 0) | (strstr(v, "low") ? 2 : 0);
+            if (!o->hitrates) {
+                fprintf(stderr, "rtri_bench: --hitrate takes high, low or high,low, not \"%s\"\n", v);
+                return 0;
+            }
         } else if (strcmp(a, "--only") == 0) {
             NEED_VALUE;
             o->sections = (strstr(v, "speed") ? 1 : 0) | (strstr(v, "accuracy") ? 2 : 0) |
@@ -822,7 +841,8 @@ static void rb_section_speed(const rb_opts *o, const rb_kernel **ks, int nk)
     int c, v;
     printf("== speed: closest hit over every triangle, ns per ray-triangle test ==\n");
     printf("   median of %d repetitions [min .. max] after a warm-up; x GLM = median over the\n"
-           "   repetitions of GLM time / this time (same precision, same repetition); answers checked against rtri_watertight_d on the same data:\n"
+           "   repetitions of GLM time / this time (same precision, same repetition);\n"
+           "   answers checked against rtri_watertight_d on the same data:\n"
            "   agree / edge (within rounding of an edge or vertex) / dup (equal t on a duplicated\n"
            "   triangle) / REAL; t err = relative t difference on agreeing hits.\n",
            o->reps);
@@ -834,6 +854,7 @@ static void rb_section_speed(const rb_opts *o, const rb_kernel **ks, int nk)
         if (nrays < 16) nrays = 16;
         for (v = 0; v < 4; v++) {
             rb_data d;
+            if (!(o->raykinds & (var[v].camera ? 2 : 1)) || !(o->hitrates & (var[v].lambda > 1 ? 1 : 2))) continue;
             rb_hit *ref;
             size_t r, hits = 0, from;
             char label[80];
