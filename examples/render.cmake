@@ -1,0 +1,42 @@
+# examples/render.c (issue 4): ray-cast a mesh to a PPM or PNG image.
+add_executable(render ${CMAKE_CURRENT_LIST_DIR}/render.c)
+target_link_libraries(render PRIVATE rtri::rtri rtri_dev_flags)
+set_target_properties(render PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+
+if(RTRI_BUILD_TESTS)
+  set(_rtri_spot ${PROJECT_SOURCE_DIR}/../shared/meshes/spot.obj)
+  if(EXISTS ${_rtri_spot})
+    # The check reads the PPM back and counts pixels that differ from the
+    # background grey (40,40,40): the image must show the mesh, and not only it.
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_check.cmake [=[
+execute_process(COMMAND ${RENDER} ${MESH} ${OUT} ${ROUTINE} 48 RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "render exited with ${rc}")
+endif()
+file(READ ${OUT} hex HEX)
+string(LENGTH "${hex}" n)
+# header "P6\n48 48\n255\n" is 13 bytes = 26 hex digits; 48*48 pixels follow
+math(EXPR want "26 + 48 * 48 * 6")
+if(NOT n EQUAL want)
+  message(FATAL_ERROR "${OUT}: ${n} hex digits, expected ${want}")
+endif()
+string(SUBSTRING "${hex}" 26 -1 px)
+string(REGEX MATCHALL "[0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f]" pixels "${px}")
+list(LENGTH pixels total)
+list(FILTER pixels EXCLUDE REGEX "^282828$")
+list(LENGTH pixels lit)
+message("${OUT}: ${lit} of ${total} pixels show the mesh")
+if(lit LESS 100 OR lit EQUAL total)
+  message(FATAL_ERROR "the image is empty or has no background (${lit} of ${total} pixels lit)")
+endif()
+]=])
+    foreach(_r moller plane watertight)
+      add_test(NAME example_render_${_r}
+               COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:render> -DMESH=${_rtri_spot}
+                       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/render_spot_${_r}.ppm -DROUTINE=${_r}
+                       -P ${CMAKE_CURRENT_BINARY_DIR}/render_check.cmake)
+    endforeach()
+  else()
+    message(STATUS "rtri: ${_rtri_spot} not found: the render example test is left out")
+  endif()
+endif()
