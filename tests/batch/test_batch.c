@@ -19,6 +19,9 @@
 
 #include "rtri.h"
 #include "rtri_test.h"
+#ifdef RTRI_TEST_MESH_DIR
+#include "tools/mesh.h" /* the project's OBJ/PLY loader; CMake defines the dir */
+#endif
 
 #if defined(RTRI_TEST_PRECISION_f)
 typedef float real;
@@ -260,7 +263,7 @@ static ray_t ray_towards(vec3 o, vec3 p)
 
 static void test_random_soups(void)
 {
-    static const size_t counts[] = {0, 1, 7, 8, 9, 31, 200, 1000};
+    static const size_t counts[] = {0, 1, 7, 8, 9, 15, 16, 17, 31, 200, 1000};
     static const double scales[][2] = {{1, 0}, {1e-3, 0}, {1e4, 3e4}, {1, 100}};
     size_t ci, si, j;
     char what[96];
@@ -479,7 +482,7 @@ static void test_build(void)
                        4 * sizeof(unsigned), m.nf, NULL, 0);
     CHECK(e == RTRI_BATCH_OK, "strided build: %s", rtri_batch_error(e));
     CHECK(a.nblocks == b.nblocks && a.count == m.nf, "block counts");
-    CHECK(e == RTRI_BATCH_OK && memcmp(a.blocks, b.blocks, a.nblocks * 9 * (size_t)(sizeof(real) == 4 ? 8 : 4) * sizeof(real)) == 0,
+    CHECK(e == RTRI_BATCH_OK && memcmp(a.blocks, b.blocks, R(batch_bytes)(RTRI_BATCH_VERTS, m.nf) - 63) == 0,
           "strided and packed builds differ");
     CHECK(((size_t)a.blocks & 63) == 0, "blocks not 64-byte aligned");
     R(batch_free)(&b);
@@ -494,7 +497,7 @@ static void test_build(void)
     e = R(batch_build)(&b, RTRI_BATCH_VERTS, m.v, m.nv, 0, m.f, 0, m.nf, mem + 1, need);
     CHECK(e == RTRI_BATCH_OK && b.alloc == NULL && ((size_t)b.blocks & 63) == 0,
           "caller memory build: %s", rtri_batch_error(e));
-    CHECK(e == RTRI_BATCH_OK && memcmp(a.blocks, b.blocks, a.nblocks * 9 * (size_t)(sizeof(real) == 4 ? 8 : 4) * sizeof(real)) == 0,
+    CHECK(e == RTRI_BATCH_OK && memcmp(a.blocks, b.blocks, R(batch_bytes)(RTRI_BATCH_VERTS, m.nf) - 63) == 0,
           "caller-memory build differs");
     {
         ray_t ray = R(ray)(V(1.1, 2.2, 2.9), V(-0.3, 0.5, 0.7));
@@ -545,6 +548,127 @@ static void test_build(void)
     mesh_free(&m);
 }
 
+/* ---- the closed real meshes of ../shared/meshes (skipped when absent) ---- */
+#ifdef RTRI_TEST_MESH_DIR
+static void test_real_meshes(void)
+{
+    static const char *names[] = {"spot.obj", "fandisk.obj"};
+    size_t ni, i, j;
+    char path[512], what[96]; /* < 600: tools/mesh.h formats the name into its messages */
+    for (ni = 0; ni < sizeof names / sizeof names[0]; ni++) {
+        rtri_mesh rm;
+        mesh_t m;
+        batch_t vs, ps;
+        FILE *f;
+        double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, diag;
+        long leaks_wt = 0, leaks_moller = 0, rays = 0;
+        snprintf(path, sizeof path, "%s/%s", RTRI_TEST_MESH_DIR, names[ni]);
+        f = fopen(path, "rb");
+        if (!f) {
+            printf("skipped: %s not found\n", path);
+            continue;
+        }
+        fclose(f);
+        if (!rtri_mesh_load(&rm, path)) {
+            CHECK(0, "loading %s: %s", path, rm.error);
+            continue;
+        }
+        m.nv = rm.nverts; m.nf = rm.ntris;
+        m.v = (real *)malloc(3 * m.nv * sizeof(real));
+        m.f = (unsigned *)malloc(3 * m.nf * sizeof(unsigned));
+        for (i = 0; i < 3 * m.nv; i++) {
+            m.v[i] = (real)rm.pos[i];
+            if (rm.pos[i] < lo[i % 3]) lo[i % 3] = rm.pos[i];
+            if (rm.pos[i] > hi[i % 3]) hi[i % 3] = rm.pos[i];
+        }
+        for (i = 0; i < 3 * m.nf; i++) m.f[i] = (unsigned)rm.tri[i];
+        rtri_mesh_free(&rm);
+        diag = sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+        if (!build_both(&m, &vs, &ps)) { mesh_free(&m); continue; }
+        /* A ray crossing the closed surface transversally must hit it.  It
+           aims at a vertex, an edge point or an inside point of a random face,
+           along minus the mean unit normal of the faces around that point
+           (one face, the two faces of the edge, or the vertex's star), from a
+           bounding-box diagonal away, and is used only when every one of
+           those faces is front-facing to it: then the faces around the point
+           cover it as seen along the ray, and a miss is a leak.  (Along a
+           single face normal, a ray at a vertex of a 90-degree crease of
+           fandisk skims the other wall and rightly misses.)  Any hit counts. */
+        {
+            size_t *start = (size_t *)calloc(m.nv + 1, sizeof(size_t)), *vf;
+            double *fn = (double *)malloc(3 * m.nf * sizeof(double));
+            for (i = 0; i < 3 * m.nf; i++) start[m.f[i] + 1]++;
+            for (i = 0; i < m.nv; i++) start[i + 1] += start[i];
+            vf = (size_t *)malloc(3 * m.nf * sizeof(size_t));
+            {
+                size_t *fill = (size_t *)malloc(m.nv * sizeof(size_t));
+                memcpy(fill, start, m.nv * sizeof(size_t));
+                for (i = 0; i < 3 * m.nf; i++) vf[fill[m.f[i]]++] = i / 3;
+                free(fill);
+            }
+            for (i = 0; i < m.nf; i++) { /* unit normals, 0 for a zero-area face */
+                vec3 a = mesh_vert(&m, m.f[3 * i]), b = mesh_vert(&m, m.f[3 * i + 1]),
+                     c = mesh_vert(&m, m.f[3 * i + 2]);
+                double e1[3] = {(double)b.x - a.x, (double)b.y - a.y, (double)b.z - a.z};
+                double e2[3] = {(double)c.x - a.x, (double)c.y - a.y, (double)c.z - a.z};
+                double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                               e1[0] * e2[1] - e1[1] * e2[0]};
+                double nl = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+                size_t k;
+                for (k = 0; k < 3; k++) fn[3 * i + k] = nl > 0 ? n[k] / nl : 0;
+            }
+            for (j = 0; j < 1500; j++) {
+                size_t fi = (size_t)(urand() * (double)m.nf), star[64], ns = 0, k, q;
+                int kind = (int)(j % 4), ok = 1;
+                vec3 p = aim_point(&m, fi, kind);
+                double d[3] = {0, 0, 0}, dl;
+                ray_t ray;
+                hit_t h;
+                size_t idx;
+                if (kind == 3) {
+                    star[ns++] = fi;
+                } else {
+                    /* faces holding the vertex (kind 0: v0) or both edge ends */
+                    unsigned va = m.f[3 * fi + (kind == 2 ? 1 : 0)];
+                    unsigned vb = kind == 0 ? va : m.f[3 * fi + (kind == 2 ? 2 : 1)];
+                    for (q = start[va]; q < start[va + 1] && ns < 64; q++) {
+                        size_t g = vf[q];
+                        if (m.f[3 * g] == vb || m.f[3 * g + 1] == vb || m.f[3 * g + 2] == vb) star[ns++] = g;
+                    }
+                }
+                for (q = 0; q < ns; q++)
+                    for (k = 0; k < 3; k++) d[k] -= fn[3 * star[q] + k];
+                dl = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                if (!(dl > 0)) continue;
+                for (q = 0; q < ns; q++) /* every face of the star front-facing */
+                    if (!(d[0] * fn[3 * star[q]] + d[1] * fn[3 * star[q] + 1] + d[2] * fn[3 * star[q] + 2] < 0))
+                        ok = 0;
+                if (!ok) continue;
+                ray = R(ray)(V(p.x - diag * d[0] / dl, p.y - diag * d[1] / dl, p.z - diag * d[2] / dl),
+                             V(d[0] / dl, d[1] / dl, d[2] / dl));
+                rays++;
+                if (!R(batch_watertight)(&vs, &ray, 0, &h, &idx)) leaks_wt++;
+                if (!R(batch_moller)(&vs, &ray, 0, &h, &idx)) leaks_moller++;
+                if (j % 150 == 0) {
+                    snprintf(what, sizeof what, "%s ray %zu", names[ni], j);
+                    compare_ray(&m, &vs, &ps, &ray, what);
+                }
+            }
+            free(start); free(vf); free(fn);
+        }
+        CHECK(leaks_wt == 0 && rays > 1000, "%s: the watertight batch leaked %ld of %ld rays",
+              names[ni], leaks_wt, rays);
+        printf("%s (%zu triangles, %s): %ld transversal rays through vertices/edges/faces, leaks: "
+               "watertight %ld, moller %ld\n",
+               names[ni], m.nf, PREC, rays, leaks_wt, leaks_moller);
+        R(batch_free)(&vs);
+        R(batch_free)(&ps);
+        mesh_free(&m);
+    }
+}
+#endif
+
 int main(void)
 {
     char name[64];
@@ -552,6 +676,11 @@ int main(void)
     test_bad_rays();
     test_random_soups();
     test_icospheres();
+#ifdef RTRI_TEST_MESH_DIR
+    test_real_meshes();
+#else
+    printf("skipped: real meshes (tools/mesh.h or ../shared/meshes absent at configure time)\n");
+#endif
     printf("%ld ray/method/flag comparisons with the scalar loop, %ld of them hits\n", n_compared, n_hits);
     {
         int mth;
