@@ -227,7 +227,6 @@ RTRI__DEFINE_WT_TYPES(float, f)
 RTRI__DEFINE_WT_TYPES(double, d)
 
 #define RTRI__COMP(v, k) ((k) == 0 ? (v).x : ((k) == 1 ? (v).y : (v).z))
-#define RTRI__WT_ARGS(X, Y, Z) v0.X, v0.Y, v0.Z, v1.X, v1.Y, v1.Z, v2.X, v2.Y, v2.Z
 
 #define RTRI__DEFINE_FUNCS(T, S)                                              \
                                                                               \
@@ -390,55 +389,40 @@ RTRI_DEF int rtri_plane_##S(const rtri_ray##S *ray, const rtri_plane##S *tri, \
 RTRI_DEF int rtri__wt_setup_##S(rtri__wtray##S *r, const rtri_ray##S *ray)    \
 {                                                                             \
     T ax = rtri__abs_##S(ray->dir.x), ay = rtri__abs_##S(ray->dir.y);         \
-    T az = rtri__abs_##S(ray->dir.z), dz;                                     \
-    int kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);                 \
-    int kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;                 \
-    dz = RTRI__COMP(ray->dir, kz);                                            \
+    T az = rtri__abs_##S(ray->dir.z), dx, dy, dz;                             \
+    /* one branch on the dominant axis; kx, ky follow kz cyclically */        \
+    if (ax > ay && ax > az) {                                                 \
+        r->kx = 1; r->ky = 2; r->kz = 0;                                      \
+        dx = ray->dir.y; dy = ray->dir.z; dz = ray->dir.x;                    \
+        r->ox = ray->org.y; r->oy = ray->org.z; r->oz = ray->org.x;           \
+    } else if (ay > az) {                                                     \
+        r->kx = 2; r->ky = 0; r->kz = 1;                                      \
+        dx = ray->dir.z; dy = ray->dir.x; dz = ray->dir.y;                    \
+        r->ox = ray->org.z; r->oy = ray->org.x; r->oz = ray->org.y;           \
+    } else {                                                                  \
+        r->kx = 0; r->ky = 1; r->kz = 2;                                      \
+        dx = ray->dir.x; dy = ray->dir.y; dz = ray->dir.z;                    \
+        r->ox = ray->org.x; r->oy = ray->org.y; r->oz = ray->org.z;           \
+    }                                                                         \
+    /* zero, NaN or infinite dominant component */                            \
     if (!(rtri__abs_##S(dz) > 0 && rtri__abs_##S(dz) <= RTRI__MAX_##S)) return 0; \
-    r->kx = kx; r->ky = ky; r->kz = kz;                                       \
     /* instead of swapping kx and ky to keep the winding (as the paper does), \
        remember the mirror and flip the front/back verdict */                 \
     r->flip = dz < 0;                                                         \
     r->sz = (T)1 / dz;                                                        \
-    r->sx = RTRI__COMP(ray->dir, kx) * r->sz;                                 \
-    r->sy = RTRI__COMP(ray->dir, ky) * r->sz;                                 \
-    r->ox = RTRI__COMP(ray->org, kx);                                         \
-    r->oy = RTRI__COMP(ray->org, ky);                                         \
-    r->oz = RTRI__COMP(ray->org, kz);                                         \
+    r->sx = dx * r->sz;                                                       \
+    r->sy = dy * r->sz;                                                       \
     return 1;                                                                 \
 }                                                                             \
                                                                               \
-/* per-triangle part, on the vertices' (kx, ky, kz) components */             \
-RTRI_DEF int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
-                               T px0, T py0, T pz0, T px1, T py1, T pz1,      \
-                               T px2, T py2, T pz2, unsigned flags,           \
-                               rtri_hit##S *hit)                              \
+/* the hit path of the watertight test: t, its bound, the stores */         \
+RTRI_DEF int rtri__wt_finish_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
+                                 T px0, T py0, T pz0, T px1, T py1, T pz1,    \
+                                 T px2, T py2, T pz2, double e1, double e2,   \
+                                 double det, int front, rtri_hit##S *hit)     \
 {                                                                             \
-    /* vertices relative to the origin, sheared: the ray is the +z axis */    \
-    T c0 = pz0 - r->oz, c1 = pz1 - r->oz, c2 = pz2 - r->oz;                   \
-    T x0 = (px0 - r->ox) - r->sx * c0, y0 = (py0 - r->oy) - r->sy * c0;       \
-    T x1 = (px1 - r->ox) - r->sx * c1, y1 = (py1 - r->oy) - r->sy * c1;       \
-    T x2 = (px2 - r->ox) - r->sx * c2, y2 = (py2 - r->oy) - r->sy * c2;       \
-    /* 2D edge functions with exact signs; e0/det is the weight of v0 */      \
-    double e0 = rtri__edge_##S(x2, y1, y2, x1);                               \
-    double e1 = rtri__edge_##S(x0, y2, y0, x2);                               \
-    double e2 = rtri__edge_##S(x1, y0, y1, x0);                               \
-    double det = e0 + e1 + e2;                                                \
-    /* depths z_i = sz c_i; t = sum(e_i z_i) / det */                         \
-    double tn = e0 * (double)(r->sz * c0) + e1 * (double)(r->sz * c1) +       \
-                e2 * (double)(r->sz * c2);                                    \
-    int front = (det > 0) != r->flip;                                         \
-    double sgn = rtri__sign_d(det), adet = fabs(det), stn = tn * sgn;         \
     double t;                                                                 \
     T tf;                                                                     \
-    /* one combined test (as in rtri_moller); NaN fails every comparison */   \
-    int ok = (((e0 >= 0) & (e1 >= 0) & (e2 >= 0)) |                          \
-              ((e0 <= 0) & (e1 <= 0) & (e2 <= 0))) &                          \
-             (adet > 0) & (adet <= DBL_MAX) &                                 \
-             (stn > (double)ray->tmin * adet) & (stn < (double)ray->tmax * adet); \
-    if (flags & RTRI_CULL_BACK) ok &= front;                                  \
-    if (flags & RTRI_CULL_FRONT) ok &= !front;                                \
-    if (!ok) return 0;                                                        \
     /* The hit is decided.  sum(e_i z_i)/det above is only a prefilter: on  \
        needles its error grows like |org - v|^2 / area.  The reported t is    \
        that of the plane through v0 with normal f1 x f2 (edges relative to    \
@@ -470,7 +454,8 @@ RTRI_DEF int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, 
         t = num / den;                                                        \
         dt = (dnum + fabs(t) * dden) / (fabs(den) - dden) * (1.0 + RTRI__GAMMA(d, 2)) + \
              RTRI__U_d * fabs(t);                                             \
-        if (!(t - dt > (double)ray->tmin)) return 0; /* not surely past tmin */ \
+        /* surely past tmin; and below tmax (t is tested again after rounding) */ \
+        if (!(t - dt > (double)ray->tmin && t < (double)ray->tmax)) return 0; \
     }                                                                         \
     tf = (T)t;                                                                \
     if (!(tf > ray->tmin && tf < ray->tmax)) return 0;                        \
@@ -479,19 +464,51 @@ RTRI_DEF int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, 
     return 1;                                                                 \
 }                                                                             \
                                                                               \
-/* per-triangle part; tmin and tmax come from ray.  One branch on the         \
-   dominant axis (the same for every triangle a ray meets) instead of         \
-   selecting components. */                                                   \
+/* per-triangle part, on the vertices' (kx, ky, kz) components */             \
+RTRI_DEF int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
+                               T px0, T py0, T pz0, T px1, T py1, T pz1,      \
+                               T px2, T py2, T pz2, unsigned flags,           \
+                               rtri_hit##S *hit)                              \
+{                                                                             \
+    /* vertices relative to the origin, sheared: the ray is the +z axis */    \
+    T c0 = pz0 - r->oz, c1 = pz1 - r->oz, c2 = pz2 - r->oz;                   \
+    T x0 = (px0 - r->ox) - r->sx * c0, y0 = (py0 - r->oy) - r->sy * c0;       \
+    T x1 = (px1 - r->ox) - r->sx * c1, y1 = (py1 - r->oy) - r->sy * c1;       \
+    T x2 = (px2 - r->ox) - r->sx * c2, y2 = (py2 - r->oy) - r->sy * c2;       \
+    /* 2D edge functions with exact signs; e0/det is the weight of v0 */      \
+    double e0 = rtri__edge_##S(x2, y1, y2, x1);                               \
+    double e1 = rtri__edge_##S(x0, y2, y0, x2);                               \
+    double e2 = rtri__edge_##S(x1, y0, y1, x0);                               \
+    double det = e0 + e1 + e2;                                                \
+    double lo = e0 < e1 ? e0 : e1, hi = e0 < e1 ? e1 : e0;                    \
+    int front = (det > 0) != r->flip, ok;                                     \
+    lo = e2 < lo ? e2 : lo;                                                   \
+    hi = e2 > hi ? e2 : hi;                                                   \
+    /* inside: all edge functions of one sign.  NaN in any of them makes det  \
+       NaN, which fails; so do a zero (degenerate or parallel) and an         \
+       infinite det.  The interval is tested on the hit path. */              \
+    ok = ((lo >= 0) | (hi <= 0)) & (fabs(det) > 0) & (fabs(det) <= DBL_MAX);  \
+    if (flags & RTRI_CULL_BACK) ok &= front;                                  \
+    if (flags & RTRI_CULL_FRONT) ok &= !front;                                \
+    if (!ok) return 0;                                                        \
+    return rtri__wt_finish_##S(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, \
+                               e1, e2, det, front, hit);                      \
+}                                                                             \
+                                                                              \
+/* per-triangle part; tmin and tmax come from ray.  The permutation is an   \
+   index into a copy of each vertex: one call site, so the core inlines. */  \
 RTRI_DEF int rtri__wt_test_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
                                rtri_vec3##S v0, rtri_vec3##S v1,              \
                                rtri_vec3##S v2, unsigned flags,               \
                                rtri_hit##S *hit)                              \
 {                                                                             \
-    switch (r->kz) {                                                          \
-    case 0: return rtri__wt_core_##S(r, ray, RTRI__WT_ARGS(y, z, x), flags, hit); \
-    case 1: return rtri__wt_core_##S(r, ray, RTRI__WT_ARGS(z, x, y), flags, hit); \
-    default: return rtri__wt_core_##S(r, ray, RTRI__WT_ARGS(x, y, z), flags, hit); \
-    }                                                                         \
+    T a[3], b[3], c[3];                                                       \
+    a[0] = v0.x; a[1] = v0.y; a[2] = v0.z;                                    \
+    b[0] = v1.x; b[1] = v1.y; b[2] = v1.z;                                    \
+    c[0] = v2.x; c[1] = v2.y; c[2] = v2.z;                                    \
+    return rtri__wt_core_##S(r, ray, a[r->kx], a[r->ky], a[r->kz], b[r->kx],  \
+                             b[r->ky], b[r->kz], c[r->kx], c[r->ky], c[r->kz], \
+                             flags, hit);                                     \
 }                                                                             \
                                                                               \
 RTRI_DEF int rtri_watertight_##S(const rtri_ray##S *ray, rtri_vec3##S v0,     \
