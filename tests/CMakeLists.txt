@@ -6,9 +6,17 @@ function(rtri_add_test name src)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
+include(CheckCCompilerFlag)
+check_c_compiler_flag("-march=native -ffp-contract=fast" RTRI_HAS_NATIVE_CONTRACT)
 foreach(p f d)
   rtri_add_test(test_core_${p} test_core.c)
   target_compile_definitions(test_core_${p} PRIVATE RTRI_TEST_PRECISION_${p})
+  # the same tests with the host's FMA and gcc's contraction of a*b+c into it
+  if(RTRI_HAS_NATIVE_CONTRACT)
+    rtri_add_test(test_core_fma_${p} test_core.c)
+    target_compile_definitions(test_core_fma_${p} PRIVATE RTRI_TEST_PRECISION_${p})
+    target_compile_options(test_core_fma_${p} PRIVATE -march=native -ffp-contract=fast)
+  endif()
 endforeach()
 
 # Further suites (accuracy, fuzz, batch, ...) live in their own folders.
