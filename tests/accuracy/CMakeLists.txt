@@ -28,9 +28,9 @@ if(NOT embree_FOUND)
 endif()
 
 if(RTRI_LONG_TESTS)
-  set(RTRI_ACC_CASES 250000)
+  set(RTRI_ACC_CASES 1000000)
 else()
-  set(RTRI_ACC_CASES 2000)
+  set(RTRI_ACC_CASES 5000)
 endif()
 
 # the peers, as one static library the accuracy and leak programs share

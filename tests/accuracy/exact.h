@@ -24,12 +24,17 @@
                  about 106 bits, so errors of a double t can be measured
      e.w         1 - u - v (rounded)
      e.margin_bary   min(u, v, 1-u-v): > 0 inside, < 0 outside
-     e.margin_edge   signed distance from the hit point of the line to the
-                 nearest edge line (min over edges of weight x altitude),
-                 divided by S = the largest distance from the ray origin to a
-                 vertex; |value| <= true distance to the triangle / S
-     e.margin_t  min(t - tmin, tmax - t) * |dir| / S: > 0 when t is inside
-                 the interval, how far in units of the problem size
+     e.margin_edge   the triangle seen along the ray (projected on the plane
+                 perpendicular to dir): signed distance from the ray to the
+                 nearest projected edge line (min over edges of weight x
+                 projected altitude), divided by S = the largest distance from
+                 the ray origin to a vertex.  > 0 inside, < 0 outside: how far
+                 the ray or a vertex must move sideways, in units of S, to
+                 change the verdict
+     e.margin_t  min(t - tmin, tmax - t) * |dir . n| / (|n| S): the distance
+                 of the interval ends org + tmin dir, org + tmax dir from the
+                 plane along its normal n, in units of S; > 0 when t is
+                 inside the interval
      e.cond_t    absolute condition number of t under componentwise relative
                  perturbations of all inputs: |dt| <= cond_t * delta + O(delta^2)
                  when every input x moves by at most delta*|x|
@@ -206,7 +211,7 @@ static inline void rtri_exact_solve(const rtri_exact_case *c, rtri_exact *e)
            2^-ep (positions) and 2^-ed (direction) so that nothing over- or
            underflows for any finite input of moderate spread. */
         double m = 0, md = 0, op[3], dd[3], vv[3][3], ee[3][3], nn[3], S = 0, len;
-        double bw[3], h, dmin = HUGE_VAL, t_s, num, den, lo, hi;
+        double bw[3], h, dmin = HUGE_VAL, t_s, num, den, lo, hi, dh[3], dl, area2, nl;
         long ep, ed;
         int j;
         for (k = 0; k < 3; k++) {
@@ -248,13 +253,23 @@ static inline void rtri_exact_solve(const rtri_exact_case *c, rtri_exact *e)
             if (len > S) S = len;
         }
         bw[0] = e->w; bw[1] = e->u; bw[2] = e->v;
-        len = rtri_exact__norm3(nn); /* twice the area */
+        /* Seen along the ray: project everything on the plane perpendicular
+           to dir.  The ray becomes a point with the same barycentrics; its
+           distance to the projected edge line j is w_j 2A' / |e_j'| with
+           2A' = |dhat . n| and |e_j'| = |dhat x e_j|.  That is how far the
+           ray (or a vertex) must move sideways to change the verdict. */
+        dl = rtri_exact__norm3(dd);
+        for (k = 0; k < 3; k++) dh[k] = dd[k] / dl;
+        area2 = fabs(dh[0] * nn[0] + dh[1] * nn[1] + dh[2] * nn[2]);
         for (j = 0; j < 3; j++) {
-            double el = rtri_exact__norm3(ee[j]);
-            h = el > 0 ? len / el : 0; /* altitude onto edge j */
+            double cr[3], el;
+            cr[0] = dh[1] * ee[j][2] - dh[2] * ee[j][1];
+            cr[1] = dh[2] * ee[j][0] - dh[0] * ee[j][2];
+            cr[2] = dh[0] * ee[j][1] - dh[1] * ee[j][0];
+            el = rtri_exact__norm3(cr);
+            h = el > 0 ? area2 / el : 0; /* projected altitude onto edge j */
             if (bw[j] * h < dmin) dmin = bw[j] * h;
         }
-        e->margin_bary = bw[0] < bw[1] ? (bw[0] < bw[2] ? bw[0] : bw[2]) : (bw[1] < bw[2] ? bw[1] : bw[2]);
         e->margin_edge = S > 0 ? dmin / S : 0;
         /* t in scaled units: positions / 2^ep, direction / 2^ed */
         t_s = ldexp(e->t, (int)(ed - ep));
@@ -263,7 +278,10 @@ static inline void rtri_exact_solve(const rtri_exact_case *c, rtri_exact *e)
         else lo = c->tmin < 0 ? HUGE_VAL : -HUGE_VAL;
         if (rtri_exact__finite(c->tmax)) hi = ldexp(c->tmax - e->t, (int)(ed - ep));
         else hi = c->tmax > 0 ? HUGE_VAL : -HUGE_VAL;
-        e->margin_t = (lo < hi ? lo : hi) * rtri_exact__norm3(dd) / (S > 0 ? S : 1);
+        /* the ends of the interval, org + tmin dir and org + tmax dir, are
+           this far from the plane (along its normal), relative to S */
+        nl = rtri_exact__norm3(nn);
+        e->margin_t = (lo < hi ? lo : hi) * (nl > 0 ? area2 * dl / nl : 0) / (S > 0 ? S : 1);
         /* cond_t = (|n|.|o| + |t||n|.|d| + sum |w_i| |n|.|v_i|) / |n.d| */
         num = 0; den = 0;
         for (k = 0; k < 3; k++) {

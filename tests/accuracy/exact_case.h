@@ -15,11 +15,14 @@ enum {
     RTRI_EX_OUTSIDE
 };
 
-/* A case is "within rounding" when a margin is below RTRI_EXACT_K unit
-   roundoffs: 2^7 = 128 covers the first-order error bounds of all three
-   rtri routines on a triangle viewed at a non-grazing angle (each coordinate
-   is rounded a handful of times on magnitudes up to 3 S, then enters one
-   2x2 or 3x3 determinant), with a safety factor of a few. */
+/* A case is "within rounding" when a margin (margin_edge: sideways distance
+   of the ray from the nearest edge line seen along the ray; margin_t:
+   distance of an interval end from the plane; both in units of S) is below
+   RTRI_EXACT_K unit roundoffs.  2^7 = 128 covers the first-order rounding of
+   the inputs of every rtri routine (each coordinate is rounded a handful of
+   times on magnitudes up to 3 S before one 2x2 or 3x3 determinant) with a
+   safety factor of a few: perturbing the inputs by less than that cannot
+   change a robust verdict, so a backward-stable routine gets it right. */
 #define RTRI_EXACT_K 128.0
 
 typedef struct rtri_exact_case {

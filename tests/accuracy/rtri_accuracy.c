@@ -39,6 +39,7 @@
 typedef struct {
     long cases, exact_hits, robust, fm_robust, fm_edge, fh_robust, fh_edge, nonfinite;
     long t_checked, t_unstable, uv_bad;
+    long vertex_miss; /* exact vertex hits of axis rays (family edge) missed */
     double max_ulps, max_cond_ratio;
     double *ulps; /* for the median */
     long nulps, capulps;
@@ -117,6 +118,7 @@ static void score(int ri, const rtri_acc_case *c, const rtri_exact *e)
         if (robust) { s->fh_robust++; if (!fail) fail = "robust false hit"; }
         else s->fh_edge++;
     }
+    if (!got && e->hit && c->family == RTRI_FAM_EDGE && c->kind == 2) s->vertex_miss++;
     if (!got && e->hit) {
         if (robust && !c->range_limited) { s->fm_robust++; if (!fail) fail = "robust false miss"; }
         else s->fm_edge++;
@@ -126,7 +128,7 @@ static void score(int ri, const rtri_acc_case *c, const rtri_exact *e)
         /* t_exact = e->t + e->t_lo: the difference is exact when close (Sterbenz) */
         double err = fabs((out[0] - e->t) - e->t_lo);
         double ulp = e->t != 0 ? ldexp(1.0, ilogb(e->t) - (r->is_float ? 23 : 52))
-                               : (r->is_float ? (double)FLT_TRUE_MIN : DBL_TRUE_MIN);
+                               : ldexp(1.0, r->is_float ? -149 : -1074) /* smallest subnormal */;
         double eps = 2 * u, ratio = e->cond_t > 0 ? err / (eps * e->cond_t) : (err > 0 ? HUGE_VAL : 0);
         s->t_checked++;
         if (err / ulp > s->max_ulps) s->max_ulps = err / ulp;
@@ -157,11 +159,11 @@ static void write_table(FILE *f, int markdown, int is_float)
         fprintf(f, "\n### %s\n\n", is_float ? "float" : "double");
         fprintf(f, "| routine | family | cases | exact hits | robust | false miss robust | "
                    "false miss near edge | false hit robust | false hit near edge | non-finite | "
-                   "t median ulp | t max ulp | max err/(eps cond) |\n");
-        fprintf(f, "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
+                   "t median ulp | t max ulp | max err/(eps cond) | axis-through-vertex misses |\n");
+        fprintf(f, "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
     } else {
-        fprintf(f, "\n%-18s %-10s %7s %6s %6s %6s %6s %6s %6s %5s %9s %9s %9s\n",
-                is_float ? "FLOAT" : "DOUBLE", "family", "cases", "hits", "FMrob", "FMedge",
+        fprintf(f, "\n%-18s %-10s %7s %6s %6s %6s %6s %6s %6s %6s %5s %9s %9s %9s\n",
+                is_float ? "FLOAT" : "DOUBLE", "family", "cases", "hits", "robust", "FMrob", "FMedge",
                 "FHrob", "FHedge", "nonfin", "uvbad", "t med ulp", "t max ulp", "err/cond");
     }
     for (ri = 0; ri < nroutines; ri++) {
@@ -171,15 +173,15 @@ static void write_table(FILE *f, int markdown, int is_float)
             double med = median(s);
             if (!s->cases) continue;
             if (markdown)
-                fprintf(f, "| %s | %s%s | %ld | %ld | %ld | %s%ld%s | %ld | %s%ld%s | %ld | %ld | %.3g | %.3g | %.3g |\n",
+                fprintf(f, "| %s | %s%s | %ld | %ld | %ld | %s%ld%s | %ld | %s%ld%s | %ld | %ld | %.3g | %.3g | %.3g | %ld |\n",
                         routines[ri].name, rtri_acc_family_name(fam), excused(&routines[ri], fam) ? " (reported)" : "",
                         s->cases, s->exact_hits, s->robust, s->fm_robust ? "**" : "", s->fm_robust,
                         s->fm_robust ? "**" : "", s->fm_edge, s->fh_robust ? "**" : "", s->fh_robust,
                         s->fh_robust ? "**" : "", s->fh_edge, s->nonfinite, med, s->max_ulps,
-                        s->max_cond_ratio);
+                        s->max_cond_ratio, s->vertex_miss);
             else
-                fprintf(f, "%-18s %-10s %7ld %6ld %6ld %6ld %6ld %6ld %6ld %5ld %9.3g %9.3g %9.3g\n",
-                        routines[ri].name, rtri_acc_family_name(fam), s->cases, s->exact_hits,
+                fprintf(f, "%-18s %-10s %7ld %6ld %6ld %6ld %6ld %6ld %6ld %6ld %5ld %9.3g %9.3g %9.3g\n",
+                        routines[ri].name, rtri_acc_family_name(fam), s->cases, s->exact_hits, s->robust,
                         s->fm_robust, s->fm_edge, s->fh_robust, s->fh_edge, s->nonfinite, s->uv_bad,
                         med, s->max_ulps, s->max_cond_ratio);
         }
@@ -197,19 +199,16 @@ static const struct {
     const char *check;
     const char *why;
 } known_failures[] = {
-    {"rtri_watertight_f", RTRI_FAM_SLIVER, "robust false miss",
-     "the bound dt on the rounding error of t grows like 1/det, so on needles it exceeds t "
-     "and the final test t - dt > tmin rejects hits well inside the triangle"},
-    {"rtri_watertight_d", RTRI_FAM_SLIVER, "t stability",
-     "t = sum(e_i z_i) / sum(e_i) divides by a det that is tiny on needles while the edge "
-     "functions e_i carry absolute errors of order u S^2: t loses up to 1e6 ulps although "
-     "it is well-conditioned (Moller-Trumbore and plane stay below 20 eps cond)"},
+    /* fixed in include/rtri.h c9d0ba9 (were: rtri_watertight_f sliver "robust false miss",
+       the t error bound rejected hits on needles; rtri_watertight_d sliver "t stability",
+       t lost up to 1e6 ulps on needles) */
+    {NULL, 0, NULL, NULL} /* end */
 };
 
 static int is_known(const acc_routine *r, int fam, const char *check)
 {
     size_t i;
-    for (i = 0; i < sizeof known_failures / sizeof known_failures[0]; i++)
+    for (i = 0; known_failures[i].routine; i++)
         if (!strcmp(known_failures[i].routine, r->name) && known_failures[i].family == fam &&
             !strcmp(known_failures[i].check, check))
             return (int)i + 1;
@@ -272,15 +271,20 @@ static void rtri_acc_markdown_header(FILE *f, int argc, char **argv, long ncases
     else
         fprintf(f, "- exact answers: GMP rationals (tests/accuracy/exact.h); %ld cases per family "
                    "and precision, seed %llu (tests/accuracy/families.h)\n", ncases, seed);
-    fprintf(f, "- **robust** case: the exact verdict survives any perturbation of %g unit roundoffs "
-               "of the problem size S (largest distance from the ray origin to a vertex): the hit "
-               "point of the line is farther than %g u S from every edge line, and t farther than "
-               "%g u S / |dir| from tmin and tmax; invalid input and repeated vertices are robust "
-               "misses; exactly-on-edge, parallel and collinear cases are never robust.  "
-               "A false answer on a robust case is a bug; other false answers are *near edge* "
-               "(within rounding).  Values near over/underflow (family degenerate, kinds "
+    fprintf(f, "- **robust** case: the exact verdict survives every perturbation of %g unit roundoffs "
+               "u of the problem size S (the largest distance from the ray origin to a vertex).  "
+               "Seen along the ray (everything projected on the plane perpendicular to dir), the ray "
+               "is farther than %g u S from every edge line, and the interval ends org + tmin dir, "
+               "org + tmax dir are farther than %g u S from the plane: moving the origin or a vertex "
+               "by less cannot change the answer.  Invalid input and repeated vertices are robust "
+               "misses; exactly-on-edge, parallel and collinear cases are never robust.  A false "
+               "answer on a robust case is a bug; other false answers are *near edge* (within "
+               "rounding: lower is better).  Values near over/underflow (family degenerate, kinds "
                "subnormal, near max, extreme dir) may miss without counting as robust false misses.\n",
             RTRI_EXACT_K, RTRI_EXACT_K, RTRI_EXACT_K);
+    fprintf(f, "- axis-through-vertex misses: rays along a coordinate axis whose line passes exactly "
+               "through a vertex (family edge); every step of the watertight test is exact there, so "
+               "rtri_watertight must report them (edges and vertices are hits).\n");
     fprintf(f, "- t error: |t - t_exact| in ulps of t_exact (median and max over hits where the "
                "line meets the plane), and the largest |t - t_exact| / (eps cond(t)), cond(t) the "
                "condition number of t under componentwise relative perturbations of every input; "
@@ -414,6 +418,10 @@ int main(int argc, char **argv)
             ACC_CHECK(r, fam, "non-finite", s->nonfinite == 0, "%ld non-finite hits; %s", s->nonfinite, s->first_fail);
             ACC_CHECK(r, fam, "t stability", s->t_unstable == 0, "%ld hits with t error > 100 eps cond(t); %s", s->t_unstable, s->first_fail);
             ACC_CHECK(r, fam, "u v range", s->uv_bad == 0, "%ld hits with u, v outside [0,1] by more than 8u", s->uv_bad);
+            if (!strncmp(r->name, "rtri_watertight", 15))
+                ACC_CHECK(r, fam, "axis ray through vertex", s->vertex_miss == 0,
+                          "%ld rays along an axis exactly through a vertex missed (every step of the "
+                          "watertight test is exact there, and edges and vertices are hits)", s->vertex_miss);
             if (excused(r, fam)) {
                 if (s->fm_robust || s->fh_robust)
                     printf("reported (not required): %s %s: %ld robust false misses, %ld robust false hits\n",
@@ -431,7 +439,8 @@ int main(int argc, char **argv)
         if (families) for (pf = 1; pf >= 0; pf--) write_table(f, 1, pf);
         if (leaks) acc_leaks_table(f, 1);
         fprintf(f, "\n### Known failures of include/rtri.h (listed in rtri_accuracy.c)\n\n");
-        for (a = 0; a < (int)(sizeof known_failures / sizeof known_failures[0]); a++)
+        if (!known_failures[0].routine) fprintf(f, "None at the time of writing.\n");
+        for (a = 0; known_failures[a].routine; a++)
             fprintf(f, "- %s, family %s, check \"%s\": %s\n", known_failures[a].routine,
                     rtri_acc_family_name(known_failures[a].family), known_failures[a].check,
                     known_failures[a].why);
