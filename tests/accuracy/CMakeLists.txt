@@ -55,6 +55,9 @@ endif()
 
 add_executable(rtri_accuracy rtri_accuracy.c)
 target_link_libraries(rtri_accuracy PRIVATE rtri_acc_peers)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _rtri_acc_bt)
+target_compile_definitions(rtri_accuracy PRIVATE
+  "RTRI_ACC_BUILD=\"${CMAKE_BUILD_TYPE} ${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${_rtri_acc_bt}}\"")
 if(RTRI_ACC_GMP)
   target_compile_definitions(rtri_accuracy PRIVATE RTRI_ACC_HAVE_GMP)
   target_include_directories(rtri_accuracy PRIVATE ${RTRI_GMP_INCLUDE} ${RTRI_MPFR_INCLUDE})
@@ -86,3 +89,11 @@ else()
   message(STATUS "rtri accuracy: ${RTRI_ACC_MESHES} not found: leak test on icospheres only")
   add_test(NAME accuracy_leaks COMMAND rtri_accuracy --no-families --leaks)
 endif()
+
+# docs/accuracy.md, the table the README links: cmake --build <dir> --target accuracy_doc
+add_custom_target(accuracy_doc
+  COMMAND rtri_accuracy --cases 20000 --leaks --meshes ../shared/meshes --markdown docs/accuracy.md
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  DEPENDS rtri_accuracy
+  COMMENT "writing docs/accuracy.md"
+  VERBATIM)

@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include "peers.h"
 
+const char *acc_embree_version(void) { return "Embree " RTC_VERSION_STRING; }
+
 static RTCDevice acc__dev;
 static struct {
     RTCScene scene;

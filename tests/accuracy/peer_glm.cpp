@@ -25,3 +25,10 @@ static int glm_case(const rtri_exact_case *c, double out[3])
 
 extern "C" int acc_glm_f(const rtri_exact_case *c, double out[3]) { return glm_case<float>(c, out); }
 extern "C" int acc_glm_d(const rtri_exact_case *c, double out[3]) { return glm_case<double>(c, out); }
+
+#define ACC_STR2(x) #x
+#define ACC_STR(x) ACC_STR2(x)
+extern "C" const char *acc_glm_version(void)
+{
+    return "GLM " ACC_STR(GLM_VERSION_MAJOR) "." ACC_STR(GLM_VERSION_MINOR) "." ACC_STR(GLM_VERSION_PATCH) "." ACC_STR(GLM_VERSION_REVISION);
+}

@@ -17,13 +17,16 @@
 extern "C" {
 #endif
 #ifdef RTRI_ACC_HAVE_GLM
+const char *acc_glm_version(void);
 int acc_glm_f(const rtri_exact_case *c, double out[3]);
 int acc_glm_d(const rtri_exact_case *c, double out[3]);
 #endif
 #ifdef RTRI_ACC_HAVE_CGLM
+const char *acc_cglm_version(void);
 int acc_cglm(const rtri_exact_case *c, double out[3]);
 #endif
 #ifdef RTRI_ACC_HAVE_EMBREE
+const char *acc_embree_version(void);
 /* one triangle, rtcIntersect1 on a one-triangle scene (rebuilt per case) */
 int acc_embree_default(const rtri_exact_case *c, double out[3]);
 int acc_embree_robust(const rtri_exact_case *c, double out[3]);
