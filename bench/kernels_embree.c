@@ -47,7 +47,6 @@ static void *rb_embree_build(const rb_scene *s, int robust)
     }
     e->scene = rtcNewScene(e->dev);
     if (robust) rtcSetSceneFlags(e->scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(e->scene, RTC_BUILD_QUALITY_HIGH);
     g = rtcNewGeometry(e->dev, RTC_GEOMETRY_TYPE_TRIANGLE);
     /* a 16-byte vertex stride: Embree may load 16 bytes of the last vertex */
     vb = (float *)rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 4 * sizeof(float),

@@ -88,15 +88,15 @@ static void rb_help(void)
         "  --precision P      f | d | both (default both)\n"
         "  --ntris LIST       triangle counts (default 100,1000,10000,100000,1000000)\n"
         "  --nrays N          rays at 1000 triangles (default 2000); other counts\n"
-        "                     keep N*1000 tests per repetition (at least 16 rays)\n"
+        "                     keep N*1000 tests per repetition (at least 2 rays)\n"
         "  --reps N           timed repetitions, median reported (default 7)\n"
         "  --rays LIST        speed scenes: random, camera or both (default random,camera)\n"
         "  --hitrate LIST     speed scenes: high (about 95%% of rays hit), low (about 5%%)\n"
-        "                     or both (default high,low)\n"
+        "                     or both (default: both at 1000 triangles, high elsewhere)\n"
         "  --seed S           seed of every random choice (default 1)\n"
         "  --mesh FILE        a mesh for the cross-check (repeatable; OBJ or PLY;\n"
         "                     default: every mesh in " RB_MESH_DIR ")\n"
-        "  --mesh-rays R,N    camera rays R x R and N random rays per mesh (default 32,1024)\n"
+        "  --mesh-rays R,N    camera rays R x R and N random rays per mesh (default 16,512)\n"
         "  --cases N          accuracy cases per family and precision (default 2000)\n"
         "  --only LIST        sections to run: speed,accuracy,mesh (default all)\n"
         "  --csv FILE         write every result row as CSV\n"
@@ -152,9 +152,10 @@ static int rb_parse_args(int argc, char **argv, rb_opts *o)
     o->plot = "rtri_bench.png";
     o->sections = 7;
     o->cases = 2000;
-    o->mesh_res = 32;
-    o->mesh_random = 1024;
-    o->raykinds = o->hitrates = 3;
+    o->mesh_res = 16;
+    o->mesh_random = 512;
+    o->raykinds = 3;
+    o->hitrates = 0; /* default: both at 1000 triangles, high elsewhere */
     memcpy(o->ntris, def, sizeof def);
     o->n_ntris = 5;
     for (i = 1; i < argc; i++) {
@@ -287,7 +288,7 @@ static int rb_parse_args(int argc, char **argv, rb_opts *o)
         if (o->cases == 2000) o->cases = 200;
         if (!o->mesh_given) o->sections &= ~4;
         if (!(o->quick & 4)) o->no_plot = 1;
-        if (o->mesh_res == 32 && o->mesh_random == 1024) {
+        if (o->mesh_res == 16 && o->mesh_random == 512) {
             o->mesh_res = 16;
             o->mesh_random = 256;
         }
@@ -698,7 +699,7 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
     rb_hit **out = (rb_hit **)rb_alloc((size_t)nk, sizeof(rb_hit *));
     double **ts = (double **)rb_alloc((size_t)nk, sizeof(double *));
     int *skip = (int *)rb_alloc((size_t)nk, sizeof(int));
-    int reps = timed ? o->reps : 1; /* meshes: one timed run, for Mrays/s only */
+    int reps = timed ? o->reps : 1; /* meshes: the checked run is the timed one */
     size_t first_row = g_nrows;
     int i, rep;
     for (i = 0; i < nk; i++) {
@@ -733,7 +734,9 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
         }
         /* warm-up; its answers are the ones checked */
         rb_progress("%s: %s warm-up", label, ks[i]->name);
+        t0 = rb_now();
         ks[i]->run(&d->s, prep[i], 0, d->s.nrays, out[i]);
+        ts[i][0] = rb_now() - t0;
         /* rounding of the less precise of the kernel and the reference */
         u = rb_unit(ks[i]->precision);
         if (ref_u > u) u = ref_u;
@@ -746,7 +749,7 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
     }
     /* repetitions interleaved across kernels, so drift of the machine hits
        every kernel alike */
-    for (rep = 0; rep < reps; rep++) {
+    for (rep = 0; rep < reps && timed; rep++) {
         rb_progress("%s: repetition %d/%d", label, rep + 1, reps);
         for (i = 0; i < nk; i++) {
             double t0;
@@ -851,10 +854,11 @@ static void rb_section_speed(const rb_opts *o, const rb_kernel **ks, int nk)
         size_t n = o->ntris[c];
         double tests = (double)o->nrays * 1000.0;
         size_t nrays = (size_t)ceil(tests / (double)n);
-        if (nrays < 16) nrays = 16;
+        if (nrays < 2) nrays = 2;
         for (v = 0; v < 4; v++) {
             rb_data d;
-            if (!(o->raykinds & (var[v].camera ? 2 : 1)) || !(o->hitrates & (var[v].lambda > 1 ? 1 : 2))) continue;
+            int hr = o->hitrates ? o->hitrates : (n == 1000 ? 3 : 1);
+            if (!(o->raykinds & (var[v].camera ? 2 : 1)) || !(hr & (var[v].lambda > 1 ? 1 : 2))) continue;
             rb_hit *ref;
             size_t r, hits = 0, from;
             char label[80];
@@ -885,6 +889,10 @@ static void rb_section_speed(const rb_opts *o, const rb_kernel **ks, int nk)
 static void rb_section_accuracy(const rb_opts *o, const rb_kernel **ks, int nk)
 {
     int f, i, p;
+    /* every kernel's t errors and counts pooled over the families */
+    double **pool = (double **)rb_alloc((size_t)nk, sizeof(double *));
+    size_t *npool = (size_t *)rb_alloc((size_t)nk, sizeof(size_t));
+    size_t (*cnt)[4] = (size_t(*)[4])rb_alloc((size_t)nk, sizeof *cnt);
 #ifdef RB_HAVE_EXACT
     const int exact = 1;
 #else
@@ -899,6 +907,11 @@ static void rb_section_accuracy(const rb_opts *o, const rb_kernel **ks, int nk)
                "   no robust/within-rounding split; REAL counts every disagreement)\n");
     printf("   %-18s %-10s %7s %7s %7s %5s %9s %9s %9s\n", "kernel", "family", "cases", "f.miss", "f.hit", "REAL",
            "t err p50", "t err p99", "t err max");
+    for (i = 0; i < nk; i++) {
+        pool[i] = (double *)rb_alloc((size_t)RTRI_FAM_COUNT * o->cases, sizeof(double));
+        npool[i] = 0;
+        memset(cnt[i], 0, sizeof cnt[i]);
+    }
     for (p = 0; p < 2; p++) {
         int is_float = p == 0;
         if (!(o->prec_mask & (is_float ? 1 : 2))) continue;
@@ -976,9 +989,11 @@ static void rb_section_accuracy(const rb_opts *o, const rb_kernel **ks, int nk)
                         else fm++;
                         real += trob[c];
                     } else if (got && tt[2 * c] != 0) {
-                        errs[ne++] = fabs((h.t - tt[2 * c]) - tt[2 * c + 1]) / fabs(tt[2 * c]);
+                        errs[ne] = fabs((h.t - tt[2 * c]) - tt[2 * c + 1]) / fabs(tt[2 * c]);
+                        pool[i][npool[i]++] = errs[ne++];
                     }
                 }
+                cnt[i][0] += n; cnt[i][1] += fm; cnt[i][2] += fh; cnt[i][3] += real;
                 row = rb_new_row();
                 snprintf(row->section, sizeof row->section, "accuracy");
                 snprintf(row->scene, sizeof row->scene, "%s", rtri_acc_family_name(f));
@@ -1009,6 +1024,29 @@ static void rb_section_accuracy(const rb_opts *o, const rb_kernel **ks, int nk)
             free(cs); free(thit); free(trob); free(tt); free(errs);
         }
     }
+    printf("   pooled over the families:\n");
+    for (i = 0; i < nk; i++) {
+        rb_row *row;
+        if (!cnt[i][0]) { free(pool[i]); continue; }
+        row = rb_new_row();
+        snprintf(row->section, sizeof row->section, "accuracy");
+        snprintf(row->scene, sizeof row->scene, "all families");
+        snprintf(row->kernel, sizeof row->kernel, "%s", ks[i]->name);
+        snprintf(row->group, sizeof row->group, "%s", ks[i]->group);
+        row->precision = ks[i]->precision;
+        row->cases = cnt[i][0];
+        row->false_miss = cnt[i][1];
+        row->false_hit = cnt[i][2];
+        row->wrong_robust = cnt[i][3];
+        row->exact = exact;
+        row->chk.terr50 = rb_quantile(pool[i], npool[i], 0.5);
+        row->chk.terr99 = rb_quantile(pool[i], npool[i], 0.99);
+        row->chk.terrmax = npool[i] ? pool[i][npool[i] - 1] : NAN;
+        printf("   %-18s %-10s %7zu %7zu %7zu %5zu %9.2e %9.2e %9.2e\n", row->kernel, "all", row->cases,
+               row->false_miss, row->false_hit, row->wrong_robust, row->chk.terr50, row->chk.terr99, row->chk.terrmax);
+        free(pool[i]);
+    }
+    free(pool); free(npool); free(cnt);
     fflush(stdout);
 }
 #endif
@@ -1193,8 +1231,8 @@ static void rb_write_json(const char *path, const rb_opts *o, const char *machin
 
 /* one point per kernel: x = ns/test on the reference configuration
    (1000 triangles, random rays, high hit rate, or the first timed scene),
-   y1 = p99 relative t error over the accuracy families, y2 = wrong hit/miss
-   answers per million accuracy cases */
+   y1 = p99 relative t error pooled over the accuracy families, y2 = wrong
+   hit/miss answers per million accuracy cases (all families) */
 static void rb_plot(const rb_opts *o, const rb_kernel **ks, int nk, const char *machine)
 {
     char dat[1024], gp[1024], cmd[2300];
@@ -1216,22 +1254,18 @@ static void rb_plot(const rb_opts *o, const rb_kernel **ks, int nk, const char *
     if (!f) { fprintf(stderr, "rtri_bench: cannot write %s\n", dat); return; }
     fprintf(f, "# kernel ns_per_test t_err_p99 wrong_per_million precision(32/64)  [%s]\n", ref_scene);
     for (i = 0; i < nk; i++) {
-        double ns = NAN, wrong = 0, cases = 0, *e = NULL, p99;
-        size_t ne = 0;
+        double ns = NAN, wrong = 0, cases = 0, p99 = NAN;
         if (!strcmp(ks[i]->group, "bvh")) continue;
         for (j = 0; j < g_nrows; j++) {
             const rb_row *r = &g_rows[j];
             if (strcmp(r->kernel, ks[i]->name)) continue;
             if (!strcmp(r->section, "speed") && !strcmp(r->scene, ref_scene)) ns = r->ns_med;
-            if (!strcmp(r->section, "accuracy")) {
-                wrong += (double)(r->false_miss + r->false_hit);
-                cases += (double)r->cases;
-                e = (double *)realloc(e, (ne + 1) * sizeof *e);
-                if (e) e[ne++] = r->chk.terr99;
+            if (!strcmp(r->section, "accuracy") && !strcmp(r->scene, "all families")) {
+                wrong = (double)(r->false_miss + r->false_hit);
+                cases = (double)r->cases;
+                p99 = r->chk.terr99;
             }
         }
-        p99 = ne ? rb_quantile(e, ne, 1.0) : NAN; /* the worst family's p99 */
-        free(e);
         if (ns == ns && p99 == p99) {
             /* log axes: exact zeros are drawn at the floor 1e-18 / 0.1 */
             fprintf(f, "%s %.4f %.4e %.4e %d\n", ks[i]->name, ns, p99 > 1e-18 ? p99 : 1e-18,
@@ -1244,14 +1278,14 @@ static void rb_plot(const rb_opts *o, const rb_kernel **ks, int nk, const char *
     f = fopen(gp, "w");
     if (!f) { fprintf(stderr, "rtri_bench: cannot write %s\n", gp); return; }
     fprintf(f,
-            "set terminal pngcairo size 1400,560 font 'sans,10'\nset output '%s'\n"
+            "set terminal pngcairo size 1400,560 font 'sans,10' noenhanced\nset output '%s'\n"
             "set multiplot layout 1,2 title \"rtri bench: time against error (%s)\\n%s; %s\"\n"
             "set logscale xy\nset grid\nset key off\nset xlabel 'ns per ray-triangle test (%s)'\n"
-            "set ylabel 'relative t error, p99 (worst family)'\n"
+            "set ylabel 'relative t error, p99 (all accuracy families)'\n"
             "plot '%s' using 2:($5==32?$3:1/0) with points pt 7 ps 1.5 lc rgb '#1f77b4', "
             "'' using 2:($5==64?$3:1/0) with points pt 5 ps 1.5 lc rgb '#d62728', "
             "'' using 2:3:1 with labels offset 0,1 font 'sans,8'\n"
-            "set ylabel 'wrong hit/miss per million accuracy cases (0 drawn at 0.1)'\n"
+            "set ylabel 'wrong hit/miss per million family cases (most within rounding of an edge; 0 at 0.1)'\n"
             "plot '%s' using 2:($5==32?$4:1/0) with points pt 7 ps 1.5 lc rgb '#1f77b4', "
             "'' using 2:($5==64?$4:1/0) with points pt 5 ps 1.5 lc rgb '#d62728', "
             "'' using 2:4:1 with labels offset 0,1 font 'sans,8'\nunset multiplot\n",
