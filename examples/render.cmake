@@ -9,14 +9,14 @@ if(RTRI_BUILD_TESTS)
     # The check reads the PPM back and counts pixels that differ from the
     # background grey (40,40,40): the image must show the mesh, and not only it.
     file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_check.cmake [=[
-execute_process(COMMAND ${RENDER} ${MESH} ${OUT} ${ROUTINE} 48 RESULT_VARIABLE rc)
+execute_process(COMMAND ${RENDER} ${MESH} ${OUT} ${ROUTINE} 32 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "render exited with ${rc}")
 endif()
 file(READ ${OUT} hex HEX)
 string(LENGTH "${hex}" n)
-# header "P6\n48 48\n255\n" is 13 bytes = 26 hex digits; 48*48 pixels follow
-math(EXPR want "26 + 48 * 48 * 6")
+# header "P6\n32 32\n255\n" is 13 bytes = 26 hex digits; 32*32 pixels follow
+math(EXPR want "26 + 32 * 32 * 6")
 if(NOT n EQUAL want)
   message(FATAL_ERROR "${OUT}: ${n} hex digits, expected ${want}")
 endif()
@@ -26,7 +26,7 @@ list(LENGTH pixels total)
 list(FILTER pixels EXCLUDE REGEX "^282828$")
 list(LENGTH pixels lit)
 message("${OUT}: ${lit} of ${total} pixels show the mesh")
-if(lit LESS 100 OR lit EQUAL total)
+if(lit LESS 50 OR lit EQUAL total)
   message(FATAL_ERROR "the image is empty or has no background (${lit} of ${total} pixels lit)")
 endif()
 ]=])
