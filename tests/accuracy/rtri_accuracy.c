@@ -91,7 +91,7 @@ static void describe_case(char *buf, size_t n, const rtri_acc_case *c, const rtr
 }
 
 /* bitwise-equal doubles, NaN equal to NaN */
-static int same(double a, double b) { return a == b ? (a != 0 || signbit(a) == signbit(b)) : (a != a && b != b); }
+static inline int same(double a, double b) { return a == b ? (a != 0 || signbit(a) == signbit(b)) : (a != a && b != b); }
 
 /* is a float-or-double value finite (NaN-safe) */
 static int finite_d(double x) { return fabs(x) <= DBL_MAX; }
@@ -328,7 +328,7 @@ static void rtri_acc_markdown_header(FILE *f, int argc, char **argv, long ncases
 
 int main(int argc, char **argv)
 {
-    long ncases = 2000, i;
+    long ncases = 5000;
     unsigned long long seed = 1;
     const char *vectors = NULL, *markdown = NULL;
     int peers = 1, verbose = 0, verify = 0, families = 1, leaks = 0, a, pf, fam, ri;
@@ -408,6 +408,7 @@ int main(int argc, char **argv)
         rtri_acc_vectors_close(&vf);
     } else {
 #ifdef RTRI_ACC_HAVE_GMP
+        long i;
         for (pf = 1; pf >= 0; pf--)
             for (fam = 0; fam < RTRI_FAM_COUNT; fam++)
                 for (i = 0; i < ncases; i++) {
