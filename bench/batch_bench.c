@@ -6,13 +6,18 @@
    compared with the scalar routine of the same method in a plain closest-hit
    loop on the same rays; the program exits 1 on any difference.
 
+   Memory bound: a pseudo-kernel reads every byte of the set once per ray,
+   interleaved with the kernels ("x strm" = kernel time / that time); on a
+   shared machine this is fairer than a bandwidth measured at another time.
+
    Scene: a random soup of n small triangles in [-1,1]^3 (size shrinking as
    n^(-1/3), so a ray meets about the same number at every n); rays start in
    the box with uniform random directions.  Reported: ns per ray-triangle
    test (median of the repetitions, run interleaved), the ratio to GLM's loop
    of the same precision, bytes per triangle of the layout, and for the
    memory-bound sizes the bound bytes/triangle / read bandwidth, the
-   bandwidth measured here by streaming a 256 MiB buffer.
+   bandwidth measured here by streaming a 256 MiB buffer (best of the
+   repetitions: the limit is what the memory can give).
 
    Usage: batch_bench [--quick] [--reps N] [--max N]
      --quick: up to 1000 triangles, few rays, one repetition (the CTest smoke
@@ -73,20 +78,40 @@ static double read_bandwidth(int reps)
     for (i = 0; i < n; i++) buf[i] = i * 0x9E3779B97F4A7C15ull;
     if (reps > 16) reps = 16;
     for (r = 0; r < reps; r++) {
-        uint64_t s = 0;
+        /* eight independent sums: the loop is never the limit, the memory is */
+        uint64_t s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
         double t0 = now(), t1;
-        for (i = 0; i < n; i++) s += buf[i];
+        for (i = 0; i < n; i += 8) {
+            s0 += buf[i]; s1 += buf[i + 1]; s2 += buf[i + 2]; s3 += buf[i + 3];
+            s4 += buf[i + 4]; s5 += buf[i + 5]; s6 += buf[i + 6]; s7 += buf[i + 7];
+        }
         t1 = now();
-        bb_sink = s;
+        bb_sink = s0 + s1 + s2 + s3 + s4 + s5 + s6 + s7;
         best[r] = (double)(n * sizeof *buf) / (t1 - t0);
     }
     free(buf);
-    return median(best, reps);
+    /* the limit is the best the memory gave, not a typical run */
+    qsort(best, (size_t)reps, sizeof *best, cmp_double);
+    return best[reps - 1];
+}
+
+/* the memory bound of one query, measured beside it: read every byte of
+   a set once (eight independent sums, so the loop is never the limit) */
+static long stream_bytes(const void *p, size_t bytes)
+{
+    const uint64_t *w = (const uint64_t *)p;
+    size_t n = bytes / 64 * 8, i;
+    uint64_t s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
+    for (i = 0; i < n; i += 8) {
+        s0 += w[i]; s1 += w[i + 1]; s2 += w[i + 2]; s3 += w[i + 3];
+        s4 += w[i + 4]; s5 += w[i + 5]; s6 += w[i + 6]; s7 += w[i + 7];
+    }
+    return (long)((s0 + s1 + s2 + s3 + s4 + s5 + s6 + s7) & 1);
 }
 
 static volatile unsigned bb_runtime_flags = 0; /* 0, but unknown to the compiler */
 
-enum { K_BATCH, K_SCALAR, K_GLM };
+enum { K_BATCH, K_SCALAR, K_GLM, K_STREAM };
 enum { M_MOLLER, M_PLANE, M_WATERTIGHT };
 
 /* One body, generated for float and double. */
@@ -116,6 +141,8 @@ static const kernel_##S kernels_##S[] = {                                       
     {"batch plane", K_BATCH, M_PLANE, kb_plane_##S, RTRI_BATCH_PLANE},          \
     {"batch watertight", K_BATCH, M_WATERTIGHT, kb_wt_##S, RTRI_BATCH_VERTS},   \
     {"batch watertight runtime flags", K_BATCH, M_WATERTIGHT, kb_wt_rt_##S, RTRI_BATCH_VERTS}, \
+    {"stream: read the VERTS set", K_STREAM, M_MOLLER, 0, RTRI_BATCH_VERTS},     \
+    {"stream: read the PLANE set", K_STREAM, M_MOLLER, 0, RTRI_BATCH_PLANE},     \
     {"scalar moller loop", K_SCALAR, M_MOLLER, 0, 0},                           \
     {"scalar watertight loop", K_SCALAR, M_WATERTIGHT, 0, 0},                   \
     {"glm loop", K_GLM, M_MOLLER, 0, 0}};                                       \
@@ -198,7 +225,7 @@ static int run_size_##S(size_t n, int reps, double bw, const char *prec, int qui
     for (rep = 0; rep < reps; rep++) {                                          \
         for (k = 0; k < NK_##S; k++) {                                          \
             const kernel_##S *K = &kernels_##S[k];                              \
-            size_t nr = K->kind == K_BATCH ? nrays : nslow, j;                  \
+            size_t nr = K->kind == K_BATCH || K->kind == K_STREAM ? nrays : nslow, j; \
             const rtri_batch##S *set = K->layout == RTRI_BATCH_PLANE ? &planes : &verts; \
             long sum = 0;                                                       \
             double t0 = now(), t1;                                              \
@@ -206,6 +233,8 @@ static int run_size_##S(size_t n, int reps, double bw, const char *prec, int qui
                 T t = 0;                                                        \
                 long idx;                                                       \
                 if (K->kind == K_BATCH) idx = K->fn(set, rays + j, &t);         \
+                else if (K->kind == K_STREAM)                                   \
+                    idx = stream_bytes(set->blocks, set->nblocks * rtri__batch_bsize_##S(set->kind) * sizeof(T)); \
                 else if (K->kind == K_SCALAR)                                   \
                     idx = scalar_loop_##S(K->method, tri, pl, n, rays + j, &t); \
                 else                                                            \
@@ -225,16 +254,22 @@ static int run_size_##S(size_t n, int reps, double bw, const char *prec, int qui
         }                                                                       \
     }                                                                           \
     {                                                                           \
-        double med[NK_##S], glm;                                                \
+        double med[NK_##S], glm, strm[3] = {0, 0, 0};                           \
         for (k = 0; k < NK_##S; k++) med[k] = median(times[k], reps);           \
         glm = med[NK_##S - 1];                                                  \
+        for (k = 0; k < NK_##S; k++)                                            \
+            if (kernels_##S[k].kind == K_STREAM) strm[kernels_##S[k].layout] = med[k]; \
         for (k = 0; k < NK_##S; k++) {                                          \
             const kernel_##S *K = &kernels_##S[k];                              \
-            double bpt = K->kind == K_BATCH ? (double)rtri_batch_bytes_##S(K->layout, n) / (double)n \
-                                            : 9.0 * sizeof(T);                  \
+            int batchy = K->kind == K_BATCH || K->kind == K_STREAM;             \
+            double bpt = batchy ? (double)rtri_batch_bytes_##S(K->layout, n) / (double)n \
+                                : 9.0 * sizeof(T);                              \
             printf("%-6s %8zu  %-32s %8.3f %8.1fx %7.1f", prec, n, K->name, med[k], glm / med[k], bpt); \
-            if (bw > 0) printf(" %8.3f %6.2fx", bpt / bw * 1e9, med[k] / (bpt / bw * 1e9)); \
-            printf("   rays %zu\n", K->kind == K_BATCH ? nrays : nslow);      \
+            if (K->kind == K_BATCH) printf(" %6.2fx", med[k] / strm[K->layout]); \
+            else printf("        ");                                            \
+            if (bw > 0 && batchy) printf(" %8.3f", bpt / bw * 1e9);             \
+            else printf("         ");                                           \
+            printf("   rays %zu\n", batchy ? nrays : nslow);                    \
         }                                                                       \
     }                                                                           \
     printf("%-6s %8zu  checked %zu rays x %d batch kernels against the scalar loops: %s\n", \
@@ -288,9 +323,11 @@ int main(int argc, char **argv)
 #endif
     );
     bw = quick ? 0 : read_bandwidth(reps);
-    if (bw > 0) printf("read bandwidth, one core, 256 MiB: %.2f GB/s (median of %d)\n", bw * 1e-9, reps);
-    printf("%-6s %8s  %-32s %8s %9s %7s %8s %7s\n", "prec", "n", "kernel", "ns/test", "vs GLM",
-           "B/tri", "bound_ns", "x bound");
+    if (bw > 0) printf("read bandwidth, one core, 256 MiB: %.2f GB/s (best of %d)\n", bw * 1e-9, reps);
+    printf("%-6s %8s  %-32s %8s %9s %7s %7s %8s\n", "prec", "n", "kernel", "ns/test", "vs GLM",
+           "B/tri", "x strm", "bw_ns");
+    printf("  x strm: time over the time to read the same set (measured beside it);\n"
+           "  bw_ns: bytes/triangle over the 256 MiB read bandwidth\n");
     for (i = 0; i < 5 && sizes[i] <= maxn; i++) bad |= run_size_f(sizes[i], reps, bw, "float", quick);
     for (i = 0; i < 5 && sizes[i] <= maxn; i++) bad |= run_size_d(sizes[i], reps, bw, "double", quick);
     return bad;

@@ -104,6 +104,78 @@
      Every name above exists with _d for double.  All functions are
      static inline, allocate nothing, touch no global state: thread-safe.
 
+   BATCH: ONE RAY AGAINST MANY TRIANGLES
+     Build a set once (from a soup or an indexed mesh), query it per ray:
+       rtri_batchf set;
+       size_t i;
+       int err = rtri_batch_build_f(&set, RTRI_BATCH_VERTS, xyz, nverts, 0,
+                                    idx, 0, ntris, NULL, 0);
+       if (err) fprintf(stderr, "%s\n", rtri_batch_error(err));
+       if (rtri_batch_watertight_f(&set, &ray, 0, &hit, &i)) ... triangle i
+       rtri_batch_free_f(&set);
+
+     int rtri_batch_build_f(rtri_batchf *set, unsigned kind,
+                            const float *verts, size_t nverts, size_t vstride,
+                            const unsigned *idx, size_t istride, size_t ntris,
+                            void *mem, size_t mem_bytes);
+       kind: RTRI_BATCH_VERTS for the Moller and watertight queries, or
+       RTRI_BATCH_PLANE for the plane query (each triangle prepared by
+       rtri_plane_prepare_f).  Vertex k is at byte offset k*vstride of verts
+       (0: packed x,y,z); triangle j's three indices at byte offset j*istride
+       of idx (0: packed); idx NULL: a soup, triangle j is vertices 3j..3j+2.
+       Strides must be multiples of the element size.  Every index is
+       checked before anything is read or allocated: one >= nverts returns
+       RTRI_BATCH_EINDEX with set->bad = that triangle.  mem NULL: memory
+       from RTRI_MALLOC, released by rtri_batch_free_f; otherwise the
+       caller's buffer (any alignment) of rtri_batch_bytes_f(kind, ntris)
+       bytes, which rtri_batch_free_f leaves alone.  Returns RTRI_BATCH_OK
+       (0) or a negative code; rtri_batch_error(code) gives its message.
+     Layout: structure-of-arrays blocks of 16 triangles (float) or 8
+       (double), 64-byte aligned, the last one padded with zero triangles
+       (which never hit).  Bytes per triangle: VERTS 36 (float) / 72
+       (double): v0, v1, v2; PLANE 48 / 96: n, v0, n1, n2; plus 63 bytes
+       of alignment slack per set.
+     int rtri_batch_moller_f(const rtri_batchf *set, const rtri_rayf *ray,
+                             unsigned flags, rtri_hitf *hit, size_t *index);
+     int rtri_batch_plane_f(...), rtri_batch_watertight_f(...): the same.
+       The closest hit in (tmin, tmax): returns 1 and fills *hit and *index
+       (index may be NULL); a miss returns 0 and writes nothing.  tmax
+       shrinks as hits are found.  flags: RTRI_CULL_BACK, RTRI_CULL_FRONT;
+       RTRI_ANY_HIT stops at the first triangle (in index order) that hits,
+       for shadow rays; RTRI_NO_UV leaves hit->u and hit->v unwritten.  A
+       query on a set of the other kind, or a NULL set, is a miss.
+     What they return: exactly what the scalar routine returns in the loop
+         for (i = 0; i < n; i++)
+             if (rtri_moller_f(&r, v0[i], v1[i], v2[i], flags, &h)) {
+                 r.tmax = h.t; best = i;   (RTRI_ANY_HIT: and stop)
+             }
+       the same index and bitwise the same t, u, v, front.  A block of lanes
+       runs the scalar routine's combined test on every triangle (Moller,
+       plane: the same expressions in the same order; watertight: a filter
+       proved never to drop a triangle whose edge signs the scalar test can
+       accept), and each lane that passes is confirmed, in index order, by
+       the scalar routine itself, which also computes the hit record.  So
+       barycentrics are computed for the few confirmed triangles only and
+       RTRI_NO_UV saves nothing measurable.  Caveat: with FMA contraction
+       (gcc's default in GNU modes, or -ffp-contract=fast, with an FMA
+       target such as -march=native) compilers fuse the same source
+       differently at different inlining sites, so two calls of the scalar
+       rtri_moller_f or rtri_plane_f can already differ in the last bit, and
+       the batch agrees with a user's loop only up to that.  The watertight
+       batch keeps the scalar verdicts under any contraction and never
+       leaks (tests/batch checks all three builds).
+     Cost (bench/batch_bench.c, one core of an AMD EPYC Zen2, AVX2, gcc 12
+       -O3 -march=native, random rays, closest hit): float about 1.3-1.5 ns
+       per ray-triangle test, 14-16x GLM's glm::intersectRayTriangle loop;
+       double about 2.3-2.8 ns, 8-9x; the watertight query costs about as
+       much as Moller.  Past the last-level cache the loop is bound by
+       memory bandwidth: 36 bytes per float triangle at the measured read
+       bandwidth.  The code is plain C whose 16- or 8-lane loops gcc and
+       clang vectorize (SSE2 at plain -O2 on x86-64, AVX2 with
+       -march=native); there is no hand-written SIMD path in this version.
+       The flags are tested once per query, outside the triangle loop
+       (constant and run-time flags measure the same).
+
    C++ AND GLM
      In C++ the same header also offers overloads in namespace rtri taking
      glm::vec3 or glm::dvec3 when GLM is visible: include <glm/glm.hpp>
@@ -121,6 +193,12 @@
      RTRI_NO_GLM                no GLM overloads in C++
      RTRI_GLM                   include <glm/glm.hpp> and enable the overloads
      RTRI_NO_FAST_MATH_WARNING  no #warning under -ffast-math
+     RTRI_MALLOC(n), RTRI_FREE(p)  the batch sets' allocator when the caller
+                                gives no memory (define both or neither;
+                                default malloc and free from <stdlib.h>)
+     RTRI_NO_BATCH              leave out the batch section
+     RTRI_NO_SIMD               force the portable batch path; this version
+                                has only that path, so it changes nothing yet
 
    REVISION HISTORY
      0.1.0  Moller-Trumbore, plane, watertight; float and double; GLM.

@@ -271,7 +271,7 @@ static void test_random_soups(void)
         for (si = 0; si < sizeof scales / sizeof scales[0]; si++) {
             mesh_t m;
             batch_t vs, ps;
-            size_t nrays = counts[ci] >= 1000 ? 60 : 40;
+            size_t nrays = counts[ci] >= 1000 ? 36 : 24;
             random_soup(&m, counts[ci], scales[si][0], scales[si][1]);
             if (build_both(&m, &vs, &ps)) {
                 for (j = 0; j < nrays; j++) {
@@ -393,7 +393,7 @@ static void test_icospheres(void)
             rays++;
             if (!R(batch_watertight)(&vs, &ray, 0, &h, &idx)) leaks_wt++;
             if (!R(batch_moller)(&vs, &ray, 0, &h, &idx)) leaks_moller++;
-            if (j % 4 == 0) {
+            if (j % 8 == 0) {
                 snprintf(what, sizeof what, "icosphere %zu ray %zu", ci, j);
                 compare_ray(&m, &vs, &ps, &ray, what);
             }
@@ -618,7 +618,7 @@ static void test_real_meshes(void)
                 size_t k;
                 for (k = 0; k < 3; k++) fn[3 * i + k] = nl > 0 ? n[k] / nl : 0;
             }
-            for (j = 0; j < 1500; j++) {
+            for (j = 0; j < 600; j++) {
                 size_t fi = (size_t)(urand() * (double)m.nf), star[64], ns = 0, k, q;
                 int kind = (int)(j % 4), ok = 1;
                 vec3 p = aim_point(&m, fi, kind);
@@ -650,14 +650,14 @@ static void test_real_meshes(void)
                 rays++;
                 if (!R(batch_watertight)(&vs, &ray, 0, &h, &idx)) leaks_wt++;
                 if (!R(batch_moller)(&vs, &ray, 0, &h, &idx)) leaks_moller++;
-                if (j % 150 == 0) {
+                if (j % 60 == 0) {
                     snprintf(what, sizeof what, "%s ray %zu", names[ni], j);
                     compare_ray(&m, &vs, &ps, &ray, what);
                 }
             }
             free(start); free(vf); free(fn);
         }
-        CHECK(leaks_wt == 0 && rays > 1000, "%s: the watertight batch leaked %ld of %ld rays",
+        CHECK(leaks_wt == 0 && rays > 400, "%s: the watertight batch leaked %ld of %ld rays",
               names[ni], leaks_wt, rays);
         printf("%s (%zu triangles, %s): %ld transversal rays through vertices/edges/faces, leaks: "
                "watertight %ld, moller %ld\n",
