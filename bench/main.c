@@ -822,10 +822,10 @@ static void rb_print_rows(size_t from, int timed)
         if (r->prep_ns == r->prep_ns) snprintf(pr, sizeof pr, "%.1f", r->prep_ns);
         else snprintf(pr, sizeof pr, "-");
         if (timed)
-            printf("  %-18s %9s %20s %7s %8.3f %9s | %7zu %5zu %4zu %4zu %9.2e %9.2e\n", r->kernel, ns, mm, vs,
+            printf("  %-18s %9s %20s %7s %8.3g %9s | %7zu %5zu %4zu %4zu %9.2e %9.2e\n", r->kernel, ns, mm, vs,
                    r->mrays, pr, r->chk.agree, r->chk.edge, r->chk.dup, r->chk.real, r->chk.terr99, r->chk.terrmax);
         else
-            printf("  %-18s %8zu %8.3f | %7zu %5zu %4zu %4zu %9.2e %9.2e\n", r->kernel, r->chk.hits, r->mrays,
+            printf("  %-18s %8zu %8.3g | %7zu %5zu %4zu %4zu %9.2e %9.2e\n", r->kernel, r->chk.hits, r->mrays,
                    r->chk.agree, r->chk.edge, r->chk.dup, r->chk.real, r->chk.terr99, r->chk.terrmax);
     }
 }
@@ -1279,16 +1279,19 @@ static void rb_plot(const rb_opts *o, const rb_kernel **ks, int nk, const char *
     if (!f) { fprintf(stderr, "rtri_bench: cannot write %s\n", gp); return; }
     fprintf(f,
             "set terminal pngcairo size 1400,560 font 'sans,10' noenhanced\nset output '%s'\n"
-            "set multiplot layout 1,2 title \"rtri bench: time against error (%s)\\n%s; %s\"\n"
+            "set multiplot layout 1,2 title \"rtri_bench: run time against error on %s, %s %s (blue: float, red: double)\"\n"
+            "set tmargin 3\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n"
             "set logscale xy\nset grid\nset key off\nset xlabel 'ns per ray-triangle test (%s)'\n"
             "set ylabel 'relative t error, p99 (all accuracy families)'\n"
             "plot '%s' using 2:($5==32?$3:1/0) with points pt 7 ps 1.5 lc rgb '#1f77b4', "
             "'' using 2:($5==64?$3:1/0) with points pt 5 ps 1.5 lc rgb '#d62728', "
-            "'' using 2:3:1 with labels offset 0,1 font 'sans,8'\n"
-            "set ylabel 'wrong hit/miss per million family cases (most within rounding of an edge; 0 at 0.1)'\n"
+            "'' using 2:($5==32?$3:1/0):1 with labels offset 0,1 font 'sans,8', "
+            "'' using 2:($5==64?$3:1/0):1 with labels offset 0,-1 font 'sans,8'\n"
+            "set ylabel 'wrong hit/miss per 1e6 family cases (0 drawn at 0.1)'\n"
             "plot '%s' using 2:($5==32?$4:1/0) with points pt 7 ps 1.5 lc rgb '#1f77b4', "
             "'' using 2:($5==64?$4:1/0) with points pt 5 ps 1.5 lc rgb '#d62728', "
-            "'' using 2:4:1 with labels offset 0,1 font 'sans,8'\nunset multiplot\n",
+            "'' using 2:($5==32?$4:1/0):1 with labels offset 0,1 font 'sans,8', "
+            "'' using 2:($5==64?$4:1/0):1 with labels offset 0,-1 font 'sans,8'\nunset multiplot\n",
             o->plot, machine, RB_COMPILER, RB_FLAGS, ref_scene, dat, dat);
     fclose(f);
     snprintf(cmd, sizeof cmd, "%s '%s'", RB_GNUPLOT, gp);
