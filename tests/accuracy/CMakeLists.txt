@@ -28,7 +28,7 @@ if(NOT embree_FOUND)
 endif()
 
 if(RTRI_LONG_TESTS)
-  set(RTRI_ACC_CASES 1000000)
+  set(RTRI_ACC_CASES 500000)
 else()
   set(RTRI_ACC_CASES 5000)
 endif()

@@ -270,6 +270,7 @@ static inline void rtri_exact_solve(const rtri_exact_case *c, rtri_exact *e)
             h = el > 0 ? area2 / el : 0; /* projected altitude onto edge j */
             if (bw[j] * h < dmin) dmin = bw[j] * h;
         }
+        e->margin_bary = bw[0] < bw[1] ? (bw[0] < bw[2] ? bw[0] : bw[2]) : (bw[1] < bw[2] ? bw[1] : bw[2]);
         e->margin_edge = S > 0 ? dmin / S : 0;
         /* t in scaled units: positions / 2^ep, direction / 2^ed */
         t_s = ldexp(e->t, (int)(ed - ep));

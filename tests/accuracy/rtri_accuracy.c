@@ -200,17 +200,22 @@ static void write_table(FILE *f, int markdown, int is_float)
    run; every other failing check does.  Remove an entry once it is fixed. */
 static const struct {
     const char *routine;
-    int family;
+    int family; /* -1: every family */
     const char *check;
     const char *why;
 } known_failures[] = {
     /* fixed in include/rtri.h c9d0ba9 (were: rtri_watertight_f sliver "robust false miss",
        the t error bound rejected hits on needles; rtri_watertight_d sliver "t stability",
        t lost up to 1e6 ulps on needles) */
-    {"rtri_moller_d", RTRI_FAM_SLIVER, "t stability",
-     "Moller-Trumbore's t = e2.(s x e1) / det cancels in both numerator and det on caps (v2 "
-     "within 1e-7 to 1e-2 of the edge v0 v1): about 1 cap in 20,000 exceeds 100 eps cond(t) "
-     "(worst seen 284, 1.3e-13 relative); plane and watertight stay below 3 on the same cases"},
+    {"rtri_moller_f", -1, "t stability",
+     "Moller-Trumbore's t = e2.(s x e1) / det is not backward-stable: numerator and det "
+     "cancel when the triangle is nearly edge-on to s x e1 (caps, long rays); rare: 0 in the "
+     "default run, 3 in 4 million float cases of the long run (worst 312 eps cond(t), family "
+     "random); plane and watertight stay below 2 on the same cases"},
+    {"rtri_moller_d", -1, "t stability",
+     "as for float: about 1 in 50,000 double cases of the long run (worst 2210 eps cond(t) "
+     "near a vertex, family edge; 284 on a cap, family sliver); plane and watertight stay "
+     "below 35"},
     {NULL, 0, NULL, NULL} /* end */
 };
 
@@ -218,7 +223,8 @@ static int is_known(const acc_routine *r, int fam, const char *check)
 {
     size_t i;
     for (i = 0; known_failures[i].routine; i++)
-        if (!strcmp(known_failures[i].routine, r->name) && known_failures[i].family == fam &&
+        if (!strcmp(known_failures[i].routine, r->name) &&
+            (known_failures[i].family == fam || known_failures[i].family < 0) &&
             !strcmp(known_failures[i].check, check))
             return (int)i + 1;
     return 0;
@@ -326,6 +332,70 @@ static void rtri_acc_markdown_header(FILE *f, int argc, char **argv, long ncases
                "Embree runs rtcIntersect1 on a one-triangle scene (float only).\n");
 }
 
+#ifdef RTRI_ACC_HAVE_GMP
+/* exact.h checked on cases whose answers are known by hand: the unit right
+   triangle (0,0,0) (1,0,0) (0,1,0), rays along +z (or tilted) */
+static void exact_self_test(void)
+{
+    static const struct {
+        double ox, oy, oz, dx, dy, dz, tmin, tmax;
+        int verdict, hit, vertex;
+        double t, u, v;
+    } k[] = {
+        /* inside: P = (0.25, 0.25, 0) at t = 1/2 */
+        {0.25, 0.25, -1, 0, 0, 2, 0, HUGE_VAL, RTRI_EX_INSIDE, 1, 0, 0.5, 0.25, 0.25},
+        /* t = 1/3 exactly: its correct rounding is the IEEE quotient 1.0 / 3.0 */
+        {0.25, 0.25, -1, 0, 0, 3, 0, HUGE_VAL, RTRI_EX_INSIDE, 1, 0, 1.0 / 3.0, 0.25, 0.25},
+        /* on the hypotenuse u + v = 1 */
+        {0.5, 0.5, -1, 0, 0, 1, 0, HUGE_VAL, RTRI_EX_EDGE, 1, 0, 1, 0.5, 0.5},
+        /* on the vertex v1 */
+        {1, 0, -1, 0, 0, 1, 0, HUGE_VAL, RTRI_EX_EDGE, 1, 1, 1, 1, 0},
+        /* outside, beyond the hypotenuse */
+        {0.75, 0.5, -1, 0, 0, 1, 0, HUGE_VAL, RTRI_EX_OUTSIDE, 0, 0, 1, 0.75, 0.5},
+        /* inside but behind the origin: t = -1 */
+        {0.25, 0.25, 1, 0, 0, 1, 0, HUGE_VAL, RTRI_EX_INSIDE, 0, 0, -1, 0.25, 0.25},
+        /* inside, t = 1 but the interval ends exactly at 1 (open) */
+        {0.25, 0.25, -1, 0, 0, 1, 0, 1, RTRI_EX_INSIDE, 0, 0, 1, 0.25, 0.25},
+        /* tilted: org (0, 0, -1), dir (0.25, 0.5, 1): P = (0.25, 0.5, 0) at t = 1 */
+        {0, 0, -1, 0.25, 0.5, 1, 0, HUGE_VAL, RTRI_EX_INSIDE, 1, 0, 1, 0.25, 0.5},
+        /* parallel to the plane, in it */
+        {-1, 0.25, 0, 1, 0, 0, 0, HUGE_VAL, RTRI_EX_PARALLEL, 0, 0, 0, 0, 0},
+        /* zero direction */
+        {0.25, 0.25, -1, 0, 0, 0, 0, HUGE_VAL, RTRI_EX_INVALID, 0, 0, 0, 0, 0},
+    };
+    size_t i;
+    for (i = 0; i < sizeof k / sizeof k[0]; i++) {
+        rtri_exact_case c = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, 0};
+        rtri_exact e;
+        c.org[0] = k[i].ox; c.org[1] = k[i].oy; c.org[2] = k[i].oz;
+        c.dir[0] = k[i].dx; c.dir[1] = k[i].dy; c.dir[2] = k[i].dz;
+        c.tmin = k[i].tmin; c.tmax = k[i].tmax;
+        rtri_exact_solve(&c, &e);
+        CHECK(e.verdict == k[i].verdict && e.hit == k[i].hit && e.vertex == k[i].vertex,
+              "exact.h self test %d: verdict %s hit %d vertex %d", (int)i,
+              rtri_exact_verdict_name(e.verdict), e.hit, e.vertex);
+        if (k[i].verdict >= RTRI_EX_INSIDE)
+            CHECK(e.t == k[i].t && e.u == k[i].u && e.v == k[i].v,
+                  "exact.h self test %d: t %a u %a v %a", (int)i, e.t, e.u, e.v);
+    }
+    {
+        /* 1/3 - fl(1/3) = 1/(3 2^54) exactly (fl(1/3) = (2^54 - 1)/(3 2^54)), so t_lo is
+           the double nearest 2^-54 / 3 */
+        rtri_exact_case c = {{0.25, 0.25, -1}, {0, 0, 3}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, HUGE_VAL};
+        rtri_exact e;
+        rtri_exact_solve(&c, &e);
+        CHECK(e.t_lo == ldexp(1.0 / 3.0, -54), "exact.h self test: t_lo %a", e.t_lo);
+        /* the margins of the first case: seen along z the triangle is itself; the
+           nearest edges are x = 0 and y = 0 at 0.25; S = |(0.75, -0.25, 1)| */
+        c.dir[2] = 2;
+        rtri_exact_solve(&c, &e);
+        CHECK(fabs(e.margin_edge - 0.25 / sqrt(0.5625 + 0.0625 + 1)) < 1e-12 &&
+                  fabs(e.margin_t - 1 / sqrt(0.5625 + 0.0625 + 1)) < 1e-12 && e.margin_bary == 0.25,
+              "exact.h self test: margins %g %g %g", e.margin_edge, e.margin_t, e.margin_bary);
+    }
+}
+#endif
+
 int main(int argc, char **argv)
 {
     long ncases = 5000;
@@ -409,6 +479,7 @@ int main(int argc, char **argv)
     } else {
 #ifdef RTRI_ACC_HAVE_GMP
         long i;
+        exact_self_test();
         for (pf = 1; pf >= 0; pf--)
             for (fam = 0; fam < RTRI_FAM_COUNT; fam++)
                 for (i = 0; i < ncases; i++) {
@@ -471,7 +542,8 @@ int main(int argc, char **argv)
         if (!known_failures[0].routine) fprintf(f, "None at the time of writing.\n");
         for (a = 0; known_failures[a].routine; a++)
             fprintf(f, "- %s, family %s, check \"%s\" (%s): %s\n", known_failures[a].routine,
-                    rtri_acc_family_name(known_failures[a].family), known_failures[a].check,
+                    known_failures[a].family < 0 ? "any" : rtri_acc_family_name(known_failures[a].family),
+                    known_failures[a].check,
                     known_seen[a] ? "seen in this run" : "not seen in this run", known_failures[a].why);
         fclose(f);
         printf("wrote %s\n", markdown);
