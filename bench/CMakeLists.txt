@@ -130,6 +130,11 @@ if(RTRI_BUILD_TESTS)
   else()
     message(STATUS "rtri bench: ${_rb_meshes}/spot.obj not found: bench_crosscheck_spot is left out")
   endif()
+  # the checks can fail: a deliberately wrong kernel must be caught (exit 1)
+  add_test(NAME bench_selftest_catches_wrong_kernel
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rtri_bench>
+                   -DARGS=--selftest|--only|speed|--ntris|100|--nrays|20|--rays|random|--routines|selftest,rtri_moller_f
+                   -DRC=1 "-DMATCH=selftest_broken_f: " -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
   # a malformed mesh: a clear message with file and line, exit status 2
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_mesh.obj "v 0 0 0\nv 1 0 0\nf 1 2 7\n")
   add_test(NAME bench_bad_mesh

@@ -68,6 +68,7 @@ typedef struct rb_opts {
     int nmesh, mesh_given;
     const char *csv, *json, *plot;
     int no_plot, sections; /* sections: 1 speed, 2 accuracy, 4 mesh */
+    int selftest;          /* register a deliberately wrong kernel */
     size_t cases;          /* accuracy cases per family and precision */
     int mesh_res;          /* camera rays per side on meshes */
     int raykinds, hitrates; /* speed scenes: bit 1 random / high, bit 2 camera / low */
@@ -104,6 +105,8 @@ static void rb_help(void)
         "  --plot FILE.png    run time against error plot (default rtri_bench.png; the\n"
         "                     .dat and .gp files are written next to it)\n"
         "  --no-plot          no plot\n"
+        "  --selftest         add selftest_broken_f, a kernel that drops every fifth ray's\n"
+        "                     hit: the run must report it and exit with status 1\n"
         "  --help             this text\n\n"
         "Exit status: 0 when every rtri routine agrees with the reference up to\n"
         "rounding (speed and mesh sections) and is right on every robust accuracy\n"
@@ -174,6 +177,8 @@ static int rb_parse_args(int argc, char **argv, rb_opts *o)
             o->quick = 1;
         } else if (strcmp(a, "--no-plot") == 0) {
             o->no_plot = 1;
+        } else if (strcmp(a, "--selftest") == 0) {
+            o->selftest = 1;
         } else if (strcmp(a, "--routines") == 0) {
             NEED_VALUE;
             o->routines = v;
@@ -1320,6 +1325,31 @@ static void rb_machine(char *out, size_t n)
     fclose(f);
 }
 
+/* a wrong kernel, to show that the checks can fail: Moller-Trumbore that
+   reports a miss for every fifth ray */
+static void rb_broken_run(const rb_scene *s, const void *prep, size_t r0, size_t r1, rb_hit *out)
+{
+    size_t r, i;
+    (void)prep;
+    for (r = r0; r < r1; r++) {
+        const float *q = s->rf + 6 * r;
+        rtri_rayf ray = rtri_ray_f(rtri_vec3_f(q[0], q[1], q[2]), rtri_vec3_f(q[3], q[4], q[5]));
+        rtri_hitf h;
+        uint32_t best = RB_MISS;
+        if (s->tint) { ray.tmin = (float)s->tint[2 * r]; ray.tmax = (float)s->tint[2 * r + 1]; }
+        for (i = 0; i < s->ntris && r % 5 != 0; i++) {
+            const float *v = s->tf + 9 * i;
+            if (rtri_moller_f(&ray, rtri_vec3_f(v[0], v[1], v[2]), rtri_vec3_f(v[3], v[4], v[5]),
+                              rtri_vec3_f(v[6], v[7], v[8]), 0, &h)) {
+                ray.tmax = h.t;
+                best = (uint32_t)i;
+            }
+        }
+        out[r].prim = best;
+        out[r].t = best == RB_MISS ? HUGE_VAL : (double)ray.tmax;
+    }
+}
+
 /* ------------------------------------------------------------------ */
 
 int main(int argc, char **argv)
@@ -1333,6 +1363,16 @@ int main(int argc, char **argv)
     g_progress_tty = isatty(2);
     if (!rb_parse_args(argc, argv, &o)) return 2;
     rb_register_all();
+    if (o.selftest) {
+        rb_kernel k;
+        memset(&k, 0, sizeof k);
+        k.name = "selftest_broken_f";
+        k.group = "rtri"; /* judged like rtri's routines */
+        k.precision = 32;
+        k.run = rb_broken_run;
+        k.note = "deliberately wrong (--selftest): drops every fifth ray's hit";
+        rb_register(&k);
+    }
     for (i = 0; i < g_nkern; i++)
         if (rb_selected(&o, &g_kern[i])) ks[nk++] = &g_kern[i];
     if (!nk) {
