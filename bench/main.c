@@ -393,7 +393,8 @@ static void rb_progress_end(void)
 /* scenes                                                             */
 
 typedef struct rb_data {
-    rb_scene s;
+    rb_scene s;      /* s.nrays: the rays every kernel runs and is checked on */
+    size_t nrays_bvh; /* >= s.nrays: BVH kernels are timed on all of these */
     float *tf, *rf;
     double *td, *rd, *tint;
     char desc[160];
@@ -416,6 +417,7 @@ static void rb_data_finish(rb_data *d, size_t ntris, size_t nrays)
     d->s.nrays = nrays;
     d->s.tf = d->tf; d->s.td = d->td; d->s.rf = d->rf; d->s.rd = d->rd;
     d->s.tint = d->tint;
+    d->nrays_bvh = nrays;
 }
 
 /* a pinhole camera at eye looking at c, rays through a res x res grid
@@ -473,6 +475,7 @@ static void rb_make_soup(rb_data *d, size_t ntris, size_t nrays, double lambda, 
     size_t i;
     double area = 0, scale, c[3] = {0, 0, 0}, h[3] = {1, 1, 1}, eye[3] = {0.3, 0.2, -3.5};
     double *off = (double *)rb_alloc(9 * ntris, sizeof(double));
+    size_t total;
     int k, res = 0;
     memset(d, 0, sizeof *d);
     g.s = seed * 0x9E3779B97F4A7C15ull + ntris * 31 + (size_t)(lambda * 1000) + (unsigned)camera;
@@ -493,14 +496,37 @@ static void rb_make_soup(rb_data *d, size_t ntris, size_t nrays, double lambda, 
         for (k = 0; k < 9; k++) d->tf[9 * i + k] = (float)(ctr[k % 3] + scale * off[9 * i + k]);
     }
     free(off);
+    /* a BVH answers a ray in microseconds: a few rays (1e6 triangles get 2)
+       cannot time it, so it gets at least 4096; the brute-force kernels get
+       an evenly strided subset of them, put first, and every kernel is
+       checked on that subset */
+    total = nrays < 1024 ? 4096 : nrays;
     if (camera) {
-        res = (int)ceil(sqrt((double)nrays));
-        nrays = (size_t)res * (size_t)res;
+        res = (int)ceil(sqrt((double)total));
+        total = (size_t)res * (size_t)res;
+        if (nrays >= 1024) nrays = total;
     }
-    d->rf = (float *)rb_alloc(6 * nrays, sizeof(float));
+    d->rf = (float *)rb_alloc(6 * total, sizeof(float));
     if (camera) rb_camera_rays(d->rf, res, eye, c, 1.0);
-    else rb_random_rays(d->rf, nrays, c, h, 3.0, &g);
-    rb_data_finish(d, ntris, nrays);
+    else rb_random_rays(d->rf, total, c, h, 3.0, &g);
+    if (nrays < total) {
+        float *all = d->rf, *sorted = (float *)rb_alloc(6 * total, sizeof(float));
+        unsigned char *used = (unsigned char *)calloc(total, 1);
+        size_t j, n = 0;
+        if (!used) { fprintf(stderr, "rtri_bench: out of memory\n"); exit(2); }
+        for (j = 0; j < nrays; j++) {
+            size_t src = j * total / nrays;
+            memcpy(sorted + 6 * n++, all + 6 * src, 6 * sizeof(float));
+            used[src] = 1;
+        }
+        for (j = 0; j < total; j++)
+            if (!used[j]) memcpy(sorted + 6 * n++, all + 6 * j, 6 * sizeof(float));
+        free(all);
+        free(used);
+        d->rf = sorted;
+    }
+    rb_data_finish(d, ntris, total);
+    d->s.nrays = nrays;
 }
 
 /* ------------------------------------------------------------------ */
@@ -705,8 +731,10 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
     double **ts = (double **)rb_alloc((size_t)nk, sizeof(double *));
     int *skip = (int *)rb_alloc((size_t)nk, sizeof(int));
     int reps = timed ? o->reps : 1; /* meshes: the checked run is the timed one */
+    rb_scene sb = d->s; /* BVH kernels: all the rays (checked on the first d->s.nrays) */
     size_t first_row = g_nrows;
     int i, rep;
+    sb.nrays = d->nrays_bvh;
     for (i = 0; i < nk; i++) {
         double t0 = rb_now(), u;
         rb_row *row = rb_new_row();
@@ -719,7 +747,7 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
         row->ntris = d->s.ntris;
         row->nrays = d->s.nrays;
         row->hitrate = hitrate;
-        out[i] = (rb_hit *)rb_alloc(d->s.nrays, sizeof(rb_hit));
+        out[i] = (rb_hit *)rb_alloc(d->nrays_bvh, sizeof(rb_hit));
         ts[i] = (double *)rb_alloc((size_t)reps, sizeof(double));
         prep[i] = NULL;
         skip[i] = 0;
@@ -740,7 +768,8 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
         /* warm-up; its answers are the ones checked */
         rb_progress("%s: %s warm-up", label, ks[i]->name);
         t0 = rb_now();
-        ks[i]->run(&d->s, prep[i], 0, d->s.nrays, out[i]);
+        if (!strcmp(ks[i]->group, "bvh")) ks[i]->run(&sb, prep[i], 0, sb.nrays, out[i]);
+        else ks[i]->run(&d->s, prep[i], 0, d->s.nrays, out[i]);
         ts[i][0] = rb_now() - t0;
         /* rounding of the less precise of the kernel and the reference */
         u = rb_unit(ks[i]->precision);
@@ -760,7 +789,8 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
             double t0;
             if (skip[i]) continue;
             t0 = rb_now();
-            ks[i]->run(&d->s, prep[i], 0, d->s.nrays, out[i]);
+            if (!strcmp(ks[i]->group, "bvh")) ks[i]->run(&sb, prep[i], 0, sb.nrays, out[i]);
+            else ks[i]->run(&d->s, prep[i], 0, d->s.nrays, out[i]);
             ts[i][rep] = rb_now() - t0;
         }
     }
@@ -791,7 +821,7 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
                 row->ns_min = ts[i][0] * 1e9 / tests;
                 row->ns_max = ts[i][reps - 1] * 1e9 / tests;
             }
-            row->mrays = (double)d->s.nrays / med * 1e-6;
+            row->mrays = (double)(strcmp(ks[i]->group, "bvh") ? d->s.nrays : sb.nrays) / med * 1e-6;
         }
         if (ks[i]->release && prep[i]) ks[i]->release(prep[i]);
         free(out[i]);
@@ -874,8 +904,10 @@ static void rb_section_speed(const rb_opts *o, const rb_kernel **ks, int nk)
             rb_reference(&d.s, ref);
             for (r = 0; r < d.s.nrays; r++) hits += ref[r].prim != RB_MISS;
             snprintf(label, sizeof label, "soup %zu tris, %s", n, var[v].name);
-            printf("\n%zu triangles x %zu rays, %s: %.1f%% of rays hit\n", n, d.s.nrays, var[v].name,
+            printf("\n%zu triangles x %zu rays, %s: %.1f%% of rays hit", n, d.s.nrays, var[v].name,
                    100.0 * (double)hits / (double)d.s.nrays);
+            if (d.nrays_bvh > d.s.nrays) printf(" (BVH kernels timed on %zu rays)", d.nrays_bvh);
+            printf("\n");
             from = g_nrows;
             rb_time_scene(o, &d, label, ref, RB_U64, (double)hits / (double)d.s.nrays, ks, nk, 1);
             rb_progress_end();
