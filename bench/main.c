@@ -816,7 +816,7 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
         if (!skip[i]) {
             double tests = (double)d->s.nrays * (double)d->s.ntris, med;
             med = rb_quantile(ts[i], (size_t)reps, 0.5);
-            if (timed) {
+            if (timed && strcmp(ks[i]->group, "bvh") != 0) { /* a BVH does not test every triangle */
                 row->ns_med = med * 1e9 / tests;
                 row->ns_min = ts[i][0] * 1e9 / tests;
                 row->ns_max = ts[i][reps - 1] * 1e9 / tests;
