@@ -800,7 +800,7 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
     for (i = 0; i < nk && timed; i++) {
         rb_row *row = &g_rows[first_row + (size_t)i];
         int j;
-        if (skip[i]) continue;
+        if (skip[i] || !strcmp(ks[i]->group, "bvh")) continue; /* BVH: compare Mrays/s instead */
         for (j = 0; j < nk; j++) {
             if (skip[j] || strcmp(ks[j]->name, row->precision == 32 ? "glm_f" : "glm_d") != 0) continue;
             {
