@@ -114,9 +114,10 @@ static void score(int ri, const rtri_acc_case *c, const rtri_exact *e)
             s->nonfinite++;
             fail = "non-finite hit";
         } else if (r->has_uv) {
-            /* u, v of a hit in [0, 1] up to a few roundings of the precision */
-            double tol = 8 * u;
-            if (!(out[1] >= -tol && out[2] >= -tol && out[1] + out[2] <= 1 + tol)) s->uv_bad++;
+            /* the contract: u >= 0, v >= 0, u + v <= 1 to rounding; u and v are each
+               rounded at most twice (float watertight: in double, then to float) and
+               their sum once here: (1 + u)^3 < 1 + 4u */
+            if (!(out[1] >= 0 && out[2] >= 0 && out[1] + out[2] <= 1 + 4 * u)) s->uv_bad++;
         }
     }
     if (got && !e->hit) {
@@ -164,8 +165,8 @@ static void write_table(FILE *f, int markdown, int is_float)
         fprintf(f, "\n### %s\n\n", is_float ? "float" : "double");
         fprintf(f, "| routine | family | cases | exact hits | robust | false miss robust | "
                    "false miss near edge | false hit robust | false hit near edge | non-finite | "
-                   "t median ulp | t max ulp | max err/(eps cond) | axis-through-vertex misses |\n");
-        fprintf(f, "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
+                   "u, v outside | t median ulp | t max ulp | max err/(eps cond) | axis-through-vertex misses |\n");
+        fprintf(f, "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
     } else {
         fprintf(f, "\n%-18s %-10s %7s %6s %6s %6s %6s %6s %6s %6s %5s %9s %9s %9s\n",
                 is_float ? "FLOAT" : "DOUBLE", "family", "cases", "hits", "robust", "FMrob", "FMedge",
@@ -178,11 +179,11 @@ static void write_table(FILE *f, int markdown, int is_float)
             double med = median(s);
             if (!s->cases) continue;
             if (markdown)
-                fprintf(f, "| %s | %s%s | %ld | %ld | %ld | %s%ld%s | %ld | %s%ld%s | %ld | %ld | %.3g | %.3g | %.3g | %ld |\n",
+                fprintf(f, "| %s | %s%s | %ld | %ld | %ld | %s%ld%s | %ld | %s%ld%s | %ld | %ld | %ld | %.3g | %.3g | %.3g | %ld |\n",
                         routines[ri].name, rtri_acc_family_name(fam), excused(&routines[ri], fam) ? " (reported)" : "",
                         s->cases, s->exact_hits, s->robust, s->fm_robust ? "**" : "", s->fm_robust,
                         s->fm_robust ? "**" : "", s->fm_edge, s->fh_robust ? "**" : "", s->fh_robust,
-                        s->fh_robust ? "**" : "", s->fh_edge, s->nonfinite, med, s->max_ulps,
+                        s->fh_robust ? "**" : "", s->fh_edge, s->nonfinite, s->uv_bad, med, s->max_ulps,
                         s->max_cond_ratio, s->vertex_miss);
             else
                 fprintf(f, "%-18s %-10s %7ld %6ld %6ld %6ld %6ld %6ld %6ld %6ld %5ld %9.3g %9.3g %9.3g\n",
@@ -319,6 +320,8 @@ static void rtri_acc_markdown_header(FILE *f, int argc, char **argv, long ncases
     fprintf(f, "- axis-through-vertex misses: rays along a coordinate axis whose line passes exactly "
                "through a vertex (family edge); every step of the watertight test is exact there, so "
                "rtri_watertight must report them (edges and vertices are hits).\n");
+    fprintf(f, "- u, v outside: hits with u < 0, v < 0 or u + v > 1 + 4u (the contract allows one "
+               "rounding; cglm reports no u, v).\n");
     fprintf(f, "- t error: |t - t_exact| in ulps of t_exact (median and max over hits where the "
                "line meets the plane), and the largest |t - t_exact| / (eps cond(t)), cond(t) the "
                "condition number of t under componentwise relative perturbations of every input; "
@@ -517,7 +520,7 @@ int main(int argc, char **argv)
             }
             ACC_CHECK(r, fam, "non-finite", s->nonfinite == 0, "%ld non-finite hits; %s", s->nonfinite, s->first_fail);
             ACC_CHECK(r, fam, "t stability", s->t_unstable == 0, "%ld hits with t error > 100 eps cond(t); %s", s->t_unstable, s->first_fail);
-            ACC_CHECK(r, fam, "u v range", s->uv_bad == 0, "%ld hits with u, v outside [0,1] by more than 8u", s->uv_bad);
+            ACC_CHECK(r, fam, "u v range", s->uv_bad == 0, "%ld hits with u < 0, v < 0 or u + v > 1 + 4u", s->uv_bad);
             if (!strncmp(r->name, "rtri_watertight", 15))
                 ACC_CHECK(r, fam, "axis ray through vertex", s->vertex_miss == 0,
                           "%ld rays along an axis exactly through a vertex missed (every step of the "

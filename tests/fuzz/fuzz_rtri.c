@@ -21,14 +21,17 @@
        culling flags;
      - float agrees with double where the case is well-conditioned: the
        values are floats of moderate size, the triangle is not a sliver
-       (area >= 1e-2 of its longest edge squared) nor tiny seen from the
-       origin (longest edge >= 1e-2 of the distance to every vertex), the ray
-       is not grazing
-       (|cos| >= 0.1), the hit point of the line is 1e-3 (barycentric) away
-       from every edge, and the hit is 1e-2 of the problem size (the distance
-       to the farthest vertex) away from the origin, tmin and tmax.  Then
-       every float routine must give the double verdict and t within 1e-3
-       relative: errors of a correct float routine there are < 1e-4. */
+       (twice its area >= 0.1 of its longest edge squared) nor small seen
+       from the origin (longest edge >= 0.1 of the distance to every vertex,
+       S the largest), the ray is not grazing (|cos| >= 0.1), barycentrics
+       of the hit point of the line are >= 1e-2 away from 0, and the hit is
+       >= 1e-2 S along the ray from the origin, tmin and tmax.  Then the ray
+       is >= 1e-2 * 0.1 * 0.1 * 0.1 S = 1e-5 S (170 float unit roundoffs)
+       from every edge seen along the ray and >= 1e-3 S from the plane at the
+       interval ends: robust in the sense of exact.h in float.  Every float
+       and double routine must give the verdict of a plain double
+       Moller-Trumbore evaluation (its own error is ~1e-15 S there), and t
+       within 64 u S / (|dir| |cos|) + 2 eps |t| of it. */
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
@@ -127,7 +130,7 @@ FZ_DEFINE(float, f, FLT_EPSILON, FLT_MAX)
 FZ_DEFINE(double, d, DBL_EPSILON, DBL_MAX)
 
 /* the double reference of a float case, or 0 when it is not well-conditioned */
-static int fz_reference(const fz_case *c, int *hit, double *t)
+static int fz_reference(const fz_case *c, int *hit, double *t, double *ttol)
 {
     const double *vals[5];
     double e1[3], e2[3], n[3], s[3], p[3], q[3], det, u, v, tt, nn, dd, lmax = 0, cs, smax = 0;
@@ -158,13 +161,13 @@ static int fz_reference(const fz_case *c, int *hit, double *t)
     }
     nn = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     dd = sqrt(c->dir[0] * c->dir[0] + c->dir[1] * c->dir[1] + c->dir[2] * c->dir[2]);
-    if (!(nn >= 1e-2 * lmax) || !(dd > 0)) return 0; /* sliver, degenerate, zero dir */
+    if (!(nn >= 0.1 * lmax) || !(dd > 0)) return 0; /* sliver, degenerate, zero dir */
     /* seen from the origin the triangle must not be tiny: its longest edge
-       at least 1e-2 of the distance to its farthest vertex */
+       at least 0.1 of the distance to every vertex */
     for (i = 0; i < 3; i++) {
         double l = 0;
         for (k = 0; k < 3; k++) l += (c->v[i][k] - c->org[k]) * (c->v[i][k] - c->org[k]);
-        if (!(lmax >= 1e-4 * l)) return 0;
+        if (!(lmax >= 1e-2 * l)) return 0;
         if (l > smax) smax = l;
     }
     smax = sqrt(smax);
@@ -182,7 +185,7 @@ static int fz_reference(const fz_case *c, int *hit, double *t)
     u = (s[0] * p[0] + s[1] * p[1] + s[2] * p[2]) / det;
     v = (c->dir[0] * q[0] + c->dir[1] * q[1] + c->dir[2] * q[2]) / det;
     tt = (e2[0] * q[0] + e2[1] * q[1] + e2[2] * q[2]) / det;
-    if (!(fabs(u) >= 1e-3 && fabs(v) >= 1e-3 && fabs(1 - u - v) >= 1e-3)) return 0;
+    if (!(fabs(u) >= 1e-2 && fabs(v) >= 1e-2 && fabs(1 - u - v) >= 1e-2)) return 0;
     if (!(fabs(tt) <= 1e30)) return 0;
     /* the hit point 1e-2 of the problem size away from the origin and from
        both ends of the interval (in distance along the ray) */
@@ -193,6 +196,9 @@ static int fz_reference(const fz_case *c, int *hit, double *t)
     if ((c->flags & RTRI_CULL_BACK) && !front) *hit = 0;
     if ((c->flags & RTRI_CULL_FRONT) && front) *hit = 0;
     *t = tt;
+    /* a float routine with backward error 64 u S (u = 2^-24) moves t by at
+       most 64 u S / (|dir| |cos|), plus the final rounding of t */
+    *ttol = 64 * (FLT_EPSILON / 2) * smax / (dd * fabs(cs)) + 2 * FLT_EPSILON * fabs(tt);
     return 1;
 }
 
@@ -203,7 +209,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fz_case c;
     uint8_t mode;
     int enc, im, i, k, which, ref_hit = 0;
-    double ref_t = 0;
+    double ref_t = 0, ref_tol = 0;
     in.p = data; in.n = size; in.at = 0;
     mode = fz_byte(&in);
     enc = mode & 3;
@@ -229,7 +235,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     c.tmin = (double)(float)c.tmin;
     c.tmax = (double)(float)c.tmax;
     {
-        int have_ref = fz_reference(&c, &ref_hit, &ref_t);
+        int have_ref = fz_reference(&c, &ref_hit, &ref_t, &ref_tol);
         for (which = 0; which < 3; which++) {
             rtri_hitf hf;
             rtri_hitd hd;
@@ -240,10 +246,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                                            ref_hit ? "well-conditioned hit missed in float" : "well-conditioned miss hit in float");
                 if (rd != ref_hit) fz_fail(&c, which == 0 ? "moller_d" : which == 1 ? "plane_d" : "watertight_d",
                                            ref_hit ? "well-conditioned hit missed in double" : "well-conditioned miss hit in double");
-                if (rf && !(fabs((double)hf.t - ref_t) <= 1e-3 * fabs(ref_t)))
-                    fz_fail(&c, "float", "t differs from double by more than 1e-3");
-                if (rd && !(fabs(hd.t - ref_t) <= 1e-3 * fabs(ref_t)))
-                    fz_fail(&c, "double", "t differs from the reference by more than 1e-3");
+                if (rf && !(fabs((double)hf.t - ref_t) <= ref_tol))
+                    fz_fail(&c, "float", "t differs from the double reference by more than its error bound");
+                if (rd && !(fabs(hd.t - ref_t) <= ref_tol))
+                    fz_fail(&c, "double", "t differs from the double reference by more than the float bound");
             }
         }
     }
