@@ -562,16 +562,6 @@ typedef struct rb_check {
 
 static double rb_norm(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
-static int rb_wt_one(const double *o, const double *d, const double *v, double tmin, double tmax)
-{
-    rtri_rayd ray = rtri_ray_d(rtri_vec3_d(o[0], o[1], o[2]), rtri_vec3_d(d[0], d[1], d[2]));
-    rtri_hitd h;
-    ray.tmin = tmin;
-    ray.tmax = tmax;
-    return rtri_watertight_d(&ray, rtri_vec3_d(v[0], v[1], v[2]), rtri_vec3_d(v[3], v[4], v[5]),
-                             rtri_vec3_d(v[6], v[7], v[8]), 0, &h);
-}
-
 /* |cos| of the angle between d and the normal of triangle v */
 static double rb_cos(const double *d, const double *v)
 {
@@ -595,14 +585,56 @@ static int rb_same_vertices(const double *a, const double *b)
     return 1;
 }
 
+/* distance from (0,0) to the segment a-b in the plane */
+static double rb_seg_dist(const double *a, const double *b)
+{
+    double dx = b[0] - a[0], dy = b[1] - a[1], L = dx * dx + dy * dy, t = 0, px, py;
+    if (L > 0) t = -(a[0] * dx + a[1] * dy) / L;
+    if (t < 0) t = 0;
+    if (t > 1) t = 1;
+    px = a[0] + t * dx;
+    py = a[1] + t * dy;
+    return sqrt(px * px + py * py);
+}
+
+/* triangle v seen along the ray: its vertices projected on the plane through
+   o across d (basis e1, e2); *inside: (0,0) in the closed projected
+   triangle; returns the distance from (0,0) to its boundary; *front: some
+   vertex lies ahead of the origin */
+static double rb_projected(const double *o, const double *d, const double *e1, const double *e2, const double *v,
+                           int *inside, int *front)
+{
+    double p[3][2], c[3], m;
+    int i, k;
+    *front = 0;
+    for (i = 0; i < 3; i++) {
+        double w[3];
+        for (k = 0; k < 3; k++) w[k] = v[3 * i + k] - o[k];
+        p[i][0] = w[0] * e1[0] + w[1] * e1[1] + w[2] * e1[2];
+        p[i][1] = w[0] * e2[0] + w[1] * e2[1] + w[2] * e2[2];
+        *front |= w[0] * d[0] + w[1] * d[1] + w[2] * d[2] > 0;
+    }
+    for (i = 0; i < 3; i++) {
+        const double *a = p[i], *b = p[(i + 1) % 3];
+        c[i] = a[0] * b[1] - a[1] * b[0]; /* (0,0) on the left of a->b when > 0 */
+    }
+    *inside = (c[0] >= 0 && c[1] >= 0 && c[2] >= 0) || (c[0] <= 0 && c[1] <= 0 && c[2] <= 0);
+    m = rb_seg_dist(p[0], p[1]);
+    if (rb_seg_dist(p[1], p[2]) < m) m = rb_seg_dist(p[1], p[2]);
+    if (rb_seg_dist(p[2], p[0]) < m) m = rb_seg_dist(p[2], p[0]);
+    return m;
+}
+
 /* Is answer B (the kernel's) right for some ray within rounding of ray r,
    given answer A (the reference's)?  delta = RB_K u (|org| + V), V the largest
    vertex norm involved: every routine rounds each coordinate a handful of
    times on magnitudes up to |org| + V, so its answer is the exact answer for
    a ray moved by a few ulps of that size; RB_K = 128 = exact.h's
-   RTRI_EXACT_K (a safety factor of a few over those roundings).  The origin
-   is moved by delta in 8 directions across the ray, the reference routine
-   (rtri_watertight_d, exact edge signs) re-asks the two triangles.
+   RTRI_EXACT_K (a safety factor of a few over those roundings).  Moving the
+   origin by up to delta across the ray (direction kept) can miss the
+   triangle A hit when the ray passes within delta of its projected boundary,
+   and can hit the triangle B hit when the ray passes within delta of it
+   (computed in double from the projection of the triangles along the ray).
    Returns 0 real, 1 edge, 2 duplicate. */
 #define RB_K 128.0
 static int rb_classify(const rb_scene *s, size_t r, rb_hit A, rb_hit B, double u)
@@ -610,9 +642,8 @@ static int rb_classify(const rb_scene *s, size_t r, rb_hit A, rb_hit B, double u
     const double *o = s->rd + 6 * r, *d = o + 3;
     const double *P = A.prim != RB_MISS ? s->td + 9 * (size_t)A.prim : NULL;
     const double *Q = B.prim != RB_MISS ? s->td + 9 * (size_t)B.prim : NULL;
-    double V = 0, delta, e1[3], e2[3], l, tmin = s->tint ? s->tint[2 * r] : 0;
-    double tmax = s->tint ? s->tint[2 * r + 1] : HUGE_VAL;
-    int k, j, needP, needQ, okP = 0, okQ = 0;
+    double V = 0, delta, e1[3], e2[3], l;
+    int k, needP, needQ, okP = 1, okQ = 1, inside, front;
     for (k = 0; k < 3; k++) {
         if (P && rb_norm(P + 3 * k) > V) V = rb_norm(P + 3 * k);
         if (Q && rb_norm(Q + 3 * k) > V) V = rb_norm(Q + 3 * k);
@@ -640,13 +671,15 @@ static int rb_classify(const rb_scene *s, size_t r, rb_hit A, rb_hit B, double u
     e2[0] = d[1] * e1[2] - d[2] * e1[1]; e2[1] = d[2] * e1[0] - d[0] * e1[2]; e2[2] = d[0] * e1[1] - d[1] * e1[0];
     l = rb_norm(e2);
     for (k = 0; k < 3; k++) e2[k] /= l;
-    for (j = 0; j < 8; j++) {
-        double a = j * 0.78539816339744831, o2[3];
-        for (k = 0; k < 3; k++) o2[k] = o[k] + delta * (cos(a) * e1[k] + sin(a) * e2[k]);
-        if (needP && !rb_wt_one(o2, d, P, tmin, tmax)) okP = 1;
-        if (needQ && rb_wt_one(o2, d, Q, tmin, tmax)) okQ = 1;
+    if (needP) {
+        double m = rb_projected(o, d, e1, e2, P, &inside, &front);
+        okP = !inside || m <= delta;
     }
-    return (!needP || okP) && (!needQ || okQ) ? 1 : 0;
+    if (needQ) {
+        double m = rb_projected(o, d, e1, e2, Q, &inside, &front);
+        okQ = front && (inside || m <= delta);
+    }
+    return okP && okQ ? 1 : 0;
 }
 
 /* compares B with the reference A ray by ray; u: unit roundoff of the less
@@ -1094,7 +1127,7 @@ static void rb_section_accuracy(const rb_opts *o, const rb_kernel **ks, int nk)
 static int rb_mesh_scene(const char *path, const rb_opts *o, rb_data *d)
 {
     rtri_mesh m;
-    size_t i, ncam, nrays;
+    size_t i, ncam, nrays, nedge;
     double lo[3], hi[3], c[3], h[3], diag = 0, eye[3];
     int k;
     rb_rng g;
@@ -1120,15 +1153,34 @@ static int rb_mesh_scene(const char *path, const rb_opts *o, rb_data *d)
     }
     diag = 2 * sqrt(diag);
     ncam = (size_t)o->mesh_res * (size_t)o->mesh_res;
-    nrays = ncam + o->mesh_random;
+    nedge = o->mesh_random / 2;
+    nrays = ncam + o->mesh_random + nedge;
     d->rf = (float *)rb_alloc(6 * (nrays ? nrays : 1), sizeof(float));
     eye[0] = c[0] + 0.6 * diag; eye[1] = c[1] + 0.45 * diag; eye[2] = c[2] + 1.3 * diag;
     rb_camera_rays(d->rf, o->mesh_res, eye, c, 0.5 * diag);
     g.s = o->seed ^ 0x5EED;
     rb_random_rays(d->rf + 6 * ncam, o->mesh_random, c, h, 1.5 * diag, &g);
+    /* rays aimed at a vertex (exactly) or at the midpoint of an edge (in
+       float) of a random triangle: where non-watertight routines leak */
+    for (i = 0; i < nedge; i++) {
+        float *q = d->rf + 6 * (ncam + o->mesh_random + i);
+        const float *v = d->tf + 9 * (size_t)(rb_next(&g) % m.ntris);
+        int corner = (int)(rb_next(&g) % 3), mid = (int)(rb_next(&g) % 2);
+        double u[3], l;
+        do {
+            for (k = 0; k < 3; k++) u[k] = rb_sym(&g);
+            l = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        } while (l > 1 || l < 1e-3);
+        for (k = 0; k < 3; k++) {
+            float a = v[3 * corner + k], b = v[3 * ((corner + 1) % 3) + k];
+            float target = mid ? (a + b) * 0.5f : a;
+            q[k] = (float)(c[k] + 1.5 * diag * u[k] / l);
+            q[3 + k] = target - q[k];
+        }
+    }
     rb_data_finish(d, m.ntris, nrays);
-    snprintf(d->desc, sizeof d->desc, "%zu triangles, %zu vertices, %dx%d camera + %zu random rays", m.ntris, m.nverts,
-             o->mesh_res, o->mesh_res, o->mesh_random);
+    snprintf(d->desc, sizeof d->desc, "%zu triangles, %zu vertices, %dx%d camera + %zu random + %zu vertex/edge rays",
+             m.ntris, m.nverts, o->mesh_res, o->mesh_res, o->mesh_random, nedge);
     rtri_mesh_free(&m);
     return 1;
 }
