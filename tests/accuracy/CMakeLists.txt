@@ -2,7 +2,6 @@
 # detected and skipped with a message: GMP + MPFR (exact answers computed
 # live; without them the checked-in vectors.txt is used), GLM, cglm, Embree
 # (peers in the table), the meshes in ../shared/meshes (leak test).
-include(CheckIncludeFile)
 
 find_path(RTRI_GMP_INCLUDE gmp.h)
 find_library(RTRI_GMP_LIB gmp)

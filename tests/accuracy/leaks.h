@@ -22,6 +22,8 @@
    target's by a few roundings, far less.  So the exact ray crosses one of
    those triangles at t within a few roundings of 1.  A ray that misses all
    of them (tmax = 1.001, hits "at or before the target") is a leak.
+   The icospheres are convex: every target is also shot at from the centre
+   (inside), where the same triangles all face away from the origin.
    rtri_watertight_f/_d must have zero leaks. */
 #ifndef RTRI_ACC_LEAKS_H
 #define RTRI_ACC_LEAKS_H
@@ -50,6 +52,8 @@ typedef struct {
     unsigned nv, nt;
     unsigned *tri;
     int closed;
+    int convex;        /* center[] is strictly inside a convex mesh */
+    double center[3];
 } acc_mesh;
 
 typedef struct { unsigned a, b, t; } acc_halfedge;
@@ -142,6 +146,7 @@ static void acc_icosphere(acc_mesh *m, int levels)
     m->nv = nv;
     m->nt = nt;
     m->closed = 1;
+    m->convex = 1;
     snprintf(m->name, sizeof m->name, "icosphere %u", nt);
 }
 
@@ -162,6 +167,7 @@ static void acc_transform(acc_mesh *m, unsigned long long seed, int is_float)
     R[1][0] = 2 * (q[1] * q[2] + q[0] * q[3]); R[1][1] = 1 - 2 * (q[1] * q[1] + q[3] * q[3]); R[1][2] = 2 * (q[2] * q[3] - q[0] * q[1]);
     R[2][0] = 2 * (q[1] * q[3] - q[0] * q[2]); R[2][1] = 2 * (q[2] * q[3] + q[0] * q[1]); R[2][2] = 1 - 2 * (q[1] * q[1] + q[2] * q[2]);
     for (k = 0; k < 3; k++) { s[k] = rtri_acc__logu(&r, -0.5, 0.5); off[k] = rtri_acc__range(&r, -3, 3); }
+    for (k = 0; k < 3; k++) m->center[k] = rtri_acc__R(is_float, off[k]); /* the image of the centre */
     for (i = 0; i < m->nv; i++) {
         double p[3], o[3];
         for (k = 0; k < 3; k++) p[k] = m->pos[3 * i + k] * s[k];
@@ -186,7 +192,7 @@ static void acc__normal(const acc_mesh *m, unsigned t, double n[3])
 typedef struct {
     char mesh[64];
     int is_float;
-    long vrays, erays, skipped;
+    long vrays, erays, crays, skipped; /* crays: from the centre of a convex mesh */
     long leaks[MAX_ROUTINES];
     long embree_leaks[2];
     int embree_done;
@@ -231,6 +237,30 @@ static void acc__embree_ray(acc_embree_mesh *em[2], const double org[3], const d
 }
 #endif
 
+/* the same target seen from the centre of a convex mesh: every triangle
+   around it faces away from the centre (back faces), so the same covering
+   argument holds from the inside */
+static void acc__center_ray(const acc_mesh *m, const double target[3], const unsigned *tris,
+                            unsigned ntris, int is_float, acc_leak_row *row, void *em)
+{
+    double dir[3];
+    int k;
+    if (!m->convex) return;
+    for (k = 0; k < 3; k++) dir[k] = rtri_acc__R(is_float, target[k] - m->center[k]);
+    row->crays++;
+    acc__local_ray(m, m->center, dir, tris, ntris, is_float, row);
+#ifdef RTRI_ACC_HAVE_EMBREE
+    if (is_float) acc__embree_ray((acc_embree_mesh **)em, m->center, dir, row);
+#else
+    (void)em;
+#endif
+}
+
+#ifdef RTRI_ACC_HAVE_EMBREE
+#define EMB ((void *)em)
+#else
+#define EMB NULL
+#endif
 static void acc_leaks_mesh(acc_mesh *m, int is_float, unsigned long long seed, int edge_stride,
                            acc_leak_row *row)
 {
@@ -305,6 +335,7 @@ static void acc_leaks_mesh(acc_mesh *m, int is_float, unsigned long long seed, i
         for (k = 0; k < 3; k++) dir[k] = rtri_acc__R(is_float, v[k] - org[k]);
         row->vrays++;
         acc__local_ray(m, org, dir, ring, nr, is_float, row);
+        acc__center_ray(m, v, ring, nr, is_float, row, EMB);
 #ifdef RTRI_ACC_HAVE_EMBREE
         if (is_float) acc__embree_ray(em, org, dir, row);
 #endif
@@ -339,6 +370,7 @@ static void acc_leaks_mesh(acc_mesh *m, int is_float, unsigned long long seed, i
         for (k = 0; k < 3; k++) dir[k] = rtri_acc__R(is_float, p[k] - org[k]);
         row->erays++;
         acc__local_ray(m, org, dir, pair, 2, is_float, row);
+        acc__center_ray(m, p, pair, 2, is_float, row, EMB);
 #ifdef RTRI_ACC_HAVE_EMBREE
         if (is_float) acc__embree_ray(em, org, dir, row);
 #endif
@@ -384,6 +416,7 @@ static int acc_load_mesh(acc_mesh *m, const char *dir, const char *file, int is_
     for (i = 0; i < rm.nverts * 3; i++) m->pos[i] = rtri_acc__R(is_float, rm.pos[i]);
     for (i = 0; i < rm.ntris * 3; i++) m->tri[i] = rm.tri[i];
     m->closed = closed;
+    m->convex = 0;
     snprintf(m->name, sizeof m->name, "%s", file);
     rtri_mesh_free(&rm);
     return 1;
@@ -442,12 +475,12 @@ static void acc_leaks_table(FILE *f, int markdown)
                    "must hit); a leak is a ray that hits none of them at or before the target. "
                    "Embree is tested on the whole mesh (one scene, tfar = 1.001).  "
                    "rtri_watertight must have 0.\n\n");
-        fprintf(f, "| mesh | precision | vertex rays | edge rays | skipped targets |");
+        fprintf(f, "| mesh | precision | vertex rays | edge rays | rays from the centre | skipped targets |");
         for (ri = 0; ri < nroutines; ri++) fprintf(f, " %s |", routines[ri].name);
 #ifdef RTRI_ACC_HAVE_EMBREE
         fprintf(f, " embree (mesh) | embree robust (mesh) |");
 #endif
-        fprintf(f, "\n|---|---|--:|--:|--:|");
+        fprintf(f, "\n|---|---|--:|--:|--:|--:|");
         for (ri = 0; ri < nroutines; ri++) fprintf(f, "--:|");
 #ifdef RTRI_ACC_HAVE_EMBREE
         fprintf(f, "--:|--:|");
@@ -458,8 +491,8 @@ static void acc_leaks_table(FILE *f, int markdown)
     for (i = 0; i < n_leak_rows; i++) {
         acc_leak_row *row = &leak_rows[i];
         if (markdown) {
-            fprintf(f, "| %s | %s | %ld | %ld | %ld |", row->mesh, row->is_float ? "float" : "double",
-                    row->vrays, row->erays, row->skipped);
+            fprintf(f, "| %s | %s | %ld | %ld | %ld | %ld |", row->mesh, row->is_float ? "float" : "double",
+                    row->vrays, row->erays, row->crays, row->skipped);
             for (ri = 0; ri < nroutines; ri++)
                 if (routines[ri].is_float == row->is_float) fprintf(f, " %ld |", row->leaks[ri]);
                 else fprintf(f, " |");
@@ -469,8 +502,8 @@ static void acc_leaks_table(FILE *f, int markdown)
 #endif
             fprintf(f, "\n");
         } else {
-            fprintf(f, "%-20s %-6s vertex rays %6ld edge rays %6ld skipped %5ld:", row->mesh,
-                    row->is_float ? "float" : "double", row->vrays, row->erays, row->skipped);
+            fprintf(f, "%-20s %-6s vertex rays %6ld edge rays %6ld centre rays %6ld skipped %5ld:", row->mesh,
+                    row->is_float ? "float" : "double", row->vrays, row->erays, row->crays, row->skipped);
             for (ri = 0; ri < nroutines; ri++)
                 if (routines[ri].is_float == row->is_float) fprintf(f, " %s %ld", routines[ri].name, row->leaks[ri]);
 #ifdef RTRI_ACC_HAVE_EMBREE
