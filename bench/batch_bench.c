@@ -42,7 +42,7 @@ long rtri_bb_glm_d(const double *tri, size_t n, const double *o, const double *d
 static double now(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts); /* CPU time: a shared machine preempts us */
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 

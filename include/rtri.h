@@ -170,11 +170,17 @@
        double about 2.3-2.8 ns, 8-9x; the watertight query costs about as
        much as Moller.  Past the last-level cache the loop is bound by
        memory bandwidth: 36 bytes per float triangle at the measured read
-       bandwidth.  The code is plain C whose 16- or 8-lane loops gcc and
-       clang vectorize (SSE2 at plain -O2 on x86-64, AVX2 with
-       -march=native); there is no hand-written SIMD path in this version.
-       The flags are tested once per query, outside the triangle loop
-       (constant and run-time flags measure the same).
+       bandwidth.
+     Code paths, chosen at compile time: with __AVX2__ (-mavx2,
+       -march=native on x86-64) the per-block tests use AVX2 intrinsics
+       (rtri__vmask_*, 8-19% faster than the compiler's own vectorization
+       of the portable loops, measured); otherwise, or with RTRI_NO_SIMD,
+       plain C loops over the 16 or 8 lanes of a block, which gcc and clang
+       vectorize (SSE2 at -O2 on x86-64; NEON where the compiler targets
+       it).  Every path returns the same hits (tests/batch compares each
+       with the scalar loop).  No AVX-512 or NEON intrinsics yet.  The flags
+       are tested once per block outside the lane arithmetic (constant and
+       run-time flags measure the same).
 
    C++ AND GLM
      In C++ the same header also offers overloads in namespace rtri taking
@@ -197,8 +203,8 @@
                                 gives no memory (define both or neither;
                                 default malloc and free from <stdlib.h>)
      RTRI_NO_BATCH              leave out the batch section
-     RTRI_NO_SIMD               force the portable batch path; this version
-                                has only that path, so it changes nothing yet
+     RTRI_NO_SIMD               force the portable batch path (no AVX2
+                                intrinsics even where __AVX2__ is defined)
 
    REVISION HISTORY
      0.1.0  Moller-Trumbore, plane, watertight; float and double; GLM.
@@ -773,9 +779,124 @@ RTRI_DEF rtri_vec3##S rtri__lane_##S(const T *b, size_t c, size_t k)          \
                          b[(c + 2) * RTRI__W_##S + k]);                       \
 }                                                                             \
                                                                               \
-/* Shared tail of the three queries.  m[] marks the lanes of block bl that   \
-   may hit; each is confirmed, in index order, by the scalar routine CALL    \
-   (which writes h), exactly as the loop  if (hit) ray.tmax = h.t  would.  */ \
+/* Per-block lane masks, bit k = lane k may hit.  Portable forms: loops the   \
+   compiler vectorizes; AVX2 forms (rtri__vmask_*) below. */                  \
+RTRI_DEF unsigned rtri__pmask_moller_##S(const T *b, const rtri_ray##S *rp,   \
+                                         int cb, int cf)                      \
+{                                                                             \
+    rtri_ray##S ray = *rp;                                                    \
+    unsigned mask = 0;                                                        \
+    size_t k;                                                                 \
+        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
+        /* rtri_moller_##S's combined test, statement for statement: a lane  \
+           and the scalar routine agree to the bit under the same flags */    \
+        for (k = 0; k < RTRI__W_##S; k++) {                                   \
+            rtri_vec3##S v0 = rtri__lane_##S(b, 0, k);                        \
+            rtri_vec3##S e1 = rtri__sub_##S(rtri__lane_##S(b, 3, k), v0);     \
+            rtri_vec3##S e2 = rtri__sub_##S(rtri__lane_##S(b, 6, k), v0);     \
+            rtri_vec3##S p = rtri__cross_##S(ray.dir, e2);                    \
+            rtri_vec3##S s = rtri__sub_##S(ray.org, v0);                      \
+            rtri_vec3##S q = rtri__cross_##S(s, e1);                          \
+            T det = rtri__dot_##S(e1, p);                                     \
+            int front = det > 0;                                              \
+            T sgn = rtri__sign_##S(det), adet = rtri__abs_##S(det);           \
+            T u = sgn * rtri__dot_##S(s, p);                                  \
+            T v = sgn * rtri__dot_##S(ray.dir, q);                            \
+            T tn = sgn * rtri__dot_##S(e2, q);                                \
+            m[k] = (adet > 0) & (adet <= RTRI__MAX_##S) & (u >= 0) &          \
+                   (v >= 0) & (u + v <= adet) & (tn > ray.tmin * adet) &      \
+                   (tn < ray.tmax * adet) & !((cb & !front) | (cf & front));  \
+            any |= m[k]; /* in the loop: measured 7% faster than after it */  \
+        }                                                                     \
+    if (any)                                                                  \
+        for (k = 0; k < RTRI__W_##S; k++) mask |= (unsigned)(m[k] != 0) << k; \
+    return mask;                                                              \
+}                                                                             \
+                                                                              \
+                                                                              \
+RTRI_DEF unsigned rtri__pmask_plane_##S(const T *b, const rtri_ray##S *rp,    \
+                                        int cb, int cf)                       \
+{                                                                             \
+    rtri_ray##S ray = *rp;                                                    \
+    unsigned mask = 0;                                                        \
+    size_t k;                                                                 \
+        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
+        /* rtri_plane_##S's arithmetic, statement for statement */            \
+        for (k = 0; k < RTRI__W_##S; k++) {                                   \
+            rtri_vec3##S n = rtri__lane_##S(b, 0, k);                         \
+            rtri_vec3##S q = rtri__sub_##S(rtri__lane_##S(b, 3, k), ray.org), p; \
+            T num = rtri__dot_##S(n, q);                                      \
+            T det = rtri__dot_##S(n, ray.dir);                                \
+            T t = num / det, u, v;                                            \
+            int front = det < 0;                                              \
+            p = rtri_vec3_##S(t * ray.dir.x - q.x, t * ray.dir.y - q.y,       \
+                              t * ray.dir.z - q.z);                           \
+            u = rtri__dot_##S(rtri__lane_##S(b, 6, k), p);                    \
+            v = rtri__dot_##S(rtri__lane_##S(b, 9, k), p);                    \
+            m[k] = (t > ray.tmin) & (t < ray.tmax) & (u >= 0) & (v >= 0) &    \
+                   (u + v <= 1) & !((cb & !front) | (cf & front));            \
+            any |= m[k];                                                      \
+        }                                                                     \
+    if (any)                                                                  \
+        for (k = 0; k < RTRI__W_##S; k++) mask |= (unsigned)(m[k] != 0) << k; \
+    return mask;                                                              \
+}                                                                             \
+                                                                              \
+                                                                              \
+/* Watertight lane filter, proved conservative: it rejects a triangle only    \
+   when two edge functions certainly have opposite signs in                   \
+   rtri__wt_test_##S.  a, b, c (vertex - origin) are single subtractions, so  \
+   lane and scalar agree on them; let m = max |a|,|b|,|c|, u the unit         \
+   roundoff, |sx|, |sy| <= 1 + 2u.  x = a - sx c is within 3.01 u m of exact, \
+   fused or not, so lane and scalar x differ by <= 6.02 u m, |x| <= 2.01 m.   \
+   The scalar edge (exact sign) and the lane's exact edge differ by           \
+   <= 2*2*2.01m*6.02um = 48.5 u m^2; the lane's rounded edge adds             \
+   <= 16.3 u m^2: 64.8 u m^2 < 80 u m^2 = the bound (16 subnormal steps       \
+   cover products that underflow; m^2 overflowing makes the bound inf; a      \
+   NaN makes its edges uncertain).  Survivors go to the exact scalar test. */ \
+RTRI_DEF unsigned rtri__pmask_wt_##S(const T *b, const rtri__wtray##S *rp,    \
+                                     size_t ox, size_t oy, size_t oz)         \
+{                                                                             \
+    const T gam = (T)(80.0 * RTRI__U_##S), tiny = (T)(16 * RTRI__TINY_##S);   \
+    const size_t w = (size_t)RTRI__W_##S;                                     \
+    rtri__wtray##S r = *rp;                                                   \
+    unsigned mask = 0;                                                        \
+    size_t k;                                                                 \
+        const T *X0 = b + ox, *Y0 = b + oy, *Z0 = b + oz;                     \
+        const T *X1 = X0 + 3 * w, *Y1 = Y0 + 3 * w, *Z1 = Z0 + 3 * w;         \
+        const T *X2 = X0 + 6 * w, *Y2 = Y0 + 6 * w, *Z2 = Z0 + 6 * w;         \
+        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
+        for (k = 0; k < RTRI__W_##S; k++) {                                   \
+            T a0 = X0[k] - r.ox, b0 = Y0[k] - r.oy, c0 = Z0[k] - r.oz;        \
+            T a1 = X1[k] - r.ox, b1 = Y1[k] - r.oy, c1 = Z1[k] - r.oz;        \
+            T a2 = X2[k] - r.ox, b2 = Y2[k] - r.oy, c2 = Z2[k] - r.oz;        \
+            T x0 = a0 - r.sx * c0, y0 = b0 - r.sy * c0;                       \
+            T x1 = a1 - r.sx * c1, y1 = b1 - r.sy * c1;                       \
+            T x2 = a2 - r.sx * c2, y2 = b2 - r.sy * c2;                       \
+            T e0 = x2 * y1 - y2 * x1, e1 = x0 * y2 - y0 * x2;                 \
+            T e2 = x1 * y0 - y1 * x0, mm = rtri__abs_##S(a0), g, bound;       \
+            g = rtri__abs_##S(b0); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(c0); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(a1); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(b1); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(c1); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(a2); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(b2); mm = g > mm ? g : mm;                      \
+            g = rtri__abs_##S(c2); mm = g > mm ? g : mm;                      \
+            bound = gam * mm * mm + tiny;                                     \
+            m[k] = !(((e0 > bound) | (e1 > bound) | (e2 > bound)) &           \
+                     ((e0 < -bound) | (e1 < -bound) | (e2 < -bound)));        \
+        }                                                                     \
+        for (k = 0; k < RTRI__W_##S; k++) any |= m[k];                        \
+    if (any)                                                                  \
+        for (k = 0; k < RTRI__W_##S; k++) mask |= (unsigned)(m[k] != 0) << k; \
+    return mask;                                                              \
+}                                                                             \
+                                                                              \
+                                                                              \
+/* Shared by the three queries: the lanes of a block whose mask bit is set \
+   are confirmed, in index order, by the scalar routine (which writes h),    \
+   exactly as the loop  if (hit) ray.tmax = h.t  would. */                   \
                                                                               \
 RTRI_DEF int rtri__batch_end_##S(int found, unsigned flags,                   \
                                  const rtri_hit##S *best, size_t besti,       \
@@ -804,31 +925,11 @@ RTRI_DEF int rtri_batch_moller_##S(const rtri_batch##S *set,                  \
     best.t = best.u = best.v = 0; best.front = 0;                             \
     for (bl = 0; bl < set->nblocks; bl++) {                                   \
         const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_VERTS); \
-        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
-        /* rtri_moller_##S's combined test, statement for statement: a lane  \
-           and the scalar routine agree to the bit under the same flags */    \
-        for (k = 0; k < RTRI__W_##S; k++) {                                   \
-            rtri_vec3##S v0 = rtri__lane_##S(b, 0, k);                        \
-            rtri_vec3##S e1 = rtri__sub_##S(rtri__lane_##S(b, 3, k), v0);     \
-            rtri_vec3##S e2 = rtri__sub_##S(rtri__lane_##S(b, 6, k), v0);     \
-            rtri_vec3##S p = rtri__cross_##S(ray.dir, e2);                    \
-            rtri_vec3##S s = rtri__sub_##S(ray.org, v0);                      \
-            rtri_vec3##S q = rtri__cross_##S(s, e1);                          \
-            T det = rtri__dot_##S(e1, p);                                     \
-            int front = det > 0;                                              \
-            T sgn = rtri__sign_##S(det), adet = rtri__abs_##S(det);           \
-            T u = sgn * rtri__dot_##S(s, p);                                  \
-            T v = sgn * rtri__dot_##S(ray.dir, q);                            \
-            T tn = sgn * rtri__dot_##S(e2, q);                                \
-            m[k] = (adet > 0) & (adet <= RTRI__MAX_##S) & (u >= 0) &          \
-                   (v >= 0) & (u + v <= adet) & (tn > ray.tmin * adet) &      \
-                   (tn < ray.tmax * adet) & !((cb & !front) | (cf & front));  \
-        }                                                                     \
-        for (k = 0; k < RTRI__W_##S; k++) any |= m[k];                        \
-        if (!any) continue;                                                   \
+        unsigned mask = RTRI__BMASK(moller, S)(b, &ray, cb, cf);              \
+        if (!mask) continue;                                                  \
         for (k = 0; k < RTRI__W_##S; k++) {                                   \
             size_t i = bl * RTRI__W_##S + k;                                  \
-            if (!m[k] || i >= set->count) continue;                           \
+            if (!((mask >> k) & 1u) || i >= set->count) continue;             \
             if (rtri_moller_##S(&ray, rtri__lane_##S(b, 0, k),                \
                                 rtri__lane_##S(b, 3, k),                      \
                                 rtri__lane_##S(b, 6, k), cull, &h)) {         \
@@ -858,28 +959,12 @@ RTRI_DEF int rtri_batch_plane_##S(const rtri_batch##S *set,                   \
     best.t = best.u = best.v = 0; best.front = 0;                             \
     for (bl = 0; bl < set->nblocks; bl++) {                                   \
         const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_PLANE); \
-        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
-        /* rtri_plane_##S's arithmetic, statement for statement */            \
-        for (k = 0; k < RTRI__W_##S; k++) {                                   \
-            rtri_vec3##S n = rtri__lane_##S(b, 0, k);                         \
-            rtri_vec3##S q = rtri__sub_##S(rtri__lane_##S(b, 3, k), ray.org), p; \
-            T num = rtri__dot_##S(n, q);                                      \
-            T det = rtri__dot_##S(n, ray.dir);                                \
-            T t = num / det, u, v;                                            \
-            int front = det < 0;                                              \
-            p = rtri_vec3_##S(t * ray.dir.x - q.x, t * ray.dir.y - q.y,       \
-                              t * ray.dir.z - q.z);                           \
-            u = rtri__dot_##S(rtri__lane_##S(b, 6, k), p);                    \
-            v = rtri__dot_##S(rtri__lane_##S(b, 9, k), p);                    \
-            m[k] = (t > ray.tmin) & (t < ray.tmax) & (u >= 0) & (v >= 0) &    \
-                   (u + v <= 1) & !((cb & !front) | (cf & front));            \
-        }                                                                     \
-        for (k = 0; k < RTRI__W_##S; k++) any |= m[k];                        \
-        if (!any) continue;                                                   \
+        unsigned mask = RTRI__BMASK(plane, S)(b, &ray, cb, cf);               \
+        if (!mask) continue;                                                  \
         for (k = 0; k < RTRI__W_##S; k++) {                                   \
             size_t i = bl * RTRI__W_##S + k;                                  \
             rtri_plane##S tri;                                                \
-            if (!m[k] || i >= set->count) continue;                           \
+            if (!((mask >> k) & 1u) || i >= set->count) continue;             \
             tri.n = rtri__lane_##S(b, 0, k); tri.a = rtri__lane_##S(b, 3, k); \
             tri.n1 = rtri__lane_##S(b, 6, k); tri.n2 = rtri__lane_##S(b, 9, k); \
             if (rtri_plane_##S(&ray, &tri, cull, &h)) {                       \
@@ -899,18 +984,6 @@ RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
                                        size_t *index)                         \
 {                                                                             \
     const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);         \
-    /* Lane filter, proved conservative: it rejects a triangle only when two \
-       edge functions certainly have opposite signs in rtri__wt_test_##S.    \
-       a, b, c (vertex - origin) are single subtractions, so lane and scalar \
-       agree on them; let m = max |a|,|b|,|c|, u the unit roundoff, |sx|,    \
-       |sy| <= 1 + 2u.  x = a - sx c is within 3.01 u m of exact, fused      \
-       or not, so lane and scalar x differ by <= 6.02 u m, |x| <= 2.01 m.    \
-       The scalar edge (exact sign) and the lane's exact edge differ by      \
-       <= 2*2*2.01m*6.02um = 48.5 u m^2; the lane's rounded edge adds        \
-       <= 16.3 u m^2: 64.8 u m^2 < 80 u m^2 = the bound (16 subnormal steps  \
-       cover products that underflow; m^2 overflowing makes the bound inf). \
-       Triangles passing it go to the exact scalar test. */                   \
-    const T gam = (T)(80.0 * RTRI__U_##S), tiny = (T)(16 * RTRI__TINY_##S);   \
     rtri_ray##S ray;                                                          \
     rtri__wtray##S r;                                                         \
     rtri_hit##S h, best;                                                      \
@@ -925,36 +998,11 @@ RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
     best.t = best.u = best.v = 0; best.front = 0;                             \
     for (bl = 0; bl < set->nblocks; bl++) {                                   \
         const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_VERTS); \
-        const T *X0 = b + ox, *Y0 = b + oy, *Z0 = b + oz;                     \
-        const T *X1 = X0 + 3 * w, *Y1 = Y0 + 3 * w, *Z1 = Z0 + 3 * w;         \
-        const T *X2 = X0 + 6 * w, *Y2 = Y0 + 6 * w, *Z2 = Z0 + 6 * w;         \
-        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
-        for (k = 0; k < RTRI__W_##S; k++) {                                   \
-            T a0 = X0[k] - r.ox, b0 = Y0[k] - r.oy, c0 = Z0[k] - r.oz;        \
-            T a1 = X1[k] - r.ox, b1 = Y1[k] - r.oy, c1 = Z1[k] - r.oz;        \
-            T a2 = X2[k] - r.ox, b2 = Y2[k] - r.oy, c2 = Z2[k] - r.oz;        \
-            T x0 = a0 - r.sx * c0, y0 = b0 - r.sy * c0;                       \
-            T x1 = a1 - r.sx * c1, y1 = b1 - r.sy * c1;                       \
-            T x2 = a2 - r.sx * c2, y2 = b2 - r.sy * c2;                       \
-            T e0 = x2 * y1 - y2 * x1, e1 = x0 * y2 - y0 * x2;                 \
-            T e2 = x1 * y0 - y1 * x0, mm = rtri__abs_##S(a0), g, bound;       \
-            g = rtri__abs_##S(b0); mm = g > mm ? g : mm;                      \
-            g = rtri__abs_##S(c0); mm = g > mm ? g : mm;                      \
-            g = rtri__abs_##S(a1); mm = g > mm ? g : mm;                      \
-            g = rtri__abs_##S(b1); mm = g > mm ? g : mm;                      \
-            g = rtri__abs_##S(c1); mm = g > mm ? g : mm;                      \
-            g = rtri__abs_##S(a2); mm = g > mm ? g : mm;                      \
-            g = rtri__abs_##S(b2); mm = g > mm ? g : mm;                      \
-            g = rtri__abs_##S(c2); mm = g > mm ? g : mm;                      \
-            bound = gam * mm * mm + tiny;                                     \
-            m[k] = !(((e0 > bound) | (e1 > bound) | (e2 > bound)) &           \
-                     ((e0 < -bound) | (e1 < -bound) | (e2 < -bound)));        \
-        }                                                                     \
-        for (k = 0; k < RTRI__W_##S; k++) any |= m[k];                        \
-        if (!any) continue;                                                   \
+        unsigned mask = RTRI__BMASK(wt, S)(b, &r, ox, oy, oz);                \
+        if (!mask) continue;                                                  \
         for (k = 0; k < RTRI__W_##S; k++) {                                   \
             size_t i = bl * RTRI__W_##S + k;                                  \
-            if (!m[k] || i >= set->count) continue;                           \
+            if (!((mask >> k) & 1u) || i >= set->count) continue;             \
             if (rtri__wt_test_##S(&r, &ray, rtri__lane_##S(b, 0, k),          \
                                   rtri__lane_##S(b, 3, k),                    \
                                   rtri__lane_##S(b, 6, k), cull, &h)) {       \
@@ -967,6 +1015,208 @@ RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
 done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
 }
+
+/* The explicit path: AVX2 (x86-64, chosen at compile time by __AVX2__, e.g.
+   -march=native or -mavx2; RTRI_NO_SIMD turns it off).  Same per-block masks
+   as the portable loops, with a movemask instead of a lane array.  Moller
+   and plane use the scalar routines' operations in the same order; the
+   watertight filter is the conservative one, which holds however the
+   compiler contracts. */
+#if defined(__AVX2__) && !defined(RTRI_NO_SIMD)
+#include <immintrin.h>
+#define RTRI_BATCH_PATH "avx2"
+#define RTRI__BMASK(name, S) rtri__vmask_##name##_##S
+#define RTRI__VT_f __m256
+#define RTRI__VT_d __m256d
+#define RTRI__VL_f 8
+#define RTRI__VL_d 4
+#define RTRI__VSET_f _mm256_set1_ps
+#define RTRI__VSET_d _mm256_set1_pd
+#define RTRI__VLD_f _mm256_load_ps
+#define RTRI__VLD_d _mm256_load_pd
+#define RTRI__VADD_f _mm256_add_ps
+#define RTRI__VADD_d _mm256_add_pd
+#define RTRI__VSUB_f _mm256_sub_ps
+#define RTRI__VSUB_d _mm256_sub_pd
+#define RTRI__VMUL_f _mm256_mul_ps
+#define RTRI__VMUL_d _mm256_mul_pd
+#define RTRI__VDIV_f _mm256_div_ps
+#define RTRI__VDIV_d _mm256_div_pd
+#define RTRI__VAND_f _mm256_and_ps
+#define RTRI__VAND_d _mm256_and_pd
+#define RTRI__VOR_f _mm256_or_ps
+#define RTRI__VOR_d _mm256_or_pd
+#define RTRI__VANDN_f _mm256_andnot_ps /* ~a & b */
+#define RTRI__VANDN_d _mm256_andnot_pd
+#define RTRI__VMAX_f _mm256_max_ps
+#define RTRI__VMAX_d _mm256_max_pd
+#define RTRI__VCMP_f _mm256_cmp_ps
+#define RTRI__VCMP_d _mm256_cmp_pd
+#define RTRI__VMSK_f _mm256_movemask_ps
+#define RTRI__VMSK_d _mm256_movemask_pd
+/* C's <, >, <=, >= : false when either side is NaN (ordered, quiet) */
+#define RTRI__GT _CMP_GT_OQ
+#define RTRI__LT _CMP_LT_OQ
+#define RTRI__GE _CMP_GE_OQ
+#define RTRI__LE _CMP_LE_OQ
+#define RTRI__DEFINE_BATCH_AVX2(T, S)                                         \
+RTRI_DEF RTRI__VT_##S rtri__vdot_##S(RTRI__VT_##S ax, RTRI__VT_##S ay, RTRI__VT_##S az, \
+                                     RTRI__VT_##S bx, RTRI__VT_##S by, RTRI__VT_##S bz) \
+{ /* (ax*bx + ay*by) + az*bz, as rtri__dot_##S */                             \
+    return RTRI__VADD_##S(RTRI__VADD_##S(RTRI__VMUL_##S(ax, bx), RTRI__VMUL_##S(ay, by)), \
+                          RTRI__VMUL_##S(az, bz));                            \
+}                                                                             \
+RTRI_DEF RTRI__VT_##S rtri__vcull_##S(RTRI__VT_##S ok, RTRI__VT_##S front, int cb, int cf) \
+{ /* drops back faces if cb, front faces if cf */                             \
+    if (cb) ok = RTRI__VAND_##S(ok, front);                                   \
+    if (cf) ok = RTRI__VANDN_##S(front, ok);                                  \
+    return ok;                                                                \
+}                                                                             \
+RTRI_DEF unsigned rtri__vmask_moller_##S(const T *b, const rtri_ray##S *ray, int cb, int cf) \
+{                                                                             \
+    const RTRI__VT_##S ox = RTRI__VSET_##S(ray->org.x), oy = RTRI__VSET_##S(ray->org.y); \
+    const RTRI__VT_##S oz = RTRI__VSET_##S(ray->org.z), dx = RTRI__VSET_##S(ray->dir.x); \
+    const RTRI__VT_##S dy = RTRI__VSET_##S(ray->dir.y), dz = RTRI__VSET_##S(ray->dir.z); \
+    const RTRI__VT_##S tmin = RTRI__VSET_##S(ray->tmin), tmax = RTRI__VSET_##S(ray->tmax); \
+    const RTRI__VT_##S zero = RTRI__VSET_##S((T)0), one = RTRI__VSET_##S((T)1); \
+    const RTRI__VT_##S sign = RTRI__VSET_##S((T)-0.0), big = RTRI__VSET_##S(RTRI__MAX_##S); \
+    const size_t w = (size_t)RTRI__W_##S;                                     \
+    unsigned mask = 0;                                                        \
+    size_t h;                                                                 \
+    for (h = 0; h < w; h += RTRI__VL_##S) {                                   \
+        RTRI__VT_##S v0x = RTRI__VLD_##S(b + h), v0y = RTRI__VLD_##S(b + w + h); \
+        RTRI__VT_##S v0z = RTRI__VLD_##S(b + 2 * w + h);                      \
+        RTRI__VT_##S e1x = RTRI__VSUB_##S(RTRI__VLD_##S(b + 3 * w + h), v0x); \
+        RTRI__VT_##S e1y = RTRI__VSUB_##S(RTRI__VLD_##S(b + 4 * w + h), v0y); \
+        RTRI__VT_##S e1z = RTRI__VSUB_##S(RTRI__VLD_##S(b + 5 * w + h), v0z); \
+        RTRI__VT_##S e2x = RTRI__VSUB_##S(RTRI__VLD_##S(b + 6 * w + h), v0x); \
+        RTRI__VT_##S e2y = RTRI__VSUB_##S(RTRI__VLD_##S(b + 7 * w + h), v0y); \
+        RTRI__VT_##S e2z = RTRI__VSUB_##S(RTRI__VLD_##S(b + 8 * w + h), v0z); \
+        /* p = dir x e2, s = org - v0, q = s x e1 */                          \
+        RTRI__VT_##S px = RTRI__VSUB_##S(RTRI__VMUL_##S(dy, e2z), RTRI__VMUL_##S(dz, e2y)); \
+        RTRI__VT_##S py = RTRI__VSUB_##S(RTRI__VMUL_##S(dz, e2x), RTRI__VMUL_##S(dx, e2z)); \
+        RTRI__VT_##S pz = RTRI__VSUB_##S(RTRI__VMUL_##S(dx, e2y), RTRI__VMUL_##S(dy, e2x)); \
+        RTRI__VT_##S sx = RTRI__VSUB_##S(ox, v0x), sy = RTRI__VSUB_##S(oy, v0y); \
+        RTRI__VT_##S sz = RTRI__VSUB_##S(oz, v0z);                            \
+        RTRI__VT_##S qx = RTRI__VSUB_##S(RTRI__VMUL_##S(sy, e1z), RTRI__VMUL_##S(sz, e1y)); \
+        RTRI__VT_##S qy = RTRI__VSUB_##S(RTRI__VMUL_##S(sz, e1x), RTRI__VMUL_##S(sx, e1z)); \
+        RTRI__VT_##S qz = RTRI__VSUB_##S(RTRI__VMUL_##S(sx, e1y), RTRI__VMUL_##S(sy, e1x)); \
+        RTRI__VT_##S det = rtri__vdot_##S(e1x, e1y, e1z, px, py, pz);         \
+        RTRI__VT_##S sgn = RTRI__VOR_##S(RTRI__VAND_##S(det, sign), one); /* copysign */ \
+        RTRI__VT_##S adet = RTRI__VANDN_##S(sign, det);                   /* fabs */ \
+        RTRI__VT_##S u = RTRI__VMUL_##S(sgn, rtri__vdot_##S(sx, sy, sz, px, py, pz)); \
+        RTRI__VT_##S v = RTRI__VMUL_##S(sgn, rtri__vdot_##S(dx, dy, dz, qx, qy, qz)); \
+        RTRI__VT_##S tn = RTRI__VMUL_##S(sgn, rtri__vdot_##S(e2x, e2y, e2z, qx, qy, qz)); \
+        RTRI__VT_##S ok = RTRI__VAND_##S(RTRI__VCMP_##S(adet, zero, RTRI__GT), \
+                                         RTRI__VCMP_##S(adet, big, RTRI__LE)); \
+        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(u, zero, RTRI__GE));           \
+        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(v, zero, RTRI__GE));           \
+        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(RTRI__VADD_##S(u, v), adet, RTRI__LE)); \
+        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(tn, RTRI__VMUL_##S(tmin, adet), RTRI__GT)); \
+        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(tn, RTRI__VMUL_##S(tmax, adet), RTRI__LT)); \
+        ok = rtri__vcull_##S(ok, RTRI__VCMP_##S(det, zero, RTRI__GT), cb, cf); \
+        mask |= (unsigned)RTRI__VMSK_##S(ok) << h;                            \
+    }                                                                         \
+    return mask;                                                              \
+}                                                                             \
+RTRI_DEF unsigned rtri__vmask_plane_##S(const T *b, const rtri_ray##S *ray, int cb, int cf) \
+{                                                                             \
+    const RTRI__VT_##S ox = RTRI__VSET_##S(ray->org.x), oy = RTRI__VSET_##S(ray->org.y); \
+    const RTRI__VT_##S oz = RTRI__VSET_##S(ray->org.z), dx = RTRI__VSET_##S(ray->dir.x); \
+    const RTRI__VT_##S dy = RTRI__VSET_##S(ray->dir.y), dz = RTRI__VSET_##S(ray->dir.z); \
+    const RTRI__VT_##S tmin = RTRI__VSET_##S(ray->tmin), tmax = RTRI__VSET_##S(ray->tmax); \
+    const RTRI__VT_##S zero = RTRI__VSET_##S((T)0), one = RTRI__VSET_##S((T)1); \
+    const size_t w = (size_t)RTRI__W_##S;                                     \
+    unsigned mask = 0;                                                        \
+    size_t h;                                                                 \
+    for (h = 0; h < w; h += RTRI__VL_##S) {                                   \
+        RTRI__VT_##S nx = RTRI__VLD_##S(b + h), ny = RTRI__VLD_##S(b + w + h); \
+        RTRI__VT_##S nz = RTRI__VLD_##S(b + 2 * w + h);                       \
+        RTRI__VT_##S qx = RTRI__VSUB_##S(RTRI__VLD_##S(b + 3 * w + h), ox);   \
+        RTRI__VT_##S qy = RTRI__VSUB_##S(RTRI__VLD_##S(b + 4 * w + h), oy);   \
+        RTRI__VT_##S qz = RTRI__VSUB_##S(RTRI__VLD_##S(b + 5 * w + h), oz);   \
+        RTRI__VT_##S num = rtri__vdot_##S(nx, ny, nz, qx, qy, qz);            \
+        RTRI__VT_##S det = rtri__vdot_##S(nx, ny, nz, dx, dy, dz);            \
+        RTRI__VT_##S t = RTRI__VDIV_##S(num, det);                            \
+        RTRI__VT_##S px = RTRI__VSUB_##S(RTRI__VMUL_##S(t, dx), qx);          \
+        RTRI__VT_##S py = RTRI__VSUB_##S(RTRI__VMUL_##S(t, dy), qy);          \
+        RTRI__VT_##S pz = RTRI__VSUB_##S(RTRI__VMUL_##S(t, dz), qz);          \
+        RTRI__VT_##S u = rtri__vdot_##S(RTRI__VLD_##S(b + 6 * w + h), RTRI__VLD_##S(b + 7 * w + h), \
+                                        RTRI__VLD_##S(b + 8 * w + h), px, py, pz); \
+        RTRI__VT_##S v = rtri__vdot_##S(RTRI__VLD_##S(b + 9 * w + h), RTRI__VLD_##S(b + 10 * w + h), \
+                                        RTRI__VLD_##S(b + 11 * w + h), px, py, pz); \
+        RTRI__VT_##S ok = RTRI__VAND_##S(RTRI__VCMP_##S(t, tmin, RTRI__GT),   \
+                                         RTRI__VCMP_##S(t, tmax, RTRI__LT));  \
+        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(u, zero, RTRI__GE));           \
+        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(v, zero, RTRI__GE));           \
+        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(RTRI__VADD_##S(u, v), one, RTRI__LE)); \
+        ok = rtri__vcull_##S(ok, RTRI__VCMP_##S(det, zero, RTRI__LT), cb, cf); \
+        mask |= (unsigned)RTRI__VMSK_##S(ok) << h;                            \
+    }                                                                         \
+    return mask;                                                              \
+}                                                                             \
+/* the conservative filter of rtri__pmask_wt_##S (derivation there) */        \
+RTRI_DEF unsigned rtri__vmask_wt_##S(const T *b, const rtri__wtray##S *r, size_t ox, \
+                                     size_t oy, size_t oz)                    \
+{                                                                             \
+    const RTRI__VT_##S gam = RTRI__VSET_##S((T)(80.0 * RTRI__U_##S));         \
+    const RTRI__VT_##S tiny = RTRI__VSET_##S((T)(16 * RTRI__TINY_##S));       \
+    const RTRI__VT_##S sign = RTRI__VSET_##S((T)-0.0);                        \
+    const RTRI__VT_##S rox = RTRI__VSET_##S(r->ox), roy = RTRI__VSET_##S(r->oy); \
+    const RTRI__VT_##S roz = RTRI__VSET_##S(r->oz), rsx = RTRI__VSET_##S(r->sx); \
+    const RTRI__VT_##S rsy = RTRI__VSET_##S(r->sy);                           \
+    const size_t w = (size_t)RTRI__W_##S;                                     \
+    unsigned mask = 0;                                                        \
+    size_t h;                                                                 \
+    for (h = 0; h < w; h += RTRI__VL_##S) {                                   \
+        RTRI__VT_##S a0 = RTRI__VSUB_##S(RTRI__VLD_##S(b + ox + h), rox);     \
+        RTRI__VT_##S b0 = RTRI__VSUB_##S(RTRI__VLD_##S(b + oy + h), roy);     \
+        RTRI__VT_##S c0 = RTRI__VSUB_##S(RTRI__VLD_##S(b + oz + h), roz);     \
+        RTRI__VT_##S a1 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 3 * w + ox + h), rox); \
+        RTRI__VT_##S b1 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 3 * w + oy + h), roy); \
+        RTRI__VT_##S c1 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 3 * w + oz + h), roz); \
+        RTRI__VT_##S a2 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 6 * w + ox + h), rox); \
+        RTRI__VT_##S b2 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 6 * w + oy + h), roy); \
+        RTRI__VT_##S c2 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 6 * w + oz + h), roz); \
+        RTRI__VT_##S x0 = RTRI__VSUB_##S(a0, RTRI__VMUL_##S(rsx, c0));        \
+        RTRI__VT_##S y0 = RTRI__VSUB_##S(b0, RTRI__VMUL_##S(rsy, c0));        \
+        RTRI__VT_##S x1 = RTRI__VSUB_##S(a1, RTRI__VMUL_##S(rsx, c1));        \
+        RTRI__VT_##S y1 = RTRI__VSUB_##S(b1, RTRI__VMUL_##S(rsy, c1));        \
+        RTRI__VT_##S x2 = RTRI__VSUB_##S(a2, RTRI__VMUL_##S(rsx, c2));        \
+        RTRI__VT_##S y2 = RTRI__VSUB_##S(b2, RTRI__VMUL_##S(rsy, c2));        \
+        RTRI__VT_##S e0 = RTRI__VSUB_##S(RTRI__VMUL_##S(x2, y1), RTRI__VMUL_##S(y2, x1)); \
+        RTRI__VT_##S e1 = RTRI__VSUB_##S(RTRI__VMUL_##S(x0, y2), RTRI__VMUL_##S(y0, x2)); \
+        RTRI__VT_##S e2 = RTRI__VSUB_##S(RTRI__VMUL_##S(x1, y0), RTRI__VMUL_##S(y1, x0)); \
+        RTRI__VT_##S mm = RTRI__VMAX_##S(RTRI__VANDN_##S(sign, a0), RTRI__VANDN_##S(sign, b0)); \
+        RTRI__VT_##S bound, nbound, pos, neg;                                 \
+        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, c0));                   \
+        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, a1));                   \
+        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, b1));                   \
+        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, c1));                   \
+        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, a2));                   \
+        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, b2));                   \
+        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, c2));                   \
+        bound = RTRI__VADD_##S(RTRI__VMUL_##S(RTRI__VMUL_##S(gam, mm), mm), tiny); \
+        nbound = RTRI__VOR_##S(bound, sign); /* -bound */                     \
+        pos = RTRI__VOR_##S(RTRI__VOR_##S(RTRI__VCMP_##S(e0, bound, RTRI__GT), \
+                                          RTRI__VCMP_##S(e1, bound, RTRI__GT)), \
+                            RTRI__VCMP_##S(e2, bound, RTRI__GT));             \
+        neg = RTRI__VOR_##S(RTRI__VOR_##S(RTRI__VCMP_##S(e0, nbound, RTRI__LT), \
+                                          RTRI__VCMP_##S(e1, nbound, RTRI__LT)), \
+                            RTRI__VCMP_##S(e2, nbound, RTRI__LT));            \
+        /* keep unless an edge is surely positive and another surely negative */ \
+        mask |= (unsigned)(~RTRI__VMSK_##S(RTRI__VAND_##S(pos, neg)) &        \
+                           ((1 << RTRI__VL_##S) - 1)) << h;                   \
+    }                                                                         \
+    return mask;                                                              \
+}
+
+RTRI__DEFINE_BATCH_AVX2(float, f)
+RTRI__DEFINE_BATCH_AVX2(double, d)
+#else
+#define RTRI_BATCH_PATH "portable"
+#define RTRI__BMASK(name, S) rtri__pmask_##name##_##S
+#endif
 
 RTRI__DEFINE_BATCH(float, f)
 RTRI__DEFINE_BATCH(double, d)

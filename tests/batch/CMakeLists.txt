@@ -1,7 +1,9 @@
 # Batch routines (issue 5): every batch query against the scalar routine in a
 # loop, float and double, in three builds:
 #   test_batch_{f,d}         default flags, no FMA contraction: bitwise equal
-#   test_batch_native_{f,d}  -march=native (AVX2 lanes here), no contraction: bitwise equal
+#   test_batch_native_{f,d}  -march=native (the AVX2 path here), no contraction: bitwise equal
+#   test_batch_nosimd_{f,d}  -march=native -DRTRI_NO_SIMD: the portable path, vectorized
+#                            by the compiler for the same machine: bitwise equal
 #   test_batch_fma_{f,d}     -march=native -ffp-contract=fast: the watertight batch
 #                            bitwise equal and leak-free; Moller/plane differences printed
 include(CheckCCompilerFlag)
@@ -38,6 +40,8 @@ foreach(p f d)
   endif()
   if(RTRI_BATCH_HAS_MARCH_NATIVE AND RTRI_BATCH_HAS_FP_CONTRACT)
     rtri_batch_test(test_batch_native_${p} ${p} -march=native -ffp-contract=off)
+    rtri_batch_test(test_batch_nosimd_${p} ${p} -march=native -ffp-contract=off)
+    target_compile_definitions(test_batch_nosimd_${p} PRIVATE RTRI_NO_SIMD)
     rtri_batch_test(test_batch_fma_${p} ${p} -march=native -ffp-contract=fast)
     target_compile_definitions(test_batch_fma_${p} PRIVATE RTRI_TEST_CONTRACTED)
   else()

@@ -548,6 +548,85 @@ static void test_build(void)
     mesh_free(&m);
 }
 
+/* ---- the watertight lane filter itself: never drops a scalar hit ----
+   Rays aimed at an edge make its edge function tiny, where the lanes' T
+   arithmetic can get the sign wrong; the derived bound must keep every
+   triangle the scalar test accepts.  Both forms are checked (portable and,
+   when compiled in, AVX2), and the test counts how often the bound was
+   what saved the hit, to show the data reaches that case (it does in the
+   FMA-contracted build; see below). */
+/* does this build fuse a*b - c into an FMA?  With a = 1 + 2^-h (h = 12 for
+   float, 27 for double), a*a - (1 + 2^(1-h)) is 2^-2h fused and 0 rounded.
+   gcc fuses only when optimizing. */
+static volatile double fuse_e = sizeof(real) == 4 ? 1.0 / 4096 : 1.0 / 134217728;
+static int fuses(void)
+{
+    real a = (real)(1 + fuse_e), c = (real)(1 + 2 * fuse_e);
+    return a * a - c != 0;
+}
+
+static void test_wt_filter(void)
+{
+    enum { N = 20000 };
+    long scalar_hits = 0, saved = 0, i;
+    RT(batch) set;
+    unsigned char mem[4096];
+    for (i = 0; i < N; i++) {
+        double sp = urand(), sc = i % 3 == 0 ? 1e-3 : (i % 3 == 1 ? 1.0 : 1e4);
+        real xyz[9];
+        vec3 v0, v1, p, o;
+        ray_t ray;
+        RT(_wtray) r;
+        hit_t h;
+        int k, hit_s;
+        unsigned mp;
+        for (k = 0; k < 9; k++) xyz[k] = (real)(sc * urand());
+        v0 = R(vec3)(xyz[0], xyz[1], xyz[2]);
+        v1 = R(vec3)(xyz[3], xyz[4], xyz[5]);
+        p = V(sp * v0.x + (1 - sp) * v1.x, sp * v0.y + (1 - sp) * v1.y, sp * v0.z + (1 - sp) * v1.z);
+        o = V(sc * (urand() - 2), sc * (urand() - 2), sc * (urand() - 2));
+        ray = ray_towards(o, p);
+        if (R(batch_build)(&set, RTRI_BATCH_VERTS, xyz, 3, 0, NULL, 0, 1, mem, sizeof mem) != RTRI_BATCH_OK ||
+            !R(_wt_setup)(&r, &ray))
+            continue;
+        ray.tmin = -ray.tmax; /* the filter ignores t: look at the edges only */
+        hit_s = R(_wt_test)(&r, &ray, v0, v1, R(vec3)(xyz[6], xyz[7], xyz[8]), 0, &h);
+        {
+            size_t w = sizeof(real) == 4 ? RTRI__W_f : RTRI__W_d; /* lanes per block */
+            size_t ox = (size_t)r.kx * w, oy = (size_t)r.ky * w, oz = (size_t)r.kz * w;
+            mp = R(_pmask_wt)(set.blocks, &r, ox, oy, oz);
+#if defined(__AVX2__) && !defined(RTRI_NO_SIMD)
+            /* both filters are conservative; they need not agree elsewhere */
+            if (hit_s)
+                CHECK(R(_vmask_wt)(set.blocks, &r, ox, oy, oz) & 1u,
+                      "the AVX2 watertight filter dropped a scalar hit (ray %ld)", i);
+#endif
+        }
+        if (hit_s) {
+            /* the same edges in plain T arithmetic, without the bound */
+            real a[3], b[3], c[3], x[3], y[3], e[3];
+            const real *q[3] = {xyz, xyz + 3, xyz + 6};
+            for (k = 0; k < 3; k++) {
+                a[k] = q[k][r.kx] - r.ox; b[k] = q[k][r.ky] - r.oy; c[k] = q[k][r.kz] - r.oz;
+                x[k] = a[k] - r.sx * c[k]; y[k] = b[k] - r.sy * c[k];
+            }
+            e[0] = x[2] * y[1] - y[2] * x[1];
+            e[1] = x[0] * y[2] - y[0] * x[2];
+            e[2] = x[1] * y[0] - y[1] * x[0];
+            scalar_hits++;
+            if ((e[0] > 0 || e[1] > 0 || e[2] > 0) && (e[0] < 0 || e[1] < 0 || e[2] < 0)) saved++;
+            CHECK(mp & 1u, "the portable watertight filter dropped a scalar hit (ray %ld)", i);
+        }
+    }
+    printf("watertight filter: %ld edge-aimed scalar hits, %ld of them kept only by the bound\n",
+           scalar_hits, saved);
+    /* Without FMA contraction the plain edge never has the wrong strict sign
+       (rounding is monotonic and the difference of two close products is
+       exact), so the bound matters only where a*b - c*d is fused; the
+       contracted build must reach that case. */
+    if (contracted && fuses()) CHECK(saved > 0, "no test ray reached the case the bound exists for");
+}
+
 /* ---- the closed real meshes of ../shared/meshes (skipped when absent) ---- */
 #ifdef RTRI_TEST_MESH_DIR
 static void test_real_meshes(void)
@@ -676,6 +755,7 @@ int main(void)
     test_bad_rays();
     test_random_soups();
     test_icospheres();
+    test_wt_filter();
 #ifdef RTRI_TEST_MESH_DIR
     test_real_meshes();
 #else
@@ -688,6 +768,6 @@ int main(void)
             printf("  %-10s differing verdicts %ld, differing bits only %ld\n", method_name[mth],
                    n_verdict[mth], n_bits[mth]);
     }
-    snprintf(name, sizeof name, "test_batch (%s)", PREC);
+    snprintf(name, sizeof name, "test_batch (%s, %s path)", PREC, RTRI_BATCH_PATH);
     return rtri_test_summary(name);
 }
