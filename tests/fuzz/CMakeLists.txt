@@ -2,7 +2,7 @@
 # inputs) through the fuzz target in every build, with no fuzzing time; the
 # libFuzzer binary itself needs clang: target rtri_fuzz when the C compiler
 # is clang, otherwise use tests/fuzz/run_fuzz.sh (builds it with clang).
-file(GLOB RTRI_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*)
+file(GLOB RTRI_FUZZ_CORPUS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*)
 add_executable(fuzz_replay fuzz_rtri.c)
 target_compile_definitions(fuzz_replay PRIVATE RTRI_FUZZ_REPLAY)
 target_link_libraries(fuzz_replay PRIVATE rtri::rtri rtri_dev_flags)

@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Writes the seed corpus of fuzz_rtri.c (tests/fuzz/corpus/seed-*): a few
-hand-picked cases in every encoding.  Run from anywhere; overwrites seeds."""
+hand-picked cases in every encoding.  Run from anywhere; overwrites seeds.
+The corpus also holds cov-* files (a libFuzzer -merge=1 minimisation of a
+few minutes of fuzzing, kept for coverage) and regress-* files (inputs that
+once failed: keep them)."""
 import os, struct
 here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus")
 os.makedirs(here, exist_ok=True)
