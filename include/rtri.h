@@ -276,6 +276,42 @@ RTRI_DEF double rtri__edge_d(double a, double b, double c, double d)
 /* gamma(n) = n u / (1 - n u): bound on the relative error of n roundings */
 #define RTRI__GAMMA(S, n) ((n) * RTRI__U_##S / (1.0 - (n) * RTRI__U_##S))
 
+/* t where the ray org + t*dir meets the plane through p0 with normal
+   (p1-p0) x (p2-p0), in double, for the hit paths of Moller-Trumbore and the
+   watertight test: edges relative to p0 keep it accurate on slivers and far
+   from the coordinate origin, where e2.(s x e1)/det and sum(e_i z_i)/det
+   cancel.  *dt bounds its rounding error, derived from its own operations:
+   f = fl(p - p0): 1 rounding; n_k = f1_j f2_l - f1_l f2_j: <= 4 more on
+   N_k = |f1_j f2_l| + |f1_l f2_j|; num = n.q with q = fl(p0 - org) and
+   den = n.dir: 3 more each, on sum (N_k + |n_k|)|q_k| resp. |dir_k|;
+   t = num/den: |dt| <= (dnum + |t| dden) / (|den| - dden) + u|t|.
+   Returns 0 when |den| is within its error bound (the plane's tilt
+   against the ray is unknown). */
+RTRI_DEF int rtri__plane_t(double p0x, double p0y, double p0z, double p1x,
+                           double p1y, double p1z, double p2x, double p2y,
+                           double p2z, double ox, double oy, double oz,
+                           double dx, double dy, double dz, double *t,
+                           double *dt)
+{
+    double qx = p0x - ox, qy = p0y - oy, qz = p0z - oz;
+    double f1x = p1x - p0x, f1y = p1y - p0y, f1z = p1z - p0z;
+    double f2x = p2x - p0x, f2y = p2y - p0y, f2z = p2z - p0z;
+    double nx = f1y * f2z - f1z * f2y, ny = f1z * f2x - f1x * f2z;
+    double nz = f1x * f2y - f1y * f2x;
+    double bx = fabs(f1y * f2z) + fabs(f1z * f2y) + fabs(nx);
+    double by = fabs(f1z * f2x) + fabs(f1x * f2z) + fabs(ny);
+    double bz = fabs(f1x * f2y) + fabs(f1y * f2x) + fabs(nz);
+    double num = nx * qx + ny * qy + nz * qz;
+    double den = nx * dx + ny * dy + nz * dz;
+    double dnum = RTRI__GAMMA(d, 9) * (bx * fabs(qx) + by * fabs(qy) + bz * fabs(qz));
+    double dden = RTRI__GAMMA(d, 8) * (bx * fabs(dx) + by * fabs(dy) + bz * fabs(dz));
+    if (!(fabs(den) > dden)) return 0;
+    *t = num / den;
+    *dt = (dnum + fabs(*t) * dden) / (fabs(den) - dden) * (1.0 + RTRI__GAMMA(d, 2)) +
+          RTRI__U_d * fabs(*t);
+    return 1;
+}
+
 /* ---- everything else: one body, generated for float and double ---- */
 
 #define RTRI__DEFINE_TYPES(T, S)                                              \
@@ -400,8 +436,19 @@ RTRI_DEF int rtri_moller_##S(const rtri_ray##S *ray, rtri_vec3##S v0,         \
     if (flags & RTRI_CULL_BACK) ok &= front;                                  \
     if (flags & RTRI_CULL_FRONT) ok &= !front;                                \
     if (!ok) return 0;                                                        \
-    t = tn / adet; /* the products above may round: test t itself again */    \
-    if (!(t > ray->tmin && t < ray->tmax)) return 0;                          \
+    /* hit path: e2.(s x e1)/det cancels on caps and long rays; report t of   \
+       the triangle's plane instead (rtri__plane_t), falling back to it only  \
+       when that plane's tilt against the ray is lost in rounding */          \
+    {                                                                         \
+        double tp, dtp;                                                       \
+        if (rtri__plane_t(v0.x, v0.y, v0.z, v1.x, v1.y, v1.z, v2.x, v2.y, v2.z, \
+                          ray->org.x, ray->org.y, ray->org.z, ray->dir.x,     \
+                          ray->dir.y, ray->dir.z, &tp, &dtp))                 \
+            t = (T)tp;                                                        \
+        else                                                                  \
+            t = tn / adet;                                                    \
+    }                                                                         \
+    if (!(t > ray->tmin && t < ray->tmax)) return 0; /* t itself, rounded */  \
     hit->t = t; hit->u = u / adet; hit->v = v / adet; hit->front = front;     \
     return 1;                                                                 \
 }                                                                             \
@@ -507,40 +554,15 @@ RTRI_DEF int rtri__wt_finish_##S(const rtri__wtray##S *r, const rtri_ray##S *ray
 {                                                                             \
     double t;                                                                 \
     T tf;                                                                     \
-    /* The hit is decided.  sum(e_i z_i)/det above is only a prefilter: on  \
-       needles its error grows like |org - v|^2 / area.  The reported t is    \
-       that of the plane through v0 with normal f1 x f2 (edges relative to    \
-       v0), in double, with a bound derived from its own operations:          \
-       f = fl(v - v0): 1 rounding; n_k = f1_j f2_l - f1_l f2_j: <= 4 more on  \
-       N_k = |f1_j f2_l| + |f1_l f2_j|; num = n.q with q = fl(v0 - org),      \
-       den = n.dir: 3 more each, on sum (N_k + |n_k|)|q_k| resp. |dir_k|;     \
-       t = num/den: |dt| <= (dnum + |t| dden) / (|den| - dden) + u|t|. */     \
-    {                                                                         \
-        double dxk = (double)RTRI__COMP(ray->dir, r->kx);                     \
-        double dyk = (double)RTRI__COMP(ray->dir, r->ky);                     \
-        double dzk = (double)RTRI__COMP(ray->dir, r->kz);                     \
-        double qx = (double)px0 - (double)r->ox, qy = (double)py0 - (double)r->oy; \
-        double qz = (double)pz0 - (double)r->oz;                              \
-        double f1x = (double)px1 - (double)px0, f1y = (double)py1 - (double)py0; \
-        double f1z = (double)pz1 - (double)pz0, f2x = (double)px2 - (double)px0; \
-        double f2y = (double)py2 - (double)py0, f2z = (double)pz2 - (double)pz0; \
-        double nx = f1y * f2z - f1z * f2y, ny = f1z * f2x - f1x * f2z;        \
-        double nz = f1x * f2y - f1y * f2x;                                    \
-        double bx = fabs(f1y * f2z) + fabs(f1z * f2y) + fabs(nx);             \
-        double by = fabs(f1z * f2x) + fabs(f1x * f2z) + fabs(ny);             \
-        double bz = fabs(f1x * f2y) + fabs(f1y * f2x) + fabs(nz);             \
-        double num = nx * qx + ny * qy + nz * qz;                             \
-        double den = nx * dxk + ny * dyk + nz * dzk;                          \
-        double dnum = RTRI__GAMMA(d, 9) * (bx * fabs(qx) + by * fabs(qy) + bz * fabs(qz)); \
-        double dden = RTRI__GAMMA(d, 8) * (bx * fabs(dxk) + by * fabs(dyk) + bz * fabs(dzk)); \
-        double dt;                                                            \
-        if (!(fabs(den) > dden)) return 0; /* the plane is too uncertain */   \
-        t = num / den;                                                        \
-        dt = (dnum + fabs(t) * dden) / (fabs(den) - dden) * (1.0 + RTRI__GAMMA(d, 2)) + \
-             RTRI__U_d * fabs(t);                                             \
-        /* surely past tmin; and below tmax (t is tested again after rounding) */ \
-        if (!(t - dt > (double)ray->tmin && t < (double)ray->tmax)) return 0; \
-    }                                                                         \
+    /* The hit is decided.  The reported t is that of the plane through v0  \
+       (rtri__plane_t), with its error bound: t must surely exceed tmin. */   \
+    double dt;                                                                \
+    if (!rtri__plane_t(px0, py0, pz0, px1, py1, pz1, px2, py2, pz2,          \
+                       r->ox, r->oy, r->oz, RTRI__COMP(ray->dir, r->kx),      \
+                       RTRI__COMP(ray->dir, r->ky), RTRI__COMP(ray->dir, r->kz), \
+                       &t, &dt))                                              \
+        return 0; /* the plane is too uncertain to place the hit */          \
+    if (!(t - dt > (double)ray->tmin && t < (double)ray->tmax)) return 0;     \
     tf = (T)t;                                                                \
     if (!(tf > ray->tmin && tf < ray->tmax)) return 0;                        \
     hit->t = tf; hit->u = (T)(e1 / det); hit->v = (T)(e2 / det);              \
@@ -644,6 +666,15 @@ RTRI_DEF const char *rtri_batch_error(int code)
     default: return "rtri batch: unknown error code";
     }
 }
+
+/* private kernels that must be specialized on constant arguments */
+#if defined(__GNUC__)
+#define RTRI__KERNEL static inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define RTRI__KERNEL static __forceinline
+#else
+#define RTRI__KERNEL static inline
+#endif
 
 /* lanes per block: 16 floats or 8 doubles (two AVX2 registers, one AVX-512
    register; measured 5-10% faster than 8/4 for float with AVX2, and 3.7x for
@@ -781,7 +812,7 @@ RTRI_DEF rtri_vec3##S rtri__lane_##S(const T *b, size_t c, size_t k)          \
                                                                               \
 /* Per-block lane masks, bit k = lane k may hit.  Portable forms: loops the   \
    compiler vectorizes; AVX2 forms (rtri__vmask_*) below. */                  \
-RTRI_DEF unsigned rtri__pmask_moller_##S(const T *b, const rtri_ray##S *rp,   \
+RTRI__KERNEL unsigned rtri__pmask_moller_##S(const T *b, const rtri_ray##S *rp,   \
                                          int cb, int cf)                      \
 {                                                                             \
     rtri_ray##S ray = *rp;                                                    \
@@ -814,7 +845,7 @@ RTRI_DEF unsigned rtri__pmask_moller_##S(const T *b, const rtri_ray##S *rp,   \
 }                                                                             \
                                                                               \
                                                                               \
-RTRI_DEF unsigned rtri__pmask_plane_##S(const T *b, const rtri_ray##S *rp,    \
+RTRI__KERNEL unsigned rtri__pmask_plane_##S(const T *b, const rtri_ray##S *rp,    \
                                         int cb, int cf)                       \
 {                                                                             \
     rtri_ray##S ray = *rp;                                                    \
@@ -909,13 +940,12 @@ RTRI_DEF int rtri__batch_end_##S(int found, unsigned flags,                   \
     return 1;                                                                 \
 }                                                                             \
                                                                               \
-RTRI_DEF int rtri_batch_moller_##S(const rtri_batch##S *set,                  \
-                                   const rtri_ray##S *ray0, unsigned flags,   \
-                                   rtri_hit##S *hit, size_t *index)           \
+RTRI__KERNEL int rtri__batch_moller_k_##S(const rtri_batch##S *set,          \
+                                           const rtri_ray##S *ray0,           \
+                                           unsigned flags, rtri_hit##S *hit,  \
+                                           size_t *index, int cb, int cf)     \
 {                                                                             \
     const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);         \
-    const int cb = (flags & RTRI_CULL_BACK) != 0;                             \
-    const int cf = (flags & RTRI_CULL_FRONT) != 0;                            \
     rtri_ray##S ray;                                                          \
     rtri_hit##S h, best;                                                      \
     size_t bl, k, besti = 0;                                                  \
@@ -941,15 +971,27 @@ RTRI_DEF int rtri_batch_moller_##S(const rtri_batch##S *set,                  \
     }                                                                         \
 done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
+} \
+                                                                              \
+/* two copies of the kernel: without culling (the usual case, no culling    \
+   code at all) and with it, whether the caller's flags are constant or not */ \
+RTRI_DEF int rtri_batch_moller_##S(const rtri_batch##S *set,                  \
+                                   const rtri_ray##S *ray0, unsigned flags,   \
+                                   rtri_hit##S *hit, size_t *index)           \
+{                                                                             \
+    if (!(flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT)))                        \
+        return rtri__batch_moller_k_##S(set, ray0, flags, hit, index, 0, 0);  \
+    return rtri__batch_moller_k_##S(set, ray0, flags, hit, index,               \
+                                   (flags & RTRI_CULL_BACK) != 0,             \
+                                   (flags & RTRI_CULL_FRONT) != 0);           \
 }                                                                             \
                                                                               \
-RTRI_DEF int rtri_batch_plane_##S(const rtri_batch##S *set,                   \
-                                  const rtri_ray##S *ray0, unsigned flags,    \
-                                  rtri_hit##S *hit, size_t *index)            \
+RTRI__KERNEL int rtri__batch_plane_k_##S(const rtri_batch##S *set,           \
+                                          const rtri_ray##S *ray0,            \
+                                          unsigned flags, rtri_hit##S *hit,   \
+                                          size_t *index, int cb, int cf)      \
 {                                                                             \
     const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);         \
-    const int cb = (flags & RTRI_CULL_BACK) != 0;                             \
-    const int cf = (flags & RTRI_CULL_FRONT) != 0;                            \
     rtri_ray##S ray;                                                          \
     rtri_hit##S h, best;                                                      \
     size_t bl, k, besti = 0;                                                  \
@@ -976,6 +1018,19 @@ RTRI_DEF int rtri_batch_plane_##S(const rtri_batch##S *set,                   \
     }                                                                         \
 done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
+} \
+                                                                              \
+/* two copies of the kernel: without culling (the usual case, no culling    \
+   code at all) and with it, whether the caller's flags are constant or not */ \
+RTRI_DEF int rtri_batch_plane_##S(const rtri_batch##S *set,                   \
+                                  const rtri_ray##S *ray0, unsigned flags,    \
+                                  rtri_hit##S *hit, size_t *index)            \
+{                                                                             \
+    if (!(flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT)))                        \
+        return rtri__batch_plane_k_##S(set, ray0, flags, hit, index, 0, 0);   \
+    return rtri__batch_plane_k_##S(set, ray0, flags, hit, index,              \
+                                  (flags & RTRI_CULL_BACK) != 0,              \
+                                  (flags & RTRI_CULL_FRONT) != 0);            \
 }                                                                             \
                                                                               \
 RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
@@ -1066,13 +1121,13 @@ RTRI_DEF RTRI__VT_##S rtri__vdot_##S(RTRI__VT_##S ax, RTRI__VT_##S ay, RTRI__VT_
     return RTRI__VADD_##S(RTRI__VADD_##S(RTRI__VMUL_##S(ax, bx), RTRI__VMUL_##S(ay, by)), \
                           RTRI__VMUL_##S(az, bz));                            \
 }                                                                             \
-RTRI_DEF RTRI__VT_##S rtri__vcull_##S(RTRI__VT_##S ok, RTRI__VT_##S front, int cb, int cf) \
+RTRI__KERNEL RTRI__VT_##S rtri__vcull_##S(RTRI__VT_##S ok, RTRI__VT_##S front, int cb, int cf) \
 { /* drops back faces if cb, front faces if cf */                             \
     if (cb) ok = RTRI__VAND_##S(ok, front);                                   \
     if (cf) ok = RTRI__VANDN_##S(front, ok);                                  \
     return ok;                                                                \
 }                                                                             \
-RTRI_DEF unsigned rtri__vmask_moller_##S(const T *b, const rtri_ray##S *ray, int cb, int cf) \
+RTRI__KERNEL unsigned rtri__vmask_moller_##S(const T *b, const rtri_ray##S *ray, int cb, int cf) \
 {                                                                             \
     const RTRI__VT_##S ox = RTRI__VSET_##S(ray->org.x), oy = RTRI__VSET_##S(ray->org.y); \
     const RTRI__VT_##S oz = RTRI__VSET_##S(ray->org.z), dx = RTRI__VSET_##S(ray->dir.x); \
@@ -1119,7 +1174,7 @@ RTRI_DEF unsigned rtri__vmask_moller_##S(const T *b, const rtri_ray##S *ray, int
     }                                                                         \
     return mask;                                                              \
 }                                                                             \
-RTRI_DEF unsigned rtri__vmask_plane_##S(const T *b, const rtri_ray##S *ray, int cb, int cf) \
+RTRI__KERNEL unsigned rtri__vmask_plane_##S(const T *b, const rtri_ray##S *ray, int cb, int cf) \
 {                                                                             \
     const RTRI__VT_##S ox = RTRI__VSET_##S(ray->org.x), oy = RTRI__VSET_##S(ray->org.y); \
     const RTRI__VT_##S oz = RTRI__VSET_##S(ray->org.z), dx = RTRI__VSET_##S(ray->dir.x); \
