@@ -208,15 +208,9 @@ static const struct {
     /* fixed in include/rtri.h c9d0ba9 (were: rtri_watertight_f sliver "robust false miss",
        the t error bound rejected hits on needles; rtri_watertight_d sliver "t stability",
        t lost up to 1e6 ulps on needles) */
-    {"rtri_moller_f", -1, "t stability",
-     "Moller-Trumbore's t = e2.(s x e1) / det is not backward-stable: numerator and det "
-     "cancel when the triangle is nearly edge-on to s x e1 (caps, long rays); rare: 0 in the "
-     "default run, 3 in 4 million float cases of the long run (worst 312 eps cond(t), family "
-     "random); plane and watertight stay below 2 on the same cases"},
-    {"rtri_moller_d", -1, "t stability",
-     "as for float: about 1 in 50,000 double cases of the long run (worst 2210 eps cond(t) "
-     "near a vertex, family edge; 284 on a cap, family sliver); plane and watertight stay "
-     "below 35"},
+    /* fixed in include/rtri.h (Moller-Trumbore reports t of the plane through v0 on the
+       hit path): rtri_moller_f/_d "t stability", up to 312 (float) and 2210 (double)
+       eps cond(t) in the long run */
     {NULL, 0, NULL, NULL} /* end */
 };
 
