@@ -1500,7 +1500,7 @@ int main(int argc, char **argv)
     if ((o.sections & 4) && o.nmesh) ret = rb_section_mesh(&o, ks, nk, g_kern, g_nkern);
     if (o.csv) rb_write_csv(o.csv);
     if (o.json) rb_write_json(o.json, &o, machine);
-    if (!o.no_plot) rb_plot(&o, ks, nk, machine);
+    if (!o.no_plot && (o.sections & 1)) rb_plot(&o, ks, nk, machine);
     printf("total %.1f s\n", rb_now() - g_t0);
     free(g_rows);
     if (ret) return ret;
