@@ -676,6 +676,17 @@ RTRI_DEF const char *rtri_batch_error(int code)
 #define RTRI__KERNEL static inline
 #endif
 
+/* Software prefetch of the block RTRI__AHEAD blocks ahead (VERTS sets): on
+   a 1M-triangle float set (36 MB, past the caches) it took the watertight
+   query from 4.6 to 2.7 ns per test and Moller from 3.2 to 2.9 on the
+   development machine; the plane query is faster without it. */
+#if defined(__GNUC__)
+#define RTRI__PREFETCH(p) __builtin_prefetch(p)
+#else
+#define RTRI__PREFETCH(p) ((void)(p))
+#endif
+#define RTRI__AHEAD 6
+
 /* lanes per block: 16 floats or 8 doubles (two AVX2 registers, one AVX-512
    register; measured 5-10% faster than 8/4 for float with AVX2, and 3.7x for
    the double plane test, which gcc 12 does not vectorize at 4 lanes) */
@@ -801,6 +812,14 @@ RTRI_DEF void rtri_batch_free_##S(rtri_batch##S *set)                         \
     if (!set) return;                                                         \
     if (set->alloc) RTRI_FREE(set->alloc);                                    \
     set->blocks = 0; set->count = 0; set->nblocks = 0; set->alloc = 0;        \
+}                                                                             \
+                                                                              \
+/* every 64-byte line of the VERTS block at b */                              \
+RTRI__KERNEL void rtri__prefetch_##S(const T *b)                              \
+{                                                                             \
+    const char *c = (const char *)(const void *)b;                            \
+    size_t i, n = rtri__batch_bsize_##S(RTRI_BATCH_VERTS) * sizeof(T);        \
+    for (i = 0; i < n; i += 64) RTRI__PREFETCH(c + i);                        \
 }                                                                             \
                                                                               \
 /* three consecutive arrays c, c+1, c+2 of a block, lane k */                 \
@@ -955,6 +974,8 @@ RTRI__KERNEL int rtri__batch_moller_k_##S(const rtri_batch##S *set,          \
     best.t = best.u = best.v = 0; best.front = 0;                             \
     for (bl = 0; bl < set->nblocks; bl++) {                                   \
         const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_VERTS); \
+        if (bl + RTRI__AHEAD < set->nblocks)                                  \
+            rtri__prefetch_##S(b + RTRI__AHEAD * rtri__batch_bsize_##S(RTRI_BATCH_VERTS)); \
         unsigned mask = RTRI__BMASK(moller, S)(b, &ray, cb, cf);              \
         if (!mask) continue;                                                  \
         for (k = 0; k < RTRI__W_##S; k++) {                                   \
@@ -1053,6 +1074,8 @@ RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
     best.t = best.u = best.v = 0; best.front = 0;                             \
     for (bl = 0; bl < set->nblocks; bl++) {                                   \
         const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_VERTS); \
+        if (bl + RTRI__AHEAD < set->nblocks)                                  \
+            rtri__prefetch_##S(b + RTRI__AHEAD * rtri__batch_bsize_##S(RTRI_BATCH_VERTS)); \
         unsigned mask = RTRI__BMASK(wt, S)(b, &r, ox, oy, oz);                \
         if (!mask) continue;                                                  \
         for (k = 0; k < RTRI__W_##S; k++) {                                   \
