@@ -537,6 +537,7 @@ static inline int rtri_mesh__ply(rtri_mesh *m, const char *data, size_t size, co
             rtri_mesh__err(m, "%s: face element before the vertex element", name);
             goto done;
         }
+        if (el->nprop == 0) continue; /* items without properties hold no bytes */
         /* a count the file cannot hold is truncation, caught before allocating */
         if (el->count && minbytes && (size - in.off + 1) / minbytes < el->count) {
             rtri_mesh__plywhere(&in, where, sizeof where, name);

@@ -16,3 +16,16 @@ else()
   message(STATUS "rtri: ${_rtri_meshes} not found: the loader test skips the real meshes")
   add_test(NAME loaders COMMAND test_loaders ${_rtri_loader_tmp})
 endif()
+
+# The libFuzzer target of the loaders (tests/loaders/fuzz_mesh.c, needs clang;
+# see its header) replayed over the seed corpus and the saved regressions in
+# every build, without fuzzing.
+file(GLOB _rtri_loader_corpus CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*)
+add_executable(loaders_fuzz_replay fuzz_mesh.c)
+target_compile_definitions(loaders_fuzz_replay PRIVATE RTRI_FUZZ_REPLAY)
+target_link_libraries(loaders_fuzz_replay PRIVATE rtri_dev_flags)
+if(RTRI_LIBM)
+  target_link_libraries(loaders_fuzz_replay PRIVATE m)
+endif()
+set_target_properties(loaders_fuzz_replay PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+add_test(NAME loaders_fuzz_replay COMMAND loaders_fuzz_replay ${_rtri_loader_corpus})

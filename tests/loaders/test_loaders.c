@@ -314,6 +314,12 @@ static void test_ply_ascii(void)
               m.pos[13], m.pos[14]);
         rtri_mesh_free(&m);
     }
+    /* an element without properties and a huge count holds no bytes: it must
+       not cost a loop over its count (found by fuzzing: a timeout) */
+    ok = load_text(&m, "emptyelem.ply",
+                   "ply\nformat binary_little_endian 1.0\nelement nothing 100000000000000000\n"
+                   "element vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n");
+    CHECK(!ok && strstr(m.error, "no triangles"), "emptyelem.ply: %s", m.error);
     /* property order other than x y z, vertex_index, float stored as text */
     ok = load_text(&m, "order.ply",
                    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float z\nproperty float y\n"
