@@ -7,8 +7,9 @@
           1-based or negative (relative) indices; polygons are fanned into
           triangles (0,1,2), (0,2,3), ...  vt and vn indices are checked for
           range but not kept.  Every other record (vt, vn, g, o, s, usemtl,
-          mtllib, l, p, comments) is skipped.  Indices must refer to records
-          that appear earlier in the file.
+          mtllib, l, p, comments) is skipped, and so is a trailing "# ..." on
+          an f line.  Indices must refer to records that appear earlier in
+          the file.
      PLY: "format ascii 1.0", "binary_little_endian 1.0" and
           "binary_big_endian 1.0"; element "vertex" with x, y, z of any
           scalar type plus any other properties; element "face" with a list
@@ -211,7 +212,7 @@ static inline int rtri_mesh__obj(rtri_mesh *m, char *text, size_t size,
                 int have[3] = {0, 0, 0}, k;
                 size_t vi, scratch;
                 while (rtri_mesh__space(*p)) p++;
-                if (*p == '\0') break;
+                if (*p == '\0' || *p == '#') break; /* end, or a trailing comment */
                 for (k = 0; k < 3; k++) {
                     if (k > 0) {
                         if (*p != '/') break;

@@ -82,7 +82,7 @@ static void test_obj_good(void)
         "f 1/1/1 2/2/1 3/3/1\r\n"
         "f -5 -4 -3\n"
         "f 1 2 3 4\n"
-        "f 1/1/1 2/2/1 3/3/1 4/1/1 5/2/1\n"
+        "f 1/1/1 2/2/1 3/3/1 4/1/1 5/2/1 # a trailing comment\n"
         "l 1 2\n";
     int ok = load_text(&m, "good.obj", text);
     CHECK(ok, "good.obj: %s", m.error);
