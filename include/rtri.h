@@ -695,6 +695,11 @@ RTRI_DEF const char *rtri_batch_error(int code)
 /* lane masks as wide as T, so the compiler keeps masks and values in step */
 #define RTRI__M_f int
 #define RTRI__M_d long long
+/* the watertight filter's mask: as a double 0/1 gcc 12 vectorizes it for
+   plain x86-64 SSE2 (no 64-bit integer compares there): 10 -> 5 ns per
+   test at -O2; int for float, which measured faster that way */
+#define RTRI__MW_f int
+#define RTRI__MW_d double
 /* smallest positive subnormal (FLT_TRUE_MIN is C11) */
 #define RTRI__TINY_f (FLT_MIN * FLT_EPSILON)
 #define RTRI__TINY_d (DBL_MIN * DBL_EPSILON)
@@ -858,7 +863,7 @@ RTRI__KERNEL unsigned rtri__pmask_moller_##S(const T *b, const rtri_ray##S *rp, 
                    (tn < ray.tmax * adet) & !((cb & !front) | (cf & front));  \
             any |= m[k]; /* in the loop: measured 7% faster than after it */  \
         }                                                                     \
-    if (any)                                                                  \
+    if (any > 0)                                                              \
         for (k = 0; k < RTRI__W_##S; k++) mask |= (unsigned)(m[k] != 0) << k; \
     return mask;                                                              \
 }                                                                             \
@@ -887,7 +892,7 @@ RTRI__KERNEL unsigned rtri__pmask_plane_##S(const T *b, const rtri_ray##S *rp,  
                    (u + v <= 1) & !((cb & !front) | (cf & front));            \
             any |= m[k];                                                      \
         }                                                                     \
-    if (any)                                                                  \
+    if (any > 0)                                                              \
         for (k = 0; k < RTRI__W_##S; k++) mask |= (unsigned)(m[k] != 0) << k; \
     return mask;                                                              \
 }                                                                             \
@@ -915,7 +920,7 @@ RTRI_DEF unsigned rtri__pmask_wt_##S(const T *b, const rtri__wtray##S *rp,    \
         const T *X0 = b + ox, *Y0 = b + oy, *Z0 = b + oz;                     \
         const T *X1 = X0 + 3 * w, *Y1 = Y0 + 3 * w, *Z1 = Z0 + 3 * w;         \
         const T *X2 = X0 + 6 * w, *Y2 = Y0 + 6 * w, *Z2 = Z0 + 6 * w;         \
-        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
+        RTRI__MW_##S m[RTRI__W_##S], any = 0;                                 \
         for (k = 0; k < RTRI__W_##S; k++) {                                   \
             T a0 = X0[k] - r.ox, b0 = Y0[k] - r.oy, c0 = Z0[k] - r.oz;        \
             T a1 = X1[k] - r.ox, b1 = Y1[k] - r.oy, c1 = Z1[k] - r.oz;        \
@@ -935,10 +940,10 @@ RTRI_DEF unsigned rtri__pmask_wt_##S(const T *b, const rtri__wtray##S *rp,    \
             g = rtri__abs_##S(c2); mm = g > mm ? g : mm;                      \
             bound = gam * mm * mm + tiny;                                     \
             m[k] = !(((e0 > bound) | (e1 > bound) | (e2 > bound)) &           \
-                     ((e0 < -bound) | (e1 < -bound) | (e2 < -bound)));        \
+                     ((e0 < -bound) | (e1 < -bound) | (e2 < -bound))) ? 1 : 0; \
         }                                                                     \
-        for (k = 0; k < RTRI__W_##S; k++) any |= m[k];                        \
-    if (any)                                                                  \
+        for (k = 0; k < RTRI__W_##S; k++) any = m[k] > any ? m[k] : any;      \
+    if (any > 0)                                                              \
         for (k = 0; k < RTRI__W_##S; k++) mask |= (unsigned)(m[k] != 0) << k; \
     return mask;                                                              \
 }                                                                             \
