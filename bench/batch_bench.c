@@ -132,6 +132,10 @@ static long kb_plane_##S(const rtri_batch##S *b, const rtri_ray##S *r, T *t)    
 { rtri_hit##S h; size_t i; if (!rtri_batch_plane_##S(b, r, 0, &h, &i)) return -1; *t = h.t; return (long)i; } \
 static long kb_wt_##S(const rtri_batch##S *b, const rtri_ray##S *r, T *t)       \
 { rtri_hit##S h; size_t i; if (!rtri_batch_watertight_##S(b, r, 0, &h, &i)) return -1; *t = h.t; return (long)i; } \
+static long kb_wt_any_##S(const rtri_batch##S *b, const rtri_ray##S *r, T *t)   \
+{ rtri_hit##S h; size_t i; if (!rtri_batch_watertight_##S(b, r, RTRI_ANY_HIT, &h, &i)) return -1; *t = h.t; return (long)i; } \
+static long kb_moller_any_##S(const rtri_batch##S *b, const rtri_ray##S *r, T *t) \
+{ rtri_hit##S h; size_t i; if (!rtri_batch_moller_##S(b, r, RTRI_ANY_HIT, &h, &i)) return -1; *t = h.t; return (long)i; } \
 static long kb_wt_rt_##S(const rtri_batch##S *b, const rtri_ray##S *r, T *t)    \
 { rtri_hit##S h; size_t i; if (!rtri_batch_watertight_##S(b, r, bb_runtime_flags, &h, &i)) return -1; *t = h.t; return (long)i; } \
 static const kernel_##S kernels_##S[] = {                                       \
@@ -141,6 +145,8 @@ static const kernel_##S kernels_##S[] = {                                       
     {"batch plane", K_BATCH, M_PLANE, kb_plane_##S, RTRI_BATCH_PLANE},          \
     {"batch watertight", K_BATCH, M_WATERTIGHT, kb_wt_##S, RTRI_BATCH_VERTS},   \
     {"batch watertight runtime flags", K_BATCH, M_WATERTIGHT, kb_wt_rt_##S, RTRI_BATCH_VERTS}, \
+    {"batch moller ANY_HIT", K_BATCH, M_MOLLER + 3, kb_moller_any_##S, RTRI_BATCH_VERTS}, \
+    {"batch watertight ANY_HIT", K_BATCH, M_WATERTIGHT + 3, kb_wt_any_##S, RTRI_BATCH_VERTS}, \
     {"stream: read the VERTS set", K_STREAM, M_MOLLER, 0, RTRI_BATCH_VERTS},     \
     {"stream: read the PLANE set", K_STREAM, M_MOLLER, 0, RTRI_BATCH_PLANE},     \
     {"scalar moller loop", K_SCALAR, M_MOLLER, 0, 0},                           \
@@ -153,9 +159,11 @@ static long scalar_loop_##S(int method, const T *tri, const rtri_plane##S *pl,  
                             size_t n, const rtri_ray##S *r0, T *t)              \
 {                                                                               \
     rtri_ray##S r = *r0;                                                        \
+    int any = method >= 3; /* 3 + method: stop at the first hit */             \
     rtri_hit##S h;                                                              \
     long best = -1;                                                             \
     size_t i;                                                                   \
+    if (any) method -= 3;                                                       \
     for (i = 0; i < n; i++) {                                                   \
         const T *p = tri + 9 * i;                                               \
         rtri_vec3##S a = rtri_vec3_##S(p[0], p[1], p[2]);                       \
@@ -164,7 +172,7 @@ static long scalar_loop_##S(int method, const T *tri, const rtri_plane##S *pl,  
         int got = method == M_MOLLER ? rtri_moller_##S(&r, a, b, c, 0, &h)      \
                 : method == M_PLANE ? rtri_plane_##S(&r, pl + i, 0, &h)         \
                 : rtri_watertight_##S(&r, a, b, c, 0, &h);                      \
-        if (got) { best = (long)i; r.tmax = h.t; }                              \
+        if (got) { best = (long)i; r.tmax = h.t; if (any) break; }              \
     }                                                                           \
     *t = r.tmax;                                                                \
     return best;                                                                \
@@ -178,8 +186,8 @@ static int run_size_##S(size_t n, int reps, double bw, const char *prec, int qui
     T *tri = (T *)malloc(9 * n * sizeof(T));                                    \
     rtri_plane##S *pl = (rtri_plane##S *)malloc(n * sizeof *pl);                \
     rtri_ray##S *rays;                                                          \
-    long *ref[3];                                                               \
-    T *reft[3];                                                                 \
+    long *ref[6];                                                               \
+    T *reft[6];                                                                 \
     rtri_batch##S verts, planes;                                                \
     double times[NK_##S][32];                                                   \
     int bad = 0, rep, m;                                                        \
@@ -216,7 +224,7 @@ static int run_size_##S(size_t n, int reps, double bw, const char *prec, int qui
                                              (T)(2 * urand() - 1)),             \
                                rtri_vec3_##S((T)x, (T)y, (T)z));                \
     }                                                                           \
-    for (m = 0; m < 3; m++) {                                                   \
+    for (m = 0; m < 6; m++) {                                                   \
         ref[m] = (long *)malloc(nv * sizeof(long));                             \
         reft[m] = (T *)malloc(nv * sizeof(T));                                  \
         for (i = 0; i < nv; i++)                                                \
@@ -273,8 +281,8 @@ static int run_size_##S(size_t n, int reps, double bw, const char *prec, int qui
         }                                                                       \
     }                                                                           \
     printf("%-6s %8zu  checked %zu rays x %d batch kernels against the scalar loops: %s\n", \
-           prec, n, nv, 6, bad ? "MISMATCH" : "identical index and t");        \
-    for (m = 0; m < 3; m++) { free(ref[m]); free(reft[m]); }                    \
+           prec, n, nv, 8, bad ? "MISMATCH" : "identical index and t");        \
+    for (m = 0; m < 6; m++) { free(ref[m]); free(reft[m]); }                    \
     rtri_batch_free_##S(&verts);                                                \
     rtri_batch_free_##S(&planes);                                               \
     free(rays); free(tri); free(pl);                                            \

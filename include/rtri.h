@@ -164,13 +164,18 @@
        the batch agrees with a user's loop only up to that.  The watertight
        batch keeps the scalar verdicts under any contraction and never
        leaks (tests/batch checks all three builds).
-     Cost (bench/batch_bench.c, one core of an AMD EPYC Zen2, AVX2, gcc 12
-       -O3 -march=native, random rays, closest hit): float about 1.3-1.5 ns
-       per ray-triangle test, 14-16x GLM's glm::intersectRayTriangle loop;
-       double about 2.3-2.8 ns, 8-9x; the watertight query costs about as
-       much as Moller.  Past the last-level cache the loop is bound by
-       memory bandwidth: 36 bytes per float triangle at the measured read
-       bandwidth.
+     Cost (bench/batch_bench.c, one core of an AMD EPYC Zen2, gcc 12 -O3
+       -march=native -ffp-contract=off, AVX2 path, random rays, closest
+       hit, 1,000 to 100,000 triangles): float 0.91 ns per ray-triangle test
+       (plane), 1.15-1.23 (Moller, watertight), i.e. 17-23x GLM's
+       glm::intersectRayTriangle loop in the same process; double 1.84-1.90
+       (plane), 2.33-2.58 (Moller, watertight), 8-11x GLM.  Contraction into
+       FMA (gcc's GNU-mode default) is 8-15% faster still.  At 1,000,000
+       triangles (36 MB, past the caches) the loop is bound by memory:
+       float 3.3-3.9 ns, within 1.15x of the time to read the same set and
+       1.15-1.35x of bytes/triangle over the measured read bandwidth.
+       Without -march (x86-64 SSE2) and RTRI_NO_SIMD: float 2.0-2.6 ns
+       (8-10x GLM), double 4.9-9.7 ns (2.1-4.2x GLM).
      Code paths, chosen at compile time: with __AVX2__ (-mavx2,
        -march=native on x86-64) the per-block tests use AVX2 intrinsics
        (rtri__vmask_*, 8-19% faster than the compiler's own vectorization
