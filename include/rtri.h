@@ -168,7 +168,7 @@
        -march=native -ffp-contract=off, AVX2 path, random rays, closest
        hit, 1,000 to 100,000 triangles): float 0.91 ns per ray-triangle test
        (plane), 1.15-1.23 (Moller, watertight), i.e. 17-23x GLM's
-       glm::intersectRayTriangle loop in the same process; double 1.84-1.90
+       glm::intersectRayTriangle loop in the same process; double 1.84-2.29
        (plane), 2.33-2.58 (Moller, watertight), 8-11x GLM.  Contraction into
        FMA (gcc's GNU-mode default) is 8-15% faster still.  At 1,000,000
        triangles (36 MB, past the caches) the loop is bound by memory:
