@@ -124,6 +124,11 @@ static const unsigned flag_sets[] = {0,
 #define NFLAGS (sizeof flag_sets / sizeof flag_sets[0])
 
 static long n_compared, n_hits;
+/* RTRI_TEST_SCALE (the RTRI_LONG_TESTS build: 20) multiplies the ray counts */
+#ifndef RTRI_TEST_SCALE
+#define RTRI_TEST_SCALE 1
+#endif
+
 #ifdef RTRI_TEST_CONTRACTED
 static const int contracted = 1;
 #else
@@ -271,7 +276,7 @@ static void test_random_soups(void)
         for (si = 0; si < sizeof scales / sizeof scales[0]; si++) {
             mesh_t m;
             batch_t vs, ps;
-            size_t nrays = counts[ci] >= 1000 ? 36 : 24;
+            size_t nrays = (counts[ci] >= 1000 ? 36 : 24) * RTRI_TEST_SCALE;
             random_soup(&m, counts[ci], scales[si][0], scales[si][1]);
             if (build_both(&m, &vs, &ps)) {
                 for (j = 0; j < nrays; j++) {
@@ -382,7 +387,7 @@ static void test_icospheres(void)
         double r = cases[ci].r;
         icosphere(&m, cases[ci].level, r, V(cases[ci].cx, cases[ci].cy, cases[ci].cz));
         if (!build_both(&m, &vs, &ps)) { mesh_free(&m); continue; }
-        for (j = 0; j < 300; j++) {
+        for (j = 0; j < 300 * RTRI_TEST_SCALE; j++) {
             /* an origin well inside (the inradius is > 0.79 r), aimed at a
                vertex, an edge or the interior of a random face */
             vec3 o = V(cases[ci].cx + 0.4 * r * srand1(), cases[ci].cy + 0.4 * r * srand1(),
@@ -567,7 +572,7 @@ static int fuses(void)
 
 static void test_wt_filter(void)
 {
-    enum { N = 20000 };
+    enum { N = 20000 * RTRI_TEST_SCALE };
     long scalar_hits = 0, saved = 0, i;
     RT(batch) set;
     unsigned char mem[4096];
@@ -697,7 +702,7 @@ static void test_real_meshes(void)
                 size_t k;
                 for (k = 0; k < 3; k++) fn[3 * i + k] = nl > 0 ? n[k] / nl : 0;
             }
-            for (j = 0; j < 600; j++) {
+            for (j = 0; j < 600 * RTRI_TEST_SCALE; j++) {
                 size_t fi = (size_t)(urand() * (double)m.nf), star[64], ns = 0, k, q;
                 int kind = (int)(j % 4), ok = 1;
                 vec3 p = aim_point(&m, fi, kind);
