@@ -232,6 +232,15 @@
 #define RTRI_DEF static inline
 #endif
 
+/* private kernels that must be specialized on constant arguments */
+#if defined(__GNUC__)
+#define RTRI__KERNEL static inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define RTRI__KERNEL static __forceinline
+#else
+#define RTRI__KERNEL static inline
+#endif
+
 #define RTRI_CULL_BACK  1u /* ignore hits on the back face (dot(dir, n) > 0) */
 #define RTRI_CULL_FRONT 2u /* ignore hits on the front face (dot(dir, n) < 0) */
 
@@ -576,7 +585,7 @@ RTRI_DEF int rtri__wt_finish_##S(const rtri__wtray##S *r, const rtri_ray##S *ray
 }                                                                             \
                                                                               \
 /* per-triangle part, on the vertices' (kx, ky, kz) components */             \
-RTRI_DEF int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
+RTRI__KERNEL int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
                                T px0, T py0, T pz0, T px1, T py1, T pz1,      \
                                T px2, T py2, T pz2, unsigned flags,           \
                                rtri_hit##S *hit)                              \
@@ -606,20 +615,19 @@ RTRI_DEF int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, 
                                e1, e2, det, front, hit);                      \
 }                                                                             \
                                                                               \
-/* per-triangle part; tmin and tmax come from ray.  The permutation is an   \
-   index into a copy of each vertex: one call site, so the core inlines. */  \
+/* per-triangle part; tmin and tmax come from ray.  One branch on the         \
+   dominant axis (the same for every triangle a ray meets), three inlined     \
+   copies of the core: no selects, no copies through memory. */               \
 RTRI_DEF int rtri__wt_test_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
                                rtri_vec3##S v0, rtri_vec3##S v1,              \
                                rtri_vec3##S v2, unsigned flags,               \
                                rtri_hit##S *hit)                              \
 {                                                                             \
-    T a[3], b[3], c[3];                                                       \
-    a[0] = v0.x; a[1] = v0.y; a[2] = v0.z;                                    \
-    b[0] = v1.x; b[1] = v1.y; b[2] = v1.z;                                    \
-    c[0] = v2.x; c[1] = v2.y; c[2] = v2.z;                                    \
-    return rtri__wt_core_##S(r, ray, a[r->kx], a[r->ky], a[r->kz], b[r->kx],  \
-                             b[r->ky], b[r->kz], c[r->kx], c[r->ky], c[r->kz], \
-                             flags, hit);                                     \
+    switch (r->kz) {                                                          \
+    case 0: return rtri__wt_core_##S(r, ray, v0.y, v0.z, v0.x, v1.y, v1.z, v1.x, v2.y, v2.z, v2.x, flags, hit); \
+    case 1: return rtri__wt_core_##S(r, ray, v0.z, v0.x, v0.y, v1.z, v1.x, v1.y, v2.z, v2.x, v2.y, flags, hit); \
+    default: return rtri__wt_core_##S(r, ray, v0.x, v0.y, v0.z, v1.x, v1.y, v1.z, v2.x, v2.y, v2.z, flags, hit); \
+    }                                                                         \
 }                                                                             \
                                                                               \
 RTRI_DEF int rtri_watertight_##S(const rtri_ray##S *ray, rtri_vec3##S v0,     \
@@ -671,15 +679,6 @@ RTRI_DEF const char *rtri_batch_error(int code)
     default: return "rtri batch: unknown error code";
     }
 }
-
-/* private kernels that must be specialized on constant arguments */
-#if defined(__GNUC__)
-#define RTRI__KERNEL static inline __attribute__((always_inline))
-#elif defined(_MSC_VER)
-#define RTRI__KERNEL static __forceinline
-#else
-#define RTRI__KERNEL static inline
-#endif
 
 /* Software prefetch of the block RTRI__AHEAD blocks ahead (VERTS sets): on
    a 1M-triangle float set (36 MB, past the caches) it took the watertight
