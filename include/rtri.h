@@ -600,7 +600,7 @@ RTRI__KERNEL int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *r
     double e1 = rtri__edge_##S(x0, y2, y0, x2);                               \
     double e2 = rtri__edge_##S(x1, y0, y1, x0);                               \
     double det = e0 + e1 + e2;                                                \
-    double lo = e0 < e1 ? e0 : e1, hi = e0 < e1 ? e1 : e0;                    \
+    double lo = e0 < e1 ? e0 : e1, hi = e0 > e1 ? e0 : e1; /* minsd, maxsd */ \
     int front = (det > 0) != r->flip, ok;                                     \
     lo = e2 < lo ? e2 : lo;                                                   \
     hi = e2 > hi ? e2 : hi;                                                   \
