@@ -52,7 +52,10 @@
        the watertight arithmetic; rtri.h warns (define RTRI_NO_FAST_MATH_WARNING
        to silence it).  Contraction into FMA (-ffp-contract=fast, gcc's
        default in GNU mode) is safe: the watertight edge tests are written so
-       that it cannot change their signs.
+       that it cannot change their signs.  It can change the last bits of
+       Moller-Trumbore's and the plane test's results, and differently at
+       two call sites of the same routine; build with -ffp-contract=off if
+       you need bitwise reproducible results from those two.
 
    THE ROUTINES, WHAT THEY COST, WHEN TO PICK THEM
      int rtri_moller_f(const rtri_rayf *ray, rtri_vec3f v0, rtri_vec3f v1,
@@ -445,8 +448,11 @@ RTRI_DEF int rtri_moller_##S(const rtri_ray##S *ray, rtri_vec3##S v0,         \
     T t;                                                                      \
     /* adet: exactly zero (parallel), NaN and infinity fail; NaN anywhere     \
        else fails its comparison */                                           \
-    int ok = (adet > 0) & (adet <= RTRI__MAX_##S) & (u >= 0) & (v >= 0) &     \
-             (u + v <= adet) & (tn > ray->tmin * adet) & (tn < ray->tmax * adet); \
+    /* a count, not a chain of &: gcc -march=native and clang split such a  \
+       chain into branches that mispredict on random triangles */             \
+    int ok = (adet > 0) + (adet <= RTRI__MAX_##S) + (u >= 0) + (v >= 0) +     \
+             (u + v <= adet) + (tn > ray->tmin * adet) +                      \
+             (tn < ray->tmax * adet) == 7;                                    \
     if (flags & RTRI_CULL_BACK) ok &= front;                                  \
     if (flags & RTRI_CULL_FRONT) ok &= !front;                                \
     if (!ok) return 0;                                                        \
@@ -521,7 +527,8 @@ RTRI_DEF int rtri_plane_##S(const rtri_ray##S *ray, const rtri_plane##S *tri, \
                       t * ray->dir.z - q.z);                                  \
     u = rtri__dot_##S(tri->n1, p);                                            \
     v = rtri__dot_##S(tri->n2, p);                                            \
-    ok = (t > ray->tmin) & (t < ray->tmax) & (u >= 0) & (v >= 0) & (u + v <= 1); \
+    ok = (t > ray->tmin) + (t < ray->tmax) + (u >= 0) + (v >= 0) +            \
+         (u + v <= 1) == 5; /* a count: see rtri_moller */                    \
     if (flags & RTRI_CULL_BACK) ok &= front;                                  \
     if (flags & RTRI_CULL_FRONT) ok &= !front;                                \
     if (!ok) return 0;                                                        \
@@ -607,7 +614,7 @@ RTRI__KERNEL int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *r
     /* inside: all edge functions of one sign.  NaN in any of them makes det  \
        NaN, which fails; so do a zero (degenerate or parallel) and an         \
        infinite det.  The interval is tested on the hit path. */              \
-    ok = ((lo >= 0) | (hi <= 0)) & (fabs(det) > 0) & (fabs(det) <= DBL_MAX);  \
+    ok = ((lo >= 0) | (hi <= 0)) + (fabs(det) > 0) + (fabs(det) <= DBL_MAX) == 3; \
     if (flags & RTRI_CULL_BACK) ok &= front;                                  \
     if (flags & RTRI_CULL_FRONT) ok &= !front;                                \
     if (!ok) return 0;                                                        \

@@ -384,8 +384,9 @@ static inline int rtri_mesh__plyread(rtri_mesh__plyin *in, int type, double *out
 
 static inline void rtri_mesh__plywhere(const rtri_mesh__plyin *in, char *w, size_t n, const char *name)
 {
-    if (in->format == 0) snprintf(w, n, "%s:%zu", name, in->line);
-    else snprintf(w, n, "%s: byte %zu", name, in->off);
+    /* the name is bounded so gcc -O3 can prove no truncation (-Wformat-truncation) */
+    if (in->format == 0) snprintf(w, n, "%.400s:%zu", name, in->line);
+    else snprintf(w, n, "%.400s: byte %zu", name, in->off);
 }
 
 static inline int rtri_mesh__ply(rtri_mesh *m, const char *data, size_t size, const char *name)
