@@ -716,6 +716,20 @@ RTRI_DEF const char *rtri_batch_error(int code)
 #define RTRI__TINY_d (DBL_MIN * DBL_EPSILON)
 #define RTRI__ALIGN 64
 
+/* The confirmation loop of the three batch queries: every lane k of block bl
+   whose bit is set in mask is tested, in index order, by the scalar routine
+   TEST (which fills h); a hit shrinks ray.tmax, or ends an any-hit query. */
+#define RTRI__BATCH_CONFIRM(S, TEST)                                          \
+    for (k = 0; k < RTRI__W_##S; k++) {                                       \
+        size_t i = bl * RTRI__W_##S + k;                                      \
+        if (!((mask >> k) & 1u) || i >= set->count) continue;                 \
+        if (TEST) {                                                           \
+            found = 1; best = h; besti = i;                                   \
+            if (flags & RTRI_ANY_HIT) goto done;                              \
+            ray.tmax = h.t;                                                   \
+        }                                                                     \
+    }
+
 #define RTRI__DEFINE_BATCH(T, S)                                              \
 typedef struct rtri_batch##S {                                                \
     T *blocks;      /* 64-byte aligned blocks of RTRI__W_##S triangles */     \
@@ -975,6 +989,16 @@ RTRI_DEF int rtri__batch_end_##S(int found, unsigned flags,                   \
     return 1;                                                                 \
 }                                                                             \
                                                                               \
+/* the scalar plane test on lane k of a PLANE block */                       \
+RTRI_DEF int rtri__plane_lane_##S(const rtri_ray##S *ray, const T *b, size_t k, \
+                                  unsigned cull, rtri_hit##S *h)              \
+{                                                                             \
+    rtri_plane##S tri;                                                        \
+    tri.n = rtri__lane_##S(b, 0, k); tri.a = rtri__lane_##S(b, 3, k);         \
+    tri.n1 = rtri__lane_##S(b, 6, k); tri.n2 = rtri__lane_##S(b, 9, k);       \
+    return rtri_plane_##S(ray, &tri, cull, h);                                \
+}                                                                             \
+                                                                              \
 RTRI__KERNEL int rtri__batch_moller_k_##S(const rtri_batch##S *set,          \
                                            const rtri_ray##S *ray0,           \
                                            unsigned flags, rtri_hit##S *hit,  \
@@ -994,17 +1018,9 @@ RTRI__KERNEL int rtri__batch_moller_k_##S(const rtri_batch##S *set,          \
             rtri__prefetch_##S(b + RTRI__AHEAD * rtri__batch_bsize_##S(RTRI_BATCH_VERTS)); \
         unsigned mask = RTRI__BMASK(moller, S)(b, &ray, cb, cf);              \
         if (!mask) continue;                                                  \
-        for (k = 0; k < RTRI__W_##S; k++) {                                   \
-            size_t i = bl * RTRI__W_##S + k;                                  \
-            if (!((mask >> k) & 1u) || i >= set->count) continue;             \
-            if (rtri_moller_##S(&ray, rtri__lane_##S(b, 0, k),                \
-                                rtri__lane_##S(b, 3, k),                      \
-                                rtri__lane_##S(b, 6, k), cull, &h)) {         \
-                found = 1; best = h; besti = i;                               \
-                if (flags & RTRI_ANY_HIT) goto done;                          \
-                ray.tmax = h.t;                                               \
-            }                                                                 \
-        }                                                                     \
+        RTRI__BATCH_CONFIRM(S, rtri_moller_##S(&ray, rtri__lane_##S(b, 0, k),   \
+                                               rtri__lane_##S(b, 3, k),       \
+                                               rtri__lane_##S(b, 6, k), cull, &h)) \
     }                                                                         \
 done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
@@ -1040,18 +1056,7 @@ RTRI__KERNEL int rtri__batch_plane_k_##S(const rtri_batch##S *set,           \
         const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_PLANE); \
         unsigned mask = RTRI__BMASK(plane, S)(b, &ray, cb, cf);               \
         if (!mask) continue;                                                  \
-        for (k = 0; k < RTRI__W_##S; k++) {                                   \
-            size_t i = bl * RTRI__W_##S + k;                                  \
-            rtri_plane##S tri;                                                \
-            if (!((mask >> k) & 1u) || i >= set->count) continue;             \
-            tri.n = rtri__lane_##S(b, 0, k); tri.a = rtri__lane_##S(b, 3, k); \
-            tri.n1 = rtri__lane_##S(b, 6, k); tri.n2 = rtri__lane_##S(b, 9, k); \
-            if (rtri_plane_##S(&ray, &tri, cull, &h)) {                       \
-                found = 1; best = h; besti = i;                               \
-                if (flags & RTRI_ANY_HIT) goto done;                          \
-                ray.tmax = h.t;                                               \
-            }                                                                 \
-        }                                                                     \
+        RTRI__BATCH_CONFIRM(S, rtri__plane_lane_##S(&ray, b, k, cull, &h))    \
     }                                                                         \
 done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
@@ -1094,17 +1099,9 @@ RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
             rtri__prefetch_##S(b + RTRI__AHEAD * rtri__batch_bsize_##S(RTRI_BATCH_VERTS)); \
         unsigned mask = RTRI__BMASK(wt, S)(b, &r, ox, oy, oz);                \
         if (!mask) continue;                                                  \
-        for (k = 0; k < RTRI__W_##S; k++) {                                   \
-            size_t i = bl * RTRI__W_##S + k;                                  \
-            if (!((mask >> k) & 1u) || i >= set->count) continue;             \
-            if (rtri__wt_test_##S(&r, &ray, rtri__lane_##S(b, 0, k),          \
-                                  rtri__lane_##S(b, 3, k),                    \
-                                  rtri__lane_##S(b, 6, k), cull, &h)) {       \
-                found = 1; best = h; besti = i;                               \
-                if (flags & RTRI_ANY_HIT) goto done;                          \
-                ray.tmax = h.t;                                               \
-            }                                                                 \
-        }                                                                     \
+        RTRI__BATCH_CONFIRM(S, rtri__wt_test_##S(&r, &ray, rtri__lane_##S(b, 0, k), \
+                                                 rtri__lane_##S(b, 3, k),     \
+                                                 rtri__lane_##S(b, 6, k), cull, &h)) \
     }                                                                         \
 done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
