@@ -1024,7 +1024,7 @@ RTRI__KERNEL int rtri__batch_moller_k_##S(const rtri_batch##S *set,          \
     }                                                                         \
 done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
-} \
+}                                                                            \
                                                                               \
 /* two copies of the kernel: without culling (the usual case, no culling    \
    code at all) and with it, whether the caller's flags are constant or not */ \
@@ -1060,7 +1060,7 @@ RTRI__KERNEL int rtri__batch_plane_k_##S(const rtri_batch##S *set,           \
     }                                                                         \
 done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
-} \
+}                                                                            \
                                                                               \
 /* two copies of the kernel: without culling (the usual case, no culling    \
    code at all) and with it, whether the caller's flags are constant or not */ \
