@@ -61,7 +61,9 @@
      int rtri_moller_f(const rtri_rayf *ray, rtri_vec3f v0, rtri_vec3f v1,
                        rtri_vec3f v2, unsigned flags, rtri_hitf *hit);
        Two cross products and four dot products per test, one division only
-       for hits.  Needs nothing but the three vertices: pick it when triangles
+       for hits; for a hit, t is recomputed in double from the plane through
+       v0 (e2.(s x e1)/det cancels on thin triangles and long rays).  Needs
+       nothing but the three vertices: pick it when triangles
        change every frame or memory is tight.  Not watertight: a ray aimed at
        a shared edge can miss both triangles by rounding.
 
@@ -91,11 +93,16 @@
        are formed exactly in double; double: when a result is within
        rounding of zero it is recomputed with an error-free FMA formula).
        So every point is classified consistently on both sides of a shared
-       edge: no ray slips through a closed mesh.  t is accepted only when it
-       exceeds tmin by more than a bound on its own rounding error (derived
-       in the code), so a ray leaving a surface does not hit it again.  About
-       the cost of Moller-Trumbore.  Pick it for rendering closed meshes,
-       inside/outside tests, and anywhere a missed hit is a bug.
+       edge: no ray slips through a closed mesh.  For a hit, t is that of
+       the plane through v0, computed in double relative to v0 (accurate on
+       slivers and far from the coordinate origin), and it is accepted only
+       when it exceeds tmin by more than a bound on its own rounding error
+       (derived in the code): a reported hit is never behind the origin in
+       exact arithmetic.  (A ray restarted at a computed hit point may still
+       hit the same triangle when its origin rounded to the front side:
+       offset the origin or raise tmin for that.)  About the cost of
+       Moller-Trumbore.  Pick it for rendering closed meshes, inside/outside
+       tests, and anywhere a missed hit is a bug.
 
      rtri_vec3f rtri_hit_point_f(const rtri_rayf *ray, const rtri_hitf *hit);
        org + t*dir.
