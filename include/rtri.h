@@ -63,9 +63,9 @@
        Two cross products and four dot products per test, one division only
        for hits; for a hit, t is recomputed in double from the plane through
        v0 (e2.(s x e1)/det cancels on thin triangles and long rays).  Needs
-       nothing but the three vertices: pick it when triangles
-       change every frame or memory is tight.  Not watertight: a ray aimed at
-       a shared edge can miss both triangles by rounding.
+       nothing but the three vertices: pick it when triangles change every
+       frame or memory is tight.  Not watertight: a ray aimed at a shared
+       edge can miss both triangles by rounding.
 
      int rtri_plane_prepare_f(rtri_planef *tri, rtri_vec3f v0, rtri_vec3f v1,
                               rtri_vec3f v2);
