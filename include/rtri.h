@@ -363,7 +363,7 @@ RTRI__DEFINE_TYPES(double, d)
     typedef struct rtri__wtray##S {                                           \
         int kx, ky, kz; /* kz: dominant axis of dir; kx, ky follow it cyclically */ \
         int flip;       /* dir[kz] < 0: the 2D frame is mirrored */           \
-        T sx, sy, sz;   /* shear: x' = x - sx z, y' = y - sy z, z' = sz z */  \
+        T sx, sy;       /* shear: x' = x - sx z, y' = y - sy z */             \
         T ox, oy, oz;   /* origin, permuted */                                \
     } rtri__wtray##S;
 
@@ -568,9 +568,9 @@ RTRI_DEF int rtri__wt_setup_##S(rtri__wtray##S *r, const rtri_ray##S *ray)    \
     /* instead of swapping kx and ky to keep the winding (as the paper does), \
        remember the mirror and flip the front/back verdict */                 \
     r->flip = dz < 0;                                                         \
-    r->sz = (T)1 / dz;                                                        \
-    r->sx = dx * r->sz;                                                       \
-    r->sy = dy * r->sz;                                                       \
+    dz = (T)1 / dz;                                                           \
+    r->sx = dx * dz;                                                          \
+    r->sy = dy * dz;                                                          \
     return 1;                                                                 \
 }                                                                             \
                                                                               \
