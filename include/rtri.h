@@ -723,6 +723,21 @@ RTRI_DEF const char *rtri_batch_error(int code)
 #define RTRI__TINY_d (DBL_MIN * DBL_EPSILON)
 #define RTRI__ALIGN 64
 
+/* The public Moller and plane queries: two copies of the kernel, without
+   culling (the usual case, no culling code at all) and with it, whether the
+   caller's flags are constant or not. */
+#define RTRI__BATCH_DISPATCH(NAME, S)                                         \
+RTRI_DEF int rtri_batch_##NAME##_##S(const rtri_batch##S *set,                \
+                                     const rtri_ray##S *ray0, unsigned flags, \
+                                     rtri_hit##S *hit, size_t *index)         \
+{                                                                             \
+    if (!(flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT)))                        \
+        return rtri__batch_##NAME##_k_##S(set, ray0, flags, hit, index, 0, 0); \
+    return rtri__batch_##NAME##_k_##S(set, ray0, flags, hit, index,           \
+                                      (flags & RTRI_CULL_BACK) != 0,          \
+                                      (flags & RTRI_CULL_FRONT) != 0);        \
+}
+
 /* The confirmation loop of the three batch queries: every lane k of block bl
    whose bit is set in mask is tested, in index order, by the scalar routine
    TEST (which fills h); a hit shrinks ray.tmax, or ends an any-hit query. */
@@ -1033,18 +1048,7 @@ done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
 }                                                                            \
                                                                               \
-/* two copies of the kernel: without culling (the usual case, no culling    \
-   code at all) and with it, whether the caller's flags are constant or not */ \
-RTRI_DEF int rtri_batch_moller_##S(const rtri_batch##S *set,                  \
-                                   const rtri_ray##S *ray0, unsigned flags,   \
-                                   rtri_hit##S *hit, size_t *index)           \
-{                                                                             \
-    if (!(flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT)))                        \
-        return rtri__batch_moller_k_##S(set, ray0, flags, hit, index, 0, 0);  \
-    return rtri__batch_moller_k_##S(set, ray0, flags, hit, index,               \
-                                   (flags & RTRI_CULL_BACK) != 0,             \
-                                   (flags & RTRI_CULL_FRONT) != 0);           \
-}                                                                             \
+RTRI__BATCH_DISPATCH(moller, S)                                                \
                                                                               \
 RTRI__KERNEL int rtri__batch_plane_k_##S(const rtri_batch##S *set,           \
                                           const rtri_ray##S *ray0,            \
@@ -1069,18 +1073,7 @@ done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
 }                                                                            \
                                                                               \
-/* two copies of the kernel: without culling (the usual case, no culling    \
-   code at all) and with it, whether the caller's flags are constant or not */ \
-RTRI_DEF int rtri_batch_plane_##S(const rtri_batch##S *set,                   \
-                                  const rtri_ray##S *ray0, unsigned flags,    \
-                                  rtri_hit##S *hit, size_t *index)            \
-{                                                                             \
-    if (!(flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT)))                        \
-        return rtri__batch_plane_k_##S(set, ray0, flags, hit, index, 0, 0);   \
-    return rtri__batch_plane_k_##S(set, ray0, flags, hit, index,              \
-                                  (flags & RTRI_CULL_BACK) != 0,              \
-                                  (flags & RTRI_CULL_FRONT) != 0);            \
-}                                                                             \
+RTRI__BATCH_DISPATCH(plane, S)                                                \
                                                                               \
 RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
                                        const rtri_ray##S *ray0,               \
