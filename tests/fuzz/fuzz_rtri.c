@@ -202,6 +202,21 @@ static int fz_reference(const fz_case *c, int *hit, double *t, double *ttol)
     return 1;
 }
 
+/* the ray, the triangle and the interval (kind im) from the bytes */
+static void fz_read_case(fz_in *in, int enc, int im, fz_case *c)
+{
+    int i, k;
+    for (k = 0; k < 3; k++) c->org[k] = fz_value(in, enc);
+    for (k = 0; k < 3; k++) c->dir[k] = fz_value(in, enc);
+    for (i = 0; i < 3; i++)
+        for (k = 0; k < 3; k++) c->v[i][k] = fz_value(in, enc);
+    c->tmin = 0;
+    c->tmax = HUGE_VAL;
+    if (im == 1) { c->tmin = fz_value(in, enc); c->tmax = fz_value(in, enc); }
+    else if (im == 2) { c->tmin = -HUGE_VAL; }
+    else if (im == 3) { c->tmin = fz_value(in, enc); }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -215,15 +230,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     enc = mode & 3;
     c.flags = (mode >> 2) & 3u;
     im = (mode >> 4) & 3;
-    for (k = 0; k < 3; k++) c.org[k] = fz_value(&in, enc);
-    for (k = 0; k < 3; k++) c.dir[k] = fz_value(&in, enc);
-    for (i = 0; i < 3; i++)
-        for (k = 0; k < 3; k++) c.v[i][k] = fz_value(&in, enc);
-    c.tmin = 0;
-    c.tmax = HUGE_VAL;
-    if (im == 1) { c.tmin = fz_value(&in, enc); c.tmax = fz_value(&in, enc); }
-    else if (im == 2) { c.tmin = -HUGE_VAL; }
-    else if (im == 3) { c.tmin = fz_value(&in, enc); }
+    fz_read_case(&in, enc, im, &c);
     /* float cases: every value a float (enc 1 values are rounded to float, so
        the float and double routines see the same numbers) */
     c.floats = 1;
@@ -256,15 +263,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     /* enc 1: the same bytes as doubles, unrounded, for the double routines */
     if (enc == 1) {
         in.at = 1;
-        for (k = 0; k < 3; k++) c.org[k] = fz_value(&in, enc);
-        for (k = 0; k < 3; k++) c.dir[k] = fz_value(&in, enc);
-        for (i = 0; i < 3; i++)
-            for (k = 0; k < 3; k++) c.v[i][k] = fz_value(&in, enc);
-        c.tmin = 0;
-        c.tmax = HUGE_VAL;
-        if (im == 1) { c.tmin = fz_value(&in, enc); c.tmax = fz_value(&in, enc); }
-        else if (im == 2) { c.tmin = -HUGE_VAL; }
-        else if (im == 3) { c.tmin = fz_value(&in, enc); }
+        fz_read_case(&in, enc, im, &c);
         c.floats = 0;
         for (which = 0; which < 3; which++) {
             rtri_hitd hd;
