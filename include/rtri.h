@@ -710,14 +710,19 @@ RTRI_DEF const char *rtri_batch_error(int code)
    the double plane test, which gcc 12 does not vectorize at 4 lanes) */
 #define RTRI__W_f 16
 #define RTRI__W_d 8
-/* lane masks as wide as T, so the compiler keeps masks and values in step */
-#define RTRI__M_f int
-#define RTRI__M_d long long
-/* the watertight filter's mask: as a double 0/1 gcc 12 vectorizes it for
-   plain x86-64 SSE2 (no 64-bit integer compares there): 10 -> 5 ns per
-   test at -O2; int for float, which measured faster that way */
+/* The portable lane masks, 0 or 1: int for float; double for double, which
+   gcc 12 vectorizes for plain x86-64 SSE2 (no 64-bit integer compares there;
+   a long long mask left the Moller and plane lanes scalar: 9.7 -> 5.3 ns
+   (Moller), 7.3 -> 4.3 ns (plane), 10 -> 5 ns (watertight) per test at -O2).
+   "Any lane alive" is an OR inside the lane loop for int (10% faster for
+   float than a second loop) and a max after it for double (gcc 12 vectorizes
+   no floating-point max reduction inside the loop). */
 #define RTRI__MW_f int
 #define RTRI__MW_d double
+#define RTRI__ANY_IN_f(a, m) ((a) |= (m))
+#define RTRI__ANY_IN_d(a, m) ((void)0)
+#define RTRI__ANY_OUT_f(a, m) ((void)0)
+#define RTRI__ANY_OUT_d(a, m) ((a) = (m) > (a) ? (m) : (a))
 /* smallest positive subnormal (FLT_TRUE_MIN is C11) */
 #define RTRI__TINY_f (FLT_MIN * FLT_EPSILON)
 #define RTRI__TINY_d (DBL_MIN * DBL_EPSILON)
@@ -889,7 +894,7 @@ RTRI__KERNEL unsigned rtri__pmask_moller_##S(const T *b, const rtri_ray##S *rp, 
     rtri_ray##S ray = *rp;                                                    \
     unsigned mask = 0;                                                        \
     size_t k;                                                                 \
-        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
+        RTRI__MW_##S m[RTRI__W_##S], any = 0;                                 \
         /* rtri_moller_##S's combined test, statement for statement: a lane  \
            and the scalar routine agree to the bit under the same flags */    \
         for (k = 0; k < RTRI__W_##S; k++) {                                   \
@@ -905,11 +910,13 @@ RTRI__KERNEL unsigned rtri__pmask_moller_##S(const T *b, const rtri_ray##S *rp, 
             T u = sgn * rtri__dot_##S(s, p);                                  \
             T v = sgn * rtri__dot_##S(ray.dir, q);                            \
             T tn = sgn * rtri__dot_##S(e2, q);                                \
-            m[k] = (adet > 0) & (adet <= RTRI__MAX_##S) & (u >= 0) &          \
-                   (v >= 0) & (u + v <= adet) & (tn > ray.tmin * adet) &      \
-                   (tn < ray.tmax * adet) & !((cb & !front) | (cf & front));  \
-            any |= m[k]; /* in the loop: measured 7% faster than after it */  \
+            m[k] = ((adet > 0) & (adet <= RTRI__MAX_##S) & (u >= 0) &         \
+                    (v >= 0) & (u + v <= adet) & (tn > ray.tmin * adet) &     \
+                    (tn < ray.tmax * adet) & !((cb & !front) | (cf & front))) \
+                   ? 1 : 0;                                                   \
+            RTRI__ANY_IN_##S(any, m[k]);                                      \
         }                                                                     \
+        for (k = 0; k < RTRI__W_##S; k++) RTRI__ANY_OUT_##S(any, m[k]);       \
     if (any > 0)                                                              \
         for (k = 0; k < RTRI__W_##S; k++) mask |= (unsigned)(m[k] != 0) << k; \
     return mask;                                                              \
@@ -922,7 +929,7 @@ RTRI__KERNEL unsigned rtri__pmask_plane_##S(const T *b, const rtri_ray##S *rp,  
     rtri_ray##S ray = *rp;                                                    \
     unsigned mask = 0;                                                        \
     size_t k;                                                                 \
-        RTRI__M_##S m[RTRI__W_##S], any = 0;                                  \
+        RTRI__MW_##S m[RTRI__W_##S], any = 0;                                 \
         /* rtri_plane_##S's arithmetic, statement for statement */            \
         for (k = 0; k < RTRI__W_##S; k++) {                                   \
             rtri_vec3##S n = rtri__lane_##S(b, 0, k);                         \
@@ -935,10 +942,11 @@ RTRI__KERNEL unsigned rtri__pmask_plane_##S(const T *b, const rtri_ray##S *rp,  
                               t * ray.dir.z - q.z);                           \
             u = rtri__dot_##S(rtri__lane_##S(b, 6, k), p);                    \
             v = rtri__dot_##S(rtri__lane_##S(b, 9, k), p);                    \
-            m[k] = (t > ray.tmin) & (t < ray.tmax) & (u >= 0) & (v >= 0) &    \
-                   (u + v <= 1) & !((cb & !front) | (cf & front));            \
-            any |= m[k];                                                      \
+            m[k] = ((t > ray.tmin) & (t < ray.tmax) & (u >= 0) & (v >= 0) &   \
+                    (u + v <= 1) & !((cb & !front) | (cf & front))) ? 1 : 0;  \
+            RTRI__ANY_IN_##S(any, m[k]);                                      \
         }                                                                     \
+        for (k = 0; k < RTRI__W_##S; k++) RTRI__ANY_OUT_##S(any, m[k]);       \
     if (any > 0)                                                              \
         for (k = 0; k < RTRI__W_##S; k++) mask |= (unsigned)(m[k] != 0) << k; \
     return mask;                                                              \
@@ -988,8 +996,9 @@ RTRI_DEF unsigned rtri__pmask_wt_##S(const T *b, const rtri__wtray##S *rp,    \
             bound = gam * mm * mm + tiny;                                     \
             m[k] = !(((e0 > bound) | (e1 > bound) | (e2 > bound)) &           \
                      ((e0 < -bound) | (e1 < -bound) | (e2 < -bound))) ? 1 : 0; \
+            RTRI__ANY_IN_##S(any, m[k]);                                      \
         }                                                                     \
-        for (k = 0; k < RTRI__W_##S; k++) any = m[k] > any ? m[k] : any;      \
+        for (k = 0; k < RTRI__W_##S; k++) RTRI__ANY_OUT_##S(any, m[k]);       \
     if (any > 0)                                                              \
         for (k = 0; k < RTRI__W_##S; k++) mask |= (unsigned)(m[k] != 0) << k; \
     return mask;                                                              \
