@@ -1116,13 +1116,17 @@ done:                                                                         \
     return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
 }
 
-/* The explicit path: AVX2 (x86-64, chosen at compile time by __AVX2__, e.g.
-   -march=native or -mavx2; RTRI_NO_SIMD turns it off).  Same per-block masks
+/* The explicit paths, chosen at compile time: AVX2 (x86-64, by __AVX2__, e.g.
+   -march=native or -mavx2) and NEON (aarch64, by __ARM_NEON, which every
+   aarch64 target has); RTRI_NO_SIMD turns them off.  Same per-block masks
    as the portable loops, with a movemask instead of a lane array.  Moller
    and plane use the scalar routines' operations in the same order; the
    watertight filter is the conservative one, which holds however the
-   compiler contracts. */
-#if defined(__AVX2__) && !defined(RTRI_NO_SIMD)
+   compiler contracts.  One body (RTRI__DEFINE_BATCH_SIMD) over a macro
+   layer RTRI__V*_f / _d per instruction set. */
+#if (defined(__AVX2__) || (defined(__ARM_NEON) && defined(__aarch64__))) && \
+    !defined(RTRI_NO_SIMD)
+#if defined(__AVX2__)
 #include <immintrin.h>
 #define RTRI_BATCH_PATH "avx2"
 #define RTRI__BMASK(name, S) rtri__vmask_##name##_##S
@@ -1159,7 +1163,75 @@ done:                                                                         \
 #define RTRI__LT _CMP_LT_OQ
 #define RTRI__GE _CMP_GE_OQ
 #define RTRI__LE _CMP_LE_OQ
-#define RTRI__DEFINE_BATCH_AVX2(T, S)                                         \
+#else
+/* NEON on aarch64 (32-bit Arm NEON has no vdivq or float64x2_t: portable
+   path there).  4 float or 2 double lanes per register.  No vfmaq or vmlaq:
+   the lanes multiply and add as separately rounded operations, like the
+   scalar routines (gcc's vmulq and vaddq are plain C vector arithmetic, so
+   -ffp-contract=fast may fuse them exactly as it may fuse the scalar code). */
+#include <arm_neon.h>
+#define RTRI_BATCH_PATH "neon"
+#define RTRI__BMASK(name, S) rtri__vmask_##name##_##S
+#define RTRI__VT_f float32x4_t
+#define RTRI__VT_d float64x2_t
+#define RTRI__VL_f 4
+#define RTRI__VL_d 2
+#define RTRI__VSET_f vdupq_n_f32
+#define RTRI__VSET_d vdupq_n_f64
+#define RTRI__VLD_f vld1q_f32
+#define RTRI__VLD_d vld1q_f64
+#define RTRI__VADD_f vaddq_f32
+#define RTRI__VADD_d vaddq_f64
+#define RTRI__VSUB_f vsubq_f32
+#define RTRI__VSUB_d vsubq_f64
+#define RTRI__VMUL_f vmulq_f32
+#define RTRI__VMUL_d vmulq_f64
+#define RTRI__VDIV_f vdivq_f32
+#define RTRI__VDIV_d vdivq_f64
+/* NaN-propagating (fmax), where _mm256_max_ps returns its second operand:
+   the watertight filter's bound is conservative either way (a NaN bound
+   fails every comparison and keeps the lane) */
+#define RTRI__VMAX_f vmaxq_f32
+#define RTRI__VMAX_d vmaxq_f64
+/* bitwise logic: NEON has it on integer vectors, so through reinterprets */
+#define RTRI__VU_f(a) vreinterpretq_u32_f32(a)
+#define RTRI__VU_d(a) vreinterpretq_u64_f64(a)
+#define RTRI__VAND_f(a, b) vreinterpretq_f32_u32(vandq_u32(RTRI__VU_f(a), RTRI__VU_f(b)))
+#define RTRI__VAND_d(a, b) vreinterpretq_f64_u64(vandq_u64(RTRI__VU_d(a), RTRI__VU_d(b)))
+#define RTRI__VOR_f(a, b) vreinterpretq_f32_u32(vorrq_u32(RTRI__VU_f(a), RTRI__VU_f(b)))
+#define RTRI__VOR_d(a, b) vreinterpretq_f64_u64(vorrq_u64(RTRI__VU_d(a), RTRI__VU_d(b)))
+/* ~a & b, as _mm256_andnot: vbicq(x, y) is x & ~y */
+#define RTRI__VANDN_f(a, b) vreinterpretq_f32_u32(vbicq_u32(RTRI__VU_f(b), RTRI__VU_f(a)))
+#define RTRI__VANDN_d(a, b) vreinterpretq_f64_u64(vbicq_u64(RTRI__VU_d(b), RTRI__VU_d(a)))
+/* RTRI__VCMP_f(a, b, RTRI__GT) pastes the predicate: RTRI__GT_f(a, b), a
+   lane mask of all ones or zeros.  FCMGT, FCMGE and the swapped forms for
+   < and <= are false when either side is NaN, as C's comparisons are. */
+#define RTRI__VCMP_f(a, b, p) vreinterpretq_f32_u32(p##_f(a, b))
+#define RTRI__VCMP_d(a, b, p) vreinterpretq_f64_u64(p##_d(a, b))
+#define RTRI__GT_f vcgtq_f32
+#define RTRI__GT_d vcgtq_f64
+#define RTRI__LT_f vcltq_f32
+#define RTRI__LT_d vcltq_f64
+#define RTRI__GE_f vcgeq_f32
+#define RTRI__GE_d vcgeq_f64
+#define RTRI__LE_f vcleq_f32
+#define RTRI__LE_d vcleq_f64
+#define RTRI__VMSK_f rtri__nmsk_f
+#define RTRI__VMSK_d rtri__nmsk_d
+/* movemask: bit k = lane k, for masks whose lanes are all ones or zeros
+   (comparisons and their and/or): keep bit k of lane k, add across */
+RTRI_DEF int rtri__nmsk_f(float32x4_t m)
+{
+    static const uint32_t bit[4] = {1, 2, 4, 8};
+    return (int)vaddvq_u32(vandq_u32(vreinterpretq_u32_f32(m), vld1q_u32(bit)));
+}
+RTRI_DEF int rtri__nmsk_d(float64x2_t m)
+{
+    static const uint64_t bit[2] = {1, 2};
+    return (int)vaddvq_u64(vandq_u64(vreinterpretq_u64_f64(m), vld1q_u64(bit)));
+}
+#endif
+#define RTRI__DEFINE_BATCH_SIMD(T, S)                                         \
 RTRI_DEF RTRI__VT_##S rtri__vdot_##S(RTRI__VT_##S ax, RTRI__VT_##S ay, RTRI__VT_##S az, \
                                      RTRI__VT_##S bx, RTRI__VT_##S by, RTRI__VT_##S bz) \
 { /* (ax*bx + ay*by) + az*bz, as rtri__dot_##S */                             \
@@ -1311,8 +1383,8 @@ RTRI_DEF unsigned rtri__vmask_wt_##S(const T *b, const rtri__wtray##S *r, size_t
     return mask;                                                              \
 }
 
-RTRI__DEFINE_BATCH_AVX2(float, f)
-RTRI__DEFINE_BATCH_AVX2(double, d)
+RTRI__DEFINE_BATCH_SIMD(float, f)
+RTRI__DEFINE_BATCH_SIMD(double, d)
 #else
 #define RTRI_BATCH_PATH "portable"
 #define RTRI__BMASK(name, S) rtri__pmask_##name##_##S
