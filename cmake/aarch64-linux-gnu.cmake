@@ -28,3 +28,6 @@ if(RTRI_QEMU_AARCH64)
 else()
   message(WARNING "qemu-aarch64 not found (Debian: qemu-user): the tests will not run")
 endif()
+
+# tests/compile_check also compiles the header with clang for this target
+set(RTRI_CLANG_TARGET aarch64-linux-gnu)

@@ -9,7 +9,8 @@ if(RTRI_BUILD_TESTS)
     # The check reads the PPM back and counts pixels that differ from the
     # background grey (40,40,40): the image must show the mesh, and not only it.
     file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_check.cmake [=[
-execute_process(COMMAND ${RENDER} ${MESH} ${OUT} ${ROUTINE} 32 RESULT_VARIABLE rc)
+string(REPLACE "|" ";" EMU "${EMU}") # cross builds: the emulator, e.g. qemu-aarch64|-L|<sysroot>
+execute_process(COMMAND ${EMU} ${RENDER} ${MESH} ${OUT} ${ROUTINE} 32 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "render exited with ${rc}")
 endif()
@@ -30,9 +31,10 @@ if(lit LESS 50 OR lit EQUAL total)
   message(FATAL_ERROR "the image is empty or has no background (${lit} of ${total} pixels lit)")
 endif()
 ]=])
+    string(REPLACE ";" "|" _rtri_emu "${CMAKE_CROSSCOMPILING_EMULATOR}")
     foreach(_r moller plane watertight)
       add_test(NAME example_render_${_r}
-               COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:render> -DMESH=${_rtri_spot}
+               COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:render> "-DEMU=${_rtri_emu}" -DMESH=${_rtri_spot}
                        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/render_spot_${_r}.ppm -DROUTINE=${_r}
                        -P ${CMAKE_CURRENT_BINARY_DIR}/render_check.cmake)
     endforeach()

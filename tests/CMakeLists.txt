@@ -7,7 +7,24 @@ function(rtri_add_test name src)
 endfunction()
 
 include(CheckCCompilerFlag)
-check_c_compiler_flag("-march=native -ffp-contract=fast" RTRI_HAS_NATIVE_CONTRACT)
+include(CheckCSourceCompiles)
+# The flags of the builds for "this machine" (the FMA, native and batch path
+# variants): -march=native; when cross-compiling (native would describe the
+# build host, and aarch64 gcc has no -march=native) RTRI_TARGET_FLAGS,
+# empty by default: the target's baseline, which for aarch64 has NEON and FMA.
+set(RTRI_TARGET_FLAGS "" CACHE STRING "flags of the native test variants when cross-compiling")
+if(CMAKE_CROSSCOMPILING)
+  separate_arguments(RTRI_NATIVE_FLAGS UNIX_COMMAND "${RTRI_TARGET_FLAGS}")
+else()
+  set(RTRI_NATIVE_FLAGS -march=native)
+endif()
+string(REPLACE ";" " " _rtri_native "${RTRI_NATIVE_FLAGS}")
+check_c_compiler_flag("${_rtri_native} -ffp-contract=fast" RTRI_HAS_NATIVE_CONTRACT)
+# Does the default build already fuse a*b+c (gcc in GNU mode on a target
+# whose baseline has FMA: aarch64)?  Then test without contraction as well.
+check_c_source_compiles("#ifndef __FP_FAST_FMA\n#error no fused multiply-add\n#endif\nint main(void) { return 0; }"
+                        RTRI_DEFAULT_HAS_FMA)
+check_c_compiler_flag(-ffp-contract=off RTRI_HAS_FP_CONTRACT_OFF)
 foreach(p f d)
   rtri_add_test(test_core_${p} test_core.c)
   target_compile_definitions(test_core_${p} PRIVATE RTRI_TEST_PRECISION_${p})
@@ -15,7 +32,12 @@ foreach(p f d)
   if(RTRI_HAS_NATIVE_CONTRACT)
     rtri_add_test(test_core_fma_${p} test_core.c)
     target_compile_definitions(test_core_fma_${p} PRIVATE RTRI_TEST_PRECISION_${p})
-    target_compile_options(test_core_fma_${p} PRIVATE -march=native -ffp-contract=fast)
+    target_compile_options(test_core_fma_${p} PRIVATE ${RTRI_NATIVE_FLAGS} -ffp-contract=fast)
+  endif()
+  if(RTRI_DEFAULT_HAS_FMA AND RTRI_HAS_FP_CONTRACT_OFF)
+    rtri_add_test(test_core_nofma_${p} test_core.c)
+    target_compile_definitions(test_core_nofma_${p} PRIVATE RTRI_TEST_PRECISION_${p})
+    target_compile_options(test_core_nofma_${p} PRIVATE -ffp-contract=off)
   endif()
 endforeach()
 
@@ -37,8 +59,26 @@ endif()
 
 # The header alone and from two linked translation units, as C99 and C++11,
 # with gcc and clang (whichever are installed), under strict -Werror.
+# Cross-compiling: the cross gcc (and clang --target=RTRI_CLANG_TARGET when
+# the toolchain file names one), the programs run under the emulator.
 set(_rtri_compilers "")
-foreach(c gcc clang)
+set(_rtri_cc_cross "")
+if(CMAKE_CROSSCOMPILING)
+  if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+    list(APPEND _rtri_compilers ${CMAKE_C_COMPILER})
+  endif()
+  set(_rtri_cc_try clang)
+  if(NOT RTRI_CLANG_TARGET)
+    set(_rtri_cc_try "")
+    message(STATUS "rtri: cross-compiling without RTRI_CLANG_TARGET: the compile check skips clang")
+  endif()
+  string(REPLACE ";" "|" _rtri_emu "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  string(REPLACE ";" "|" _rtri_nat "${RTRI_NATIVE_FLAGS}")
+  set(_rtri_cc_cross "-DEMULATOR=${_rtri_emu}" "-DNATIVE=${_rtri_nat}" "-DCLANG_FLAGS=--target=${RTRI_CLANG_TARGET}")
+else()
+  set(_rtri_cc_try gcc clang)
+endif()
+foreach(c ${_rtri_cc_try})
   find_program(RTRI_${c}_PROGRAM ${c})
   if(RTRI_${c}_PROGRAM)
     list(APPEND _rtri_compilers ${RTRI_${c}_PROGRAM})
@@ -54,11 +94,17 @@ if(_rtri_compilers)
   string(REPLACE ";" "," _rtri_compilers_arg "${_rtri_compilers}")
   add_test(NAME compile_check COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compile_check "-DCOMPILERS=${_rtri_compilers_arg}"
-           -DGLM_OK=${_glm_ok} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/compile_check.cmake)
+           -DGLM_OK=${_glm_ok} ${_rtri_cc_cross}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/compile_check.cmake)
 endif()
 
 # The three ways to consume rtri: copy the header, add_subdirectory, find_package.
-add_test(NAME consume COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
-         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/consume -DCC=${CMAKE_C_COMPILER}
-         "-DGEN=${CMAKE_GENERATOR}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consume/consume.cmake)
-set_tests_properties(consume PROPERTIES ENVIRONMENT "CFLAGS=;LDFLAGS=")
+# (Host builds only: the consumers are built and run with the host's tools.)
+if(CMAKE_CROSSCOMPILING)
+  message(STATUS "rtri: cross-compiling: the consume test (host packaging) is skipped")
+else()
+  add_test(NAME consume COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/consume -DCC=${CMAKE_C_COMPILER}
+           "-DGEN=${CMAKE_GENERATOR}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consume/consume.cmake)
+  set_tests_properties(consume PROPERTIES ENVIRONMENT "CFLAGS=;LDFLAGS=")
+endif()

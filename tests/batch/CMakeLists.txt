@@ -1,14 +1,48 @@
 # Batch routines (issue 5): every batch query against the scalar routine in a
-# loop, float and double, in three builds:
+# loop, float and double, in several builds:
 #   test_batch_{f,d}         default flags, no FMA contraction: bitwise equal
 #   test_batch_native_{f,d}  -march=native (the AVX2 path here), no contraction: bitwise equal
 #   test_batch_nosimd_{f,d}  -march=native -DRTRI_NO_SIMD: the portable path, vectorized
 #                            by the compiler for the same machine: bitwise equal
 #   test_batch_fma_{f,d}     -march=native -ffp-contract=fast: the watertight batch
 #                            bitwise equal and leak-free; Moller/plane differences printed
+# "-march=native" stands for RTRI_NATIVE_FLAGS (tests/CMakeLists.txt): when
+# cross-compiling, RTRI_TARGET_FLAGS, empty by default, and then the native
+# variant is the default one and is left out (aarch64: the default build
+# takes the NEON path).  Each build checks that it was compiled for the path
+# its flags call for (RTRI_BATCH_PATH, see rtri_batch_expected_path), so a
+# silent fallback to the portable loops fails.
 include(CheckCCompilerFlag)
+include(CheckCSourceCompiles)
 check_c_compiler_flag(-ffp-contract=off RTRI_BATCH_HAS_FP_CONTRACT)
-check_c_compiler_flag(-march=native RTRI_BATCH_HAS_MARCH_NATIVE)
+if(RTRI_NATIVE_FLAGS)
+  string(REPLACE ";" " " _rtri_batch_native "${RTRI_NATIVE_FLAGS}")
+  check_c_compiler_flag("${_rtri_batch_native}" RTRI_BATCH_HAS_NATIVE)
+else()
+  set(RTRI_BATCH_HAS_NATIVE ON) # the target's baseline: no flag to check
+endif()
+
+# The path rtri.h must pick under these flags, decided from the target, not
+# from the header: "neon" on every aarch64 target (NEON is part of its
+# baseline), "avx2" where the flags make the compiler define __AVX2__,
+# otherwise and with RTRI_NO_SIMD (nosimd ON) "portable".
+function(rtri_batch_expected_path out nosimd)
+  if(nosimd)
+    set(path portable)
+  elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+    set(path neon)
+  else()
+    string(REPLACE ";" " " CMAKE_REQUIRED_FLAGS "${ARGN}")
+    string(MAKE_C_IDENTIFIER "RTRI_BATCH_AVX2 ${CMAKE_REQUIRED_FLAGS}" var)
+    check_c_source_compiles("#ifndef __AVX2__\n#error no AVX2\n#endif\nint main(void) { return 0; }" ${var})
+    if(${var})
+      set(path avx2)
+    else()
+      set(path portable)
+    endif()
+  endif()
+  set(${out} ${path} PARENT_SCOPE)
+endfunction()
 
 # spot.obj and fandisk.obj (closed): leak test, when the loader and meshes exist
 set(RTRI_BATCH_MESH_DIR ${PROJECT_SOURCE_DIR}/../shared/meshes)
@@ -19,11 +53,17 @@ else()
   message(STATUS "rtri batch tests: tools/mesh.h or ${RTRI_BATCH_MESH_DIR} missing, real-mesh leak test skipped")
 endif()
 
-function(rtri_batch_test name prec)
+# rtri_batch_test(<name> <f|d> <nosimd ON|OFF> <compile flags...>)
+function(rtri_batch_test name prec nosimd)
   add_executable(${name} test_batch.c)
   target_link_libraries(${name} PRIVATE rtri::rtri rtri_dev_flags)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_compile_definitions(${name} PRIVATE RTRI_TEST_PRECISION_${prec})
+  if(nosimd)
+    target_compile_definitions(${name} PRIVATE RTRI_NO_SIMD)
+  endif()
+  rtri_batch_expected_path(path ${nosimd} ${ARGN})
+  target_compile_definitions(${name} PRIVATE "RTRI_TEST_EXPECT_PATH=\"${path}\"")
   target_compile_options(${name} PRIVATE ${ARGN})
   if(RTRI_BATCH_MESHES)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -34,22 +74,23 @@ endfunction()
 
 foreach(p f d)
   if(RTRI_BATCH_HAS_FP_CONTRACT)
-    rtri_batch_test(test_batch_${p} ${p} -ffp-contract=off)
+    rtri_batch_test(test_batch_${p} ${p} OFF -ffp-contract=off)
   else()
-    rtri_batch_test(test_batch_${p} ${p})
+    rtri_batch_test(test_batch_${p} ${p} OFF)
   endif()
-  if(RTRI_BATCH_HAS_MARCH_NATIVE AND RTRI_BATCH_HAS_FP_CONTRACT)
-    rtri_batch_test(test_batch_native_${p} ${p} -march=native -ffp-contract=off)
-    rtri_batch_test(test_batch_nosimd_${p} ${p} -march=native -ffp-contract=off)
-    target_compile_definitions(test_batch_nosimd_${p} PRIVATE RTRI_NO_SIMD)
-    rtri_batch_test(test_batch_fma_${p} ${p} -march=native -ffp-contract=fast)
+  if(RTRI_BATCH_HAS_NATIVE AND RTRI_BATCH_HAS_FP_CONTRACT)
+    if(RTRI_NATIVE_FLAGS)
+      rtri_batch_test(test_batch_native_${p} ${p} OFF ${RTRI_NATIVE_FLAGS} -ffp-contract=off)
+    endif()
+    rtri_batch_test(test_batch_nosimd_${p} ${p} ON ${RTRI_NATIVE_FLAGS} -ffp-contract=off)
+    rtri_batch_test(test_batch_fma_${p} ${p} OFF ${RTRI_NATIVE_FLAGS} -ffp-contract=fast)
     target_compile_definitions(test_batch_fma_${p} PRIVATE RTRI_TEST_CONTRACTED)
   else()
-    message(STATUS "rtri batch tests: -march=native or -ffp-contract not supported, native/fma variants skipped")
+    message(STATUS "rtri batch tests: ${RTRI_NATIVE_FLAGS} or -ffp-contract not supported, native/fma variants skipped")
   endif()
   # RTRI_LONG_TESTS: 20 times the rays, on the best path for this machine
-  if(RTRI_LONG_TESTS AND RTRI_BATCH_HAS_MARCH_NATIVE AND RTRI_BATCH_HAS_FP_CONTRACT)
-    rtri_batch_test(test_batch_long_${p} ${p} -march=native -ffp-contract=off)
+  if(RTRI_LONG_TESTS AND RTRI_BATCH_HAS_NATIVE AND RTRI_BATCH_HAS_FP_CONTRACT)
+    rtri_batch_test(test_batch_long_${p} ${p} OFF ${RTRI_NATIVE_FLAGS} -ffp-contract=off)
     target_compile_definitions(test_batch_long_${p} PRIVATE RTRI_TEST_SCALE=20)
   endif()
 endforeach()

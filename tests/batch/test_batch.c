@@ -10,7 +10,10 @@
    same index and bitwise the same t, u, v, front.  On closed icospheres the
    watertight batch must not leak.  With RTRI_TEST_CONTRACTED (built with
    -ffp-contract=fast on an FMA target) only the watertight batch is held to
-   that; differences of the other two are counted and printed. */
+   that; differences of the other two are counted and printed.  Each build
+   checks that rtri.h took the path CMake expects of its flags
+   (RTRI_TEST_EXPECT_PATH against RTRI_BATCH_PATH), and on an explicit path
+   (AVX2, NEON) compares its per-block lane masks with the portable ones. */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -33,6 +36,15 @@ typedef double real;
 #define R(name) rtri_##name##_d
 #define RT(name) rtri_##name##d
 #define PREC "double"
+#endif
+
+/* rtri.h's explicit paths (rtri__vmask_*): AVX2 on x86-64, NEON on aarch64;
+   written out here rather than read from the header, so that a header that
+   fell back to the portable loops fails to compile this test */
+#if (defined(__AVX2__) || (defined(__ARM_NEON) && defined(__aarch64__))) && !defined(RTRI_NO_SIMD)
+#define HAVE_VMASK 1
+#else
+#define HAVE_VMASK 0
 #endif
 
 typedef RT(vec3) vec3;
@@ -557,7 +569,7 @@ static void test_build(void)
    Rays aimed at an edge make its edge function tiny, where the lanes' T
    arithmetic can get the sign wrong; the derived bound must keep every
    triangle the scalar test accepts.  Both forms are checked (portable and,
-   when compiled in, AVX2), and the test counts how often the bound was
+   when compiled in, AVX2 or NEON), and the test counts how often the bound was
    what saved the hit, to show the data reaches that case (it does in the
    FMA-contracted build; see below). */
 /* does this build fuse a*b - c into an FMA?  With a = 1 + 2^-h (h = 12 for
@@ -600,11 +612,11 @@ static void test_wt_filter(void)
             size_t w = sizeof(real) == 4 ? RTRI__W_f : RTRI__W_d; /* lanes per block */
             size_t ox = (size_t)r.kx * w, oy = (size_t)r.ky * w, oz = (size_t)r.kz * w;
             mp = R(_pmask_wt)(set.blocks, &r, ox, oy, oz);
-#if defined(__AVX2__) && !defined(RTRI_NO_SIMD)
+#if HAVE_VMASK
             /* both filters are conservative; they need not agree elsewhere */
             if (hit_s)
                 CHECK(R(_vmask_wt)(set.blocks, &r, ox, oy, oz) & 1u,
-                      "the AVX2 watertight filter dropped a scalar hit (ray %ld)", i);
+                      "the %s watertight filter dropped a scalar hit (ray %ld)", RTRI_BATCH_PATH, i);
 #endif
         }
         if (hit_s) {
@@ -631,6 +643,122 @@ static void test_wt_filter(void)
        contracted build must reach that case. */
     if (contracted && fuses()) CHECK(saved > 0, "no test ray reached the case the bound exists for");
 }
+
+/* ---- the explicit path's lane masks against the portable ones ----
+   Moller and plane: rtri__vmask_* and rtri__pmask_* evaluate the scalar
+   routine's combined test with the same operations in the same order, so
+   without contraction the two masks agree on every lane, whatever the data:
+   NaN, infinities, products that overflow or underflow into subnormals, flat
+   and zero triangles, rays aimed at vertices and edges (where u, v or u + v
+   sit on their bounds), random intervals, all four cull modes.  (Contracted,
+   the compiler may fuse each form differently: not compared then.)
+   Watertight: the explicit filter keeps every lane of a block whose triangle
+   the exact scalar test accepts (the filter ignores t, so the interval is
+   (-inf, inf)).  Unlike the single-triangle test above, every lane of the
+   block is used. */
+#if HAVE_VMASK
+static void test_lane_masks(void)
+{
+    enum { WMAX = 16 };
+    const size_t w = sizeof(real) == 4 ? RTRI__W_f : RTRI__W_d; /* lanes per block */
+    /* scales: ordinary, tiny (products of differences underflow), huge (the
+       triple products overflow); far from the origin */
+    static const double scales[][2] = {{1, 0}, {1e-3, 0}, {1e4, 3e4}, {1, 100},
+                                       {sizeof(real) == 4 ? 1e-19 : 1e-150, 0},
+                                       {sizeof(real) == 4 ? 1e17 : 1e140, 0}};
+    const long nblocks = 4000 * RTRI_TEST_SCALE;
+    long bi, kept_moller = 0, kept_plane = 0, wt_hits = 0, special = 0, ndiff = 0;
+    real xyz[9 * WMAX];
+    /* one block of each kind, bytes as rtri_batch_bytes_* gives them */
+    static unsigned char mv[9 * WMAX * sizeof(real) + 64], mp[12 * WMAX * sizeof(real) + 64];
+    for (bi = 0; bi < nblocks; bi++) {
+        const double sc = scales[bi % 6][0], of = scales[bi % 6][1];
+        RT(batch) vs, ps;
+        ray_t ray;
+        RT(_wtray) r;
+        size_t k, j, aim = (size_t)(urand() * (double)w);
+        int cull, ev, ep;
+        for (k = 0; k < w; k++) {
+            double kind = urand();
+            for (j = 0; j < 3; j++) {
+                xyz[9 * k + 3 * j] = (real)(of + sc * srand1());
+                xyz[9 * k + 3 * j + 1] = (real)(of + sc * srand1());
+                xyz[9 * k + 3 * j + 2] = (real)(of + sc * srand1());
+            }
+            if (k == aim) continue; /* the aimed-at lane stays ordinary */
+            if (kind < 0.04) xyz[9 * k + (size_t)(urand() * 9)] = (real)NAN;
+            else if (kind < 0.08) xyz[9 * k + (size_t)(urand() * 9)] = (real)(urand() < 0.5 ? INFINITY : -INFINITY);
+            else if (kind < 0.12) memcpy(&xyz[9 * k + 3], &xyz[9 * k], 3 * sizeof(real)); /* v1 = v0 */
+            else if (kind < 0.15) memset(&xyz[9 * k], 0, 9 * sizeof(real)); /* a zero triangle */
+            else if (kind < 0.20 && k > 0) /* a lane repeating the one before */
+                memcpy(&xyz[9 * k], &xyz[9 * (k - 1)], 9 * sizeof(real));
+            special += kind < 0.15;
+        }
+        ev = R(batch_build)(&vs, RTRI_BATCH_VERTS, xyz, 3 * w, 0, NULL, 0, w, mv, sizeof mv);
+        ep = R(batch_build)(&ps, RTRI_BATCH_PLANE, xyz, 3 * w, 0, NULL, 0, w, mp, sizeof mp);
+        CHECK(ev == RTRI_BATCH_OK && ep == RTRI_BATCH_OK, "block %ld: %s / %s", bi, rtri_batch_error(ev),
+              rtri_batch_error(ep));
+        if (ev != RTRI_BATCH_OK || ep != RTRI_BATCH_OK) continue;
+        {
+            /* from a box around the block, at a vertex, an edge point or an
+               inside point of lane aim, or a random direction */
+            const real *t = xyz + 9 * aim;
+            double a = urand(), b = (1 - a) * urand(), wv[3];
+            int kind = (int)(bi / 6 % 5);
+            vec3 o = V(of + 2 * sc * srand1(), of + 2 * sc * srand1(), of + 2 * sc * srand1());
+            if (kind == 0) { wv[0] = 1; wv[1] = 0; wv[2] = 0; }
+            else if (kind == 1) { wv[0] = a; wv[1] = 1 - a; wv[2] = 0; }
+            else if (kind == 2) { wv[0] = 0; wv[1] = a; wv[2] = 1 - a; }
+            else { wv[0] = a; wv[1] = b; wv[2] = 1 - a - b; }
+            if (kind == 4) ray = R(ray)(o, rand_dir());
+            else ray = ray_towards(o, V(wv[0] * t[0] + wv[1] * t[3] + wv[2] * t[6],
+                                        wv[0] * t[1] + wv[1] * t[4] + wv[2] * t[7],
+                                        wv[0] * t[2] + wv[1] * t[5] + wv[2] * t[8]));
+            if (bi % 7 == 3) { /* a random interval, which may cut the hits */
+                ray.tmin = (real)(0.5 * urand());
+                ray.tmax = (real)(0.5 + urand());
+            }
+            if (bi % 11 == 5) ray.dir.x = 0; /* an axis-parallel component */
+        }
+        for (cull = 0; cull < 4; cull++) {
+            int cb = cull & 1, cf = cull >> 1;
+            unsigned vm = R(_vmask_moller)(vs.blocks, &ray, cb, cf), pm = R(_pmask_moller)(vs.blocks, &ray, cb, cf);
+            unsigned vp = R(_vmask_plane)(ps.blocks, &ray, cb, cf), pp = R(_pmask_plane)(ps.blocks, &ray, cb, cf);
+            for (k = 0; k < w; k++) {
+                kept_moller += (pm >> k) & 1u;
+                kept_plane += (pp >> k) & 1u;
+            }
+            ndiff += (vm != pm) + (vp != pp);
+            if (contracted) continue;
+            CHECK(vm == pm, "block %ld cull %d: %s Moller mask %#x, portable %#x", bi, cull,
+                  RTRI_BATCH_PATH, vm, pm);
+            CHECK(vp == pp, "block %ld cull %d: %s plane mask %#x, portable %#x", bi, cull,
+                  RTRI_BATCH_PATH, vp, pp);
+        }
+        if (R(_wt_setup)(&r, &ray)) {
+            ray_t open = ray;
+            size_t ox = (size_t)r.kx * w, oy = (size_t)r.ky * w, oz = (size_t)r.kz * w;
+            unsigned vw = R(_vmask_wt)(vs.blocks, &r, ox, oy, oz);
+            open.tmin = (real)-INFINITY;
+            open.tmax = (real)INFINITY;
+            for (k = 0; k < w; k++) {
+                hit_t h;
+                const real *t = xyz + 9 * k;
+                if (!R(_wt_test)(&r, &open, V(t[0], t[1], t[2]), V(t[3], t[4], t[5]), V(t[6], t[7], t[8]), 0, &h))
+                    continue;
+                wt_hits++;
+                CHECK((vw >> k) & 1u, "block %ld lane %zu: the %s watertight filter dropped a scalar hit", bi,
+                      k, RTRI_BATCH_PATH);
+            }
+        }
+    }
+    printf("lane masks (%s vs portable): %ld blocks of %zu (%ld special lanes) x 4 cull modes; lanes kept: "
+           "moller %ld, plane %ld; masks differing: %ld%s; watertight: %ld scalar hits\n",
+           RTRI_BATCH_PATH, nblocks, w, special, kept_moller, kept_plane, ndiff,
+           contracted ? " (contracted build: allowed)" : "", wt_hits);
+    CHECK(kept_moller > 0 && kept_plane > 0 && wt_hits > 0, "the lane-mask test reached no hit");
+}
+#endif
 
 /* ---- the closed real meshes of ../shared/meshes (skipped when absent) ---- */
 #ifdef RTRI_TEST_MESH_DIR
@@ -761,6 +889,9 @@ int main(void)
     test_random_soups();
     test_icospheres();
     test_wt_filter();
+#if HAVE_VMASK
+    test_lane_masks();
+#endif
 #ifdef RTRI_TEST_MESH_DIR
     test_real_meshes();
 #else
@@ -773,6 +904,12 @@ int main(void)
             printf("  %-10s differing verdicts %ld, differing bits only %ld\n", method_name[mth],
                    n_verdict[mth], n_bits[mth]);
     }
+#ifdef RTRI_TEST_EXPECT_PATH
+    /* CMake's expectation from the target and flags (tests/batch/CMakeLists.txt) */
+    CHECK(strcmp(RTRI_BATCH_PATH, RTRI_TEST_EXPECT_PATH) == 0,
+          "rtri.h compiled the %s batch path, this build expects %s", RTRI_BATCH_PATH,
+          RTRI_TEST_EXPECT_PATH);
+#endif
     snprintf(name, sizeof name, "test_batch (%s, %s path)", PREC, RTRI_BATCH_PATH);
     return rtri_test_summary(name);
 }
