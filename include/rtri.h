@@ -171,9 +171,17 @@
        target such as -march=native) compilers fuse the same source
        differently at different inlining sites, so two calls of the scalar
        rtri_moller_f or rtri_plane_f can already differ in the last bit, and
-       the batch agrees with a user's loop only up to that.  The watertight
-       batch keeps the scalar verdicts under any contraction and never
-       leaks (tests/batch checks all three builds).
+       the batch agrees with a user's loop only up to that.  clang's default
+       (-ffp-contract=on) fuses within an expression: the scalar routines
+       and the portable lanes alike, but not the AVX2 or NEON intrinsics,
+       so those two paths' Moller and plane verdicts can differ from the
+       scalar loop there (clang 14 on tests/batch's random and edge-aimed
+       rays: 2.6-3.2% of the Moller and 0.6-0.7% of the plane answers,
+       float and double, the same counts on AVX2 and NEON).  Every
+       aarch64 target has FMA, so on Arm both gcc and clang contract by
+       default: build with -ffp-contract=off for bitwise agreement.  The
+       watertight batch keeps the scalar verdicts under any contraction and
+       never leaks (tests/batch checks it in every build).
      Cost (bench/batch_bench.c, one core of an AMD EPYC Zen2, gcc 12 -O3
        -march=native -ffp-contract=off, AVX2 path, random rays, closest
        hit, 1,000 to 100,000 triangles): float 0.91 ns per ray-triangle test
@@ -186,16 +194,26 @@
        1.15-1.35x of bytes/triangle over the measured read bandwidth.
        Without -march (x86-64 SSE2) and RTRI_NO_SIMD: float 2.0-2.6 ns
        (8-10x GLM), double 4.9-9.7 ns (2.1-4.2x GLM).
-     Code paths, chosen at compile time: with __AVX2__ (-mavx2,
+     Code paths, chosen at compile time (RTRI_BATCH_PATH names the one
+       compiled: "avx2", "neon" or "portable"): with __AVX2__ (-mavx2,
        -march=native on x86-64) the per-block tests use AVX2 intrinsics
        (rtri__vmask_*, 8-19% faster than the compiler's own vectorization
-       of the portable loops, measured); otherwise, or with RTRI_NO_SIMD,
-       plain C loops over the 16 or 8 lanes of a block, which gcc and clang
-       vectorize (SSE2 at -O2 on x86-64; NEON where the compiler targets
-       it).  Every path returns the same hits (tests/batch compares each
-       with the scalar loop).  No AVX-512 or NEON intrinsics yet.  The flags
-       are tested once per block outside the lane arithmetic (constant and
-       run-time flags measure the same).
+       of the portable loops, measured); on aarch64 (__ARM_NEON, which
+       every aarch64 target defines) the same tests in NEON intrinsics,
+       4 floats or 2 doubles per register; otherwise, or with
+       RTRI_NO_SIMD, plain C loops over the 16 or 8 lanes of a block, which
+       gcc and clang vectorize (SSE2 at -O2 on x86-64).  Every path returns
+       the same hits (tests/batch compares each with the scalar loop, and
+       the AVX2 and NEON lane masks with the portable ones).  The NEON path
+       is tested under QEMU user mode only (cmake --workflow --preset
+       test-aarch64, a cross build); it has not been timed on Arm hardware.
+       As a rough cost proxy (instructions counted under QEMU, not a
+       timing), gcc 12 -O3 runs about as many per block on it as on its own
+       vectorization of the portable loops (float Moller: 380 vs 374 when
+       no lane passes), 2-14% fewer when some lanes pass.
+       No AVX-512 intrinsics yet.  The flags are tested once per block
+       outside the lane arithmetic (constant and run-time flags measure the
+       same).
 
    C++ AND GLM
      In C++ the same header also offers overloads in namespace rtri taking
@@ -218,8 +236,9 @@
                                 gives no memory (define both or neither;
                                 default malloc and free from <stdlib.h>)
      RTRI_NO_BATCH              leave out the batch section
-     RTRI_NO_SIMD               force the portable batch path (no AVX2
-                                intrinsics even where __AVX2__ is defined)
+     RTRI_NO_SIMD               force the portable batch path (no AVX2 or
+                                NEON intrinsics even where __AVX2__ or
+                                __ARM_NEON is defined)
 
    REVISION HISTORY
      0.1.0  Moller-Trumbore, plane, watertight; float and double; GLM.
