@@ -69,6 +69,8 @@ if(RTRI_BUILD_TESTS OR RTRI_BUILD_BENCH OR RTRI_BUILD_EXAMPLES)
     endif()
   endif()
   find_package(glm CONFIG QUIET)
+  # Embree (3 or 4) for the bench and the accuracy peers: target rtri_embree
+  include(cmake/rtri_embree.cmake)
 endif()
 
 if(RTRI_BUILD_TESTS)

@@ -67,20 +67,14 @@ else()
   message(STATUS "rtri bench: cglm not found: cglm_f is left out")
 endif()
 
-find_package(embree 4 QUIET)
-if(NOT embree_FOUND)
-  find_package(embree 3 QUIET)
-endif()
-if(embree_FOUND)
-  string(REGEX MATCH "^[0-9]+" _rb_embree_major "${embree_VERSION}")
-  target_link_libraries(rtri_bench PRIVATE embree)
-  target_compile_definitions(rtri_bench PRIVATE RB_HAVE_EMBREE RB_EMBREE_MAJOR=${_rb_embree_major}
-                                                RB_EMBREE_VERSION="${embree_VERSION}")
-  message(STATUS "rtri bench: Embree ${embree_VERSION} found")
+# Embree: cmake/rtri_embree.cmake (RTRI_EMBREE, RTRI_EMBREE_RUNTIME) found it
+if(RTRI_EMBREE_FOUND)
+  target_link_libraries(rtri_bench PRIVATE rtri_embree)
+  target_compile_definitions(rtri_bench PRIVATE RB_HAVE_EMBREE RB_EMBREE_VERSION="${RTRI_EMBREE_VERSION}")
+  message(STATUS "rtri bench: Embree ${RTRI_EMBREE_VERSION} found")
 else()
-  target_compile_definitions(rtri_bench PRIVATE
-    "RB_EMBREE_WHY=\"built without Embree: find_package(embree 4) and find_package(embree 3) failed at configure time\"")
-  message(STATUS "rtri bench: Embree 3/4 not found: the Embree cross-check will be skipped")
+  target_compile_definitions(rtri_bench PRIVATE "RB_EMBREE_WHY=\"built without Embree: ${RTRI_EMBREE_WHY}\"")
+  message(STATUS "rtri bench: no Embree: the Embree cross-check will be skipped")
 endif()
 
 # the accuracy families and the exact reference of issue 3, when present

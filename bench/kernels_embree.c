@@ -2,7 +2,9 @@
    flags and RTC_SCENE_FLAG_ROBUST: the reference users would pick instead.
    prepare() builds the BVH (its time is reported as prepare time); run()
    casts one ray at a time.  Embree 3 (Debian's 3.13) and Embree 4 are both
-   supported; compiled when CMake finds either (RB_HAVE_EMBREE). */
+   supported; compiled when CMake finds either (RB_HAVE_EMBREE; cmake/
+   rtri_embree.cmake, RTRI_EMBREE_MAJOR picks the header and the
+   rtcIntersect1 signature). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,7 +12,7 @@
 #include "bench.h"
 
 #ifdef RB_HAVE_EMBREE
-#if RB_EMBREE_MAJOR >= 4
+#if RTRI_EMBREE_MAJOR >= 4
 #include <embree4/rtcore.h>
 #else
 #include <embree3/rtcore.h>
@@ -82,7 +84,13 @@ static void rb_embree_run(const rb_scene *s, const void *prep, size_t r0, size_t
 {
     const rb_embree *e = (const rb_embree *)prep;
     size_t r;
-#if RB_EMBREE_MAJOR < 4
+#if RTRI_EMBREE_MAJOR >= 4
+    /* Embree 4: per-call arguments replace the context; the defaults (all
+       features, as its manual advises on the CPU, incoherent rays, no
+       filter) are what Embree 3's rtcInitIntersectContext gave */
+    struct RTCIntersectArguments args;
+    rtcInitIntersectArguments(&args);
+#else
     struct RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
 #endif
@@ -100,8 +108,11 @@ static void rb_embree_run(const rb_scene *s, const void *prep, size_t r0, size_t
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-#if RB_EMBREE_MAJOR >= 4
-        rtcIntersect1(e->scene, &rh, NULL);
+#ifdef RTC_GEOMETRY_INSTANCE_ARRAY
+        rh.hit.instPrimID[0] = RTC_INVALID_GEOMETRY_ID; /* Embree 4.3's instance arrays */
+#endif
+#if RTRI_EMBREE_MAJOR >= 4
+        rtcIntersect1(e->scene, &rh, &args);
 #else
         rtcIntersect1(e->scene, &ctx, &rh);
 #endif

@@ -1,7 +1,7 @@
 # Accuracy and numerical-stability suite (issue 3).  Optional pieces are
 # detected and skipped with a message: GMP + MPFR (exact answers computed
 # live; without them the checked-in vectors.txt is used), GLM, cglm, Embree
-# (peers in the table), the meshes in ../shared/meshes (leak test).
+# 3 or 4 (peers in the table), the meshes in ../shared/meshes (leak test).
 
 find_path(RTRI_GMP_INCLUDE gmp.h)
 find_library(RTRI_GMP_LIB gmp)
@@ -15,15 +15,14 @@ else()
 endif()
 
 find_path(RTRI_CGLM_INCLUDE cglm/cglm.h)
-find_package(embree 3 CONFIG QUIET)
 if(NOT glm_FOUND)
   message(STATUS "rtri accuracy: GLM not found: no GLM column")
 endif()
 if(NOT RTRI_CGLM_INCLUDE)
   message(STATUS "rtri accuracy: cglm not found: no cglm column")
 endif()
-if(NOT embree_FOUND)
-  message(STATUS "rtri accuracy: Embree 3 not found: no Embree column")
+if(NOT RTRI_EMBREE_FOUND)
+  message(STATUS "rtri accuracy: no Embree (${RTRI_EMBREE_WHY}): no Embree column")
 endif()
 
 if(RTRI_LONG_TESTS)
@@ -46,10 +45,10 @@ if(RTRI_CGLM_INCLUDE)
   target_compile_definitions(rtri_acc_peers PUBLIC RTRI_ACC_HAVE_CGLM)
   target_include_directories(rtri_acc_peers PRIVATE ${RTRI_CGLM_INCLUDE})
 endif()
-if(embree_FOUND)
+if(RTRI_EMBREE_FOUND) # Embree 3 or 4: cmake/rtri_embree.cmake
   target_sources(rtri_acc_peers PRIVATE peer_embree.c)
   target_compile_definitions(rtri_acc_peers PUBLIC RTRI_ACC_HAVE_EMBREE)
-  target_link_libraries(rtri_acc_peers PUBLIC embree)
+  target_link_libraries(rtri_acc_peers PUBLIC rtri_embree)
 endif()
 
 add_executable(rtri_accuracy rtri_accuracy.c)

@@ -1,8 +1,15 @@
-/* peer_embree.c - Embree 3 rtcIntersect1 (float), default scene flags and
-   RTC_SCENE_FLAG_ROBUST, for the accuracy table and the leak test.  Usage as
-   documented: rtcInitIntersectContext, mask = -1, tnear/tfar = the interval,
-   flags = 0, geomID = RTC_INVALID_GEOMETRY_ID before the call. */
+/* peer_embree.c - Embree 3 or 4 rtcIntersect1 (float), default scene flags
+   and RTC_SCENE_FLAG_ROBUST, for the accuracy table and the leak test.  Usage
+   as documented: rtcInitIntersectContext (Embree 3) or
+   rtcInitIntersectArguments (Embree 4, where the arguments replace the
+   context), mask = -1, tnear/tfar = the interval, flags = 0, geomID, instID
+   (and Embree 4.3's instPrimID) = RTC_INVALID_GEOMETRY_ID before the call.
+   RTRI_EMBREE_MAJOR (cmake/rtri_embree.cmake) says which Embree. */
+#if RTRI_EMBREE_MAJOR >= 4
+#include <embree4/rtcore.h>
+#else
 #include <embree3/rtcore.h>
+#endif
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -32,7 +39,11 @@ static RTCDevice acc__device(void)
 static int acc__cast(RTCScene scene, const float org[3], const float dir[3], float tmin, float tmax,
                      float *t, float *u, float *v)
 {
+#if RTRI_EMBREE_MAJOR >= 4
+    struct RTCIntersectArguments args;
+#else
     struct RTCIntersectContext ctx;
+#endif
     struct RTCRayHit rh;
     int k;
     /* Embree's precondition (asserted in its kernels): |org|, |dir| <= 1.844e18
@@ -45,7 +56,11 @@ static int acc__cast(RTCScene scene, const float org[3], const float dir[3], flo
        behind the origin are missed), a negative tfar is not passed */
     if (tmin < 0) tmin = 0;
     if (tmax < 0) return 0;
+#if RTRI_EMBREE_MAJOR >= 4
+    rtcInitIntersectArguments(&args);
+#else
     rtcInitIntersectContext(&ctx);
+#endif
     rh.ray.org_x = org[0]; rh.ray.org_y = org[1]; rh.ray.org_z = org[2];
     rh.ray.dir_x = dir[0]; rh.ray.dir_y = dir[1]; rh.ray.dir_z = dir[2];
     rh.ray.tnear = tmin;
@@ -57,7 +72,14 @@ static int acc__cast(RTCScene scene, const float org[3], const float dir[3], flo
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+#ifdef RTC_GEOMETRY_INSTANCE_ARRAY
+    rh.hit.instPrimID[0] = RTC_INVALID_GEOMETRY_ID;
+#endif
+#if RTRI_EMBREE_MAJOR >= 4
+    rtcIntersect1(scene, &rh, &args);
+#else
     rtcIntersect1(scene, &ctx, &rh);
+#endif
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return 0;
     *t = rh.ray.tfar;
     if (u) *u = rh.hit.u;
