@@ -129,12 +129,25 @@ if(RTRI_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rtri_bench>
                    -DARGS=--selftest|--only|speed|--ntris|100|--nrays|20|--rays|random|--routines|selftest,rtri_moller_f
                    -DRC=1 "-DMATCH=selftest_broken_f: " -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  if(RTRI_EMBREE_FOUND)
+    # the Embree that runs is the one CMake found (the bench prints the loaded library's version)
+    add_test(NAME bench_embree_version
+             COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rtri_bench>
+                     -DARGS=--only|speed|--ntris|100|--nrays|2|--reps|1|--rays|random|--hitrate|high|--routines|embree_robust|--no-plot
+                     -DRC=0 "-DMATCH=Embree: Embree ${RTRI_EMBREE_VERSION}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  endif()
   # a malformed mesh: a clear message with file and line, exit status 2
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_mesh.obj "v 0 0 0\nv 1 0 0\nf 1 2 7\n")
   add_test(NAME bench_bad_mesh
            COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rtri_bench> -DARGS=--only|mesh|--mesh|${CMAKE_CURRENT_BINARY_DIR}/bad_mesh.obj
                    -DRC=2 "-DMATCH=bad_mesh.obj:3: vertex index 7 out of range"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endif()
+
+if(RTRI_BUILD_TESTS AND RTRI_EMBREE_FOUND)
+  # every test that runs rtri_bench loads Embree: ctest -L embree (CI's Embree 4 build)
+  get_directory_property(_rb_tests TESTS)
+  set_tests_properties(${_rb_tests} PROPERTIES LABELS embree)
 endif()
 
 # issue 5's batch benchmark (its own binaries), when present

@@ -127,11 +127,27 @@ static void rb_embree_run(const rb_scene *s, const void *prep, size_t r0, size_t
 }
 #endif
 
-/* 1 with the version when Embree was built in, else 0 and why not */
+/* 1 with the version when Embree was built in, else 0 and why not.  The
+   version is the loaded library's (rtcGetDeviceProperty), not the header's,
+   so the output shows which Embree ran; a header of another version is
+   named too. */
 int rb_embree_info(const char **what)
 {
 #ifdef RB_HAVE_EMBREE
-    *what = "Embree " RB_EMBREE_VERSION;
+    static char buf[96];
+    if (!buf[0]) {
+        RTCDevice d = rtcNewDevice("threads=1");
+        long v = d ? (long)rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_VERSION) : -1;
+        if (d) rtcReleaseDevice(d);
+        if (v < 0)
+            snprintf(buf, sizeof buf, "Embree %s (rtcNewDevice failed)", RB_EMBREE_VERSION);
+        else if (v == RTC_VERSION)
+            snprintf(buf, sizeof buf, "Embree %ld.%ld.%ld", v / 10000, v / 100 % 100, v % 100);
+        else
+            snprintf(buf, sizeof buf, "Embree %ld.%ld.%ld (header %s)", v / 10000, v / 100 % 100, v % 100,
+                     RTC_VERSION_STRING);
+    }
+    *what = buf;
     return 1;
 #else
     *what = RB_EMBREE_WHY;

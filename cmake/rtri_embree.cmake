@@ -154,7 +154,8 @@ int main(void)
       endif()
       if(NOT RTRI_EMBREE_RUNTIME)
         string(APPEND _re_what "\nIf it was built for a newer C library, set RTRI_EMBREE_RUNTIME "
-                               "(tools/fetch_embree4.sh fetches one and prints the arguments).")
+                               "(tools/fetch_embree4.sh fetches one and prints the arguments); "
+                               "RTRI_EMBREE=3 takes Embree 3 instead.")
       endif()
       set(RTRI__EMBREE_WHAT "${_re_what}" CACHE INTERNAL "")
     endif()

@@ -22,8 +22,9 @@
 # Environment: RTRI_EMBREE4_SUITE (default trixie), RTRI_DEBIAN_MIRROR
 # (default http://deb.debian.org/debian).
 #
-# Exit status: 0 done; 2 usage; 3 the registry cannot be reached or lacks the
-# packages (CI skips the Embree 4 step on 3); 1 anything else.
+# Exit status: 0 done; 2 usage; 3 the registry cannot be reached (CI skips
+# its Embree 4 step on 3 only); 1 anything else, a package missing from the
+# registry's index included.
 set -euo pipefail
 
 die() { echo "fetch_embree4: $2" >&2; exit "$1"; }
@@ -71,6 +72,12 @@ fi
 # its own folder, so it must be the same oneTBB release.
 cd "$prefix/debs"
 pkgs=(libembree-dev libembree4-4 libtbb12 libtbbmalloc2)
+# a package gone from the index (a new soname, say) needs this script fixed,
+# not a skip: exit 1
+for p in "${pkgs[@]}" libc6 libstdc++6 libgcc-s1; do
+  apt-cache "${aptopts[@]}" show "$p/$suite" >/dev/null 2>&1 ||
+    die 1 "$mirror $suite has no package $p: update the package list in $0"
+done
 if ! apt-get "${aptopts[@]}" download "${pkgs[@]/%//$suite}" >"$apt/download.log" 2>&1; then
   tail -n 5 "$apt/download.log" >&2
   die 3 "cannot download ${pkgs[*]} from $mirror $suite; see $apt/download.log"

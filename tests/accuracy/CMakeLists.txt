@@ -88,6 +88,12 @@ else()
   add_test(NAME accuracy_leaks COMMAND rtri_accuracy --no-families --leaks)
 endif()
 
+if(RTRI_EMBREE_FOUND)
+  # rtri_accuracy loads Embree in every test: ctest -L embree (CI's Embree 4 build)
+  get_directory_property(_rtri_acc_tests TESTS)
+  set_tests_properties(${_rtri_acc_tests} PROPERTIES LABELS embree)
+endif()
+
 # docs/accuracy.md, the table the README links: cmake --build <dir> --target accuracy_doc
 add_custom_target(accuracy_doc
   COMMAND rtri_accuracy --cases 20000 --leaks --meshes ../shared/meshes --markdown docs/accuracy.md
