@@ -2,7 +2,9 @@
    flags and RTC_SCENE_FLAG_ROBUST: the reference users would pick instead.
    prepare() builds the BVH (its time is reported as prepare time); run()
    casts one ray at a time.  Embree 3 (Debian's 3.13) and Embree 4 are both
-   supported; compiled when CMake finds either (RB_HAVE_EMBREE). */
+   supported; compiled when CMake finds either (RB_HAVE_EMBREE; cmake/
+   rtri_embree.cmake, RTRI_EMBREE_MAJOR picks the header and the
+   rtcIntersect1 signature). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,7 +12,7 @@
 #include "bench.h"
 
 #ifdef RB_HAVE_EMBREE
-#if RB_EMBREE_MAJOR >= 4
+#if RTRI_EMBREE_MAJOR >= 4
 #include <embree4/rtcore.h>
 #else
 #include <embree3/rtcore.h>
@@ -82,7 +84,13 @@ static void rb_embree_run(const rb_scene *s, const void *prep, size_t r0, size_t
 {
     const rb_embree *e = (const rb_embree *)prep;
     size_t r;
-#if RB_EMBREE_MAJOR < 4
+#if RTRI_EMBREE_MAJOR >= 4
+    /* Embree 4: per-call arguments replace the context; the defaults (all
+       features, as its manual advises on the CPU, incoherent rays, no
+       filter) are what Embree 3's rtcInitIntersectContext gave */
+    struct RTCIntersectArguments args;
+    rtcInitIntersectArguments(&args);
+#else
     struct RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
 #endif
@@ -100,8 +108,11 @@ static void rb_embree_run(const rb_scene *s, const void *prep, size_t r0, size_t
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-#if RB_EMBREE_MAJOR >= 4
-        rtcIntersect1(e->scene, &rh, NULL);
+#ifdef RTC_GEOMETRY_INSTANCE_ARRAY
+        rh.hit.instPrimID[0] = RTC_INVALID_GEOMETRY_ID; /* Embree 4.3's instance arrays */
+#endif
+#if RTRI_EMBREE_MAJOR >= 4
+        rtcIntersect1(e->scene, &rh, &args);
 #else
         rtcIntersect1(e->scene, &ctx, &rh);
 #endif
@@ -116,11 +127,27 @@ static void rb_embree_run(const rb_scene *s, const void *prep, size_t r0, size_t
 }
 #endif
 
-/* 1 with the version when Embree was built in, else 0 and why not */
+/* 1 with the version when Embree was built in, else 0 and why not.  The
+   version is the loaded library's (rtcGetDeviceProperty), not the header's,
+   so the output shows which Embree ran; a header of another version is
+   named too. */
 int rb_embree_info(const char **what)
 {
 #ifdef RB_HAVE_EMBREE
-    *what = "Embree " RB_EMBREE_VERSION;
+    static char buf[96];
+    if (!buf[0]) {
+        RTCDevice d = rtcNewDevice("threads=1");
+        long v = d ? (long)rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_VERSION) : -1;
+        if (d) rtcReleaseDevice(d);
+        if (v < 0)
+            snprintf(buf, sizeof buf, "Embree %s (rtcNewDevice failed)", RB_EMBREE_VERSION);
+        else if (v == RTC_VERSION)
+            snprintf(buf, sizeof buf, "Embree %ld.%ld.%ld", v / 10000, v / 100 % 100, v % 100);
+        else
+            snprintf(buf, sizeof buf, "Embree %ld.%ld.%ld (header %s)", v / 10000, v / 100 % 100, v % 100,
+                     RTC_VERSION_STRING);
+    }
+    *what = buf;
     return 1;
 #else
     *what = RB_EMBREE_WHY;

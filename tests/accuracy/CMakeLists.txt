@@ -1,7 +1,7 @@
 # Accuracy and numerical-stability suite (issue 3).  Optional pieces are
 # detected and skipped with a message: GMP + MPFR (exact answers computed
 # live; without them the checked-in vectors.txt is used), GLM, cglm, Embree
-# (peers in the table), the meshes in ../shared/meshes (leak test).
+# 3 or 4 (peers in the table), the meshes in ../shared/meshes (leak test).
 
 find_path(RTRI_GMP_INCLUDE gmp.h)
 find_library(RTRI_GMP_LIB gmp)
@@ -15,15 +15,14 @@ else()
 endif()
 
 find_path(RTRI_CGLM_INCLUDE cglm/cglm.h)
-find_package(embree 3 CONFIG QUIET)
 if(NOT glm_FOUND)
   message(STATUS "rtri accuracy: GLM not found: no GLM column")
 endif()
 if(NOT RTRI_CGLM_INCLUDE)
   message(STATUS "rtri accuracy: cglm not found: no cglm column")
 endif()
-if(NOT embree_FOUND)
-  message(STATUS "rtri accuracy: Embree 3 not found: no Embree column")
+if(NOT RTRI_EMBREE_FOUND)
+  message(STATUS "rtri accuracy: no Embree (${RTRI_EMBREE_WHY}): no Embree column")
 endif()
 
 if(RTRI_LONG_TESTS)
@@ -46,10 +45,10 @@ if(RTRI_CGLM_INCLUDE)
   target_compile_definitions(rtri_acc_peers PUBLIC RTRI_ACC_HAVE_CGLM)
   target_include_directories(rtri_acc_peers PRIVATE ${RTRI_CGLM_INCLUDE})
 endif()
-if(embree_FOUND)
+if(RTRI_EMBREE_FOUND) # Embree 3 or 4: cmake/rtri_embree.cmake
   target_sources(rtri_acc_peers PRIVATE peer_embree.c)
   target_compile_definitions(rtri_acc_peers PUBLIC RTRI_ACC_HAVE_EMBREE)
-  target_link_libraries(rtri_acc_peers PUBLIC embree)
+  target_link_libraries(rtri_acc_peers PUBLIC rtri_embree)
 endif()
 
 add_executable(rtri_accuracy rtri_accuracy.c)
@@ -87,6 +86,12 @@ if(EXISTS ${RTRI_ACC_MESHES}/spot.obj)
 else()
   message(STATUS "rtri accuracy: ${RTRI_ACC_MESHES} not found: leak test on icospheres only")
   add_test(NAME accuracy_leaks COMMAND rtri_accuracy --no-families --leaks)
+endif()
+
+if(RTRI_EMBREE_FOUND)
+  # rtri_accuracy loads Embree in every test: ctest -L embree (CI's Embree 4 build)
+  get_directory_property(_rtri_acc_tests TESTS)
+  set_tests_properties(${_rtri_acc_tests} PROPERTIES LABELS embree)
 endif()
 
 # docs/accuracy.md, the table the README links: cmake --build <dir> --target accuracy_doc
