@@ -1250,154 +1250,217 @@ RTRI_DEF int rtri__nmsk_d(float64x2_t m)
     return (int)vaddvq_u64(vandq_u64(vreinterpretq_u64_f64(m), vld1q_u64(bit)));
 }
 #endif
+/* The explicit kernels, one body for every instruction set.  A step tests
+   RTRI__NV registers of lanes at once (rtri__bv##S), every operation below
+   working on both, so their independent work is interleaved instruction by
+   instruction: measured 10-12% faster (AVX2 on Zen 2, float and double)
+   than one register's whole test after the other's, an order gcc does not
+   change on x86-64.  A block is one step (AVX2) or several (NEON). */
+#define RTRI__NV 2
+#define RTRI__CH_f (RTRI__NV * RTRI__VL_f) /* lanes per step */
+#define RTRI__CH_d (RTRI__NV * RTRI__VL_d)
+#define RTRI__VGT_f(a, b) RTRI__VCMP_f(a, b, RTRI__GT)
+#define RTRI__VLT_f(a, b) RTRI__VCMP_f(a, b, RTRI__LT)
+#define RTRI__VGE_f(a, b) RTRI__VCMP_f(a, b, RTRI__GE)
+#define RTRI__VLE_f(a, b) RTRI__VCMP_f(a, b, RTRI__LE)
+#define RTRI__VGT_d(a, b) RTRI__VCMP_d(a, b, RTRI__GT)
+#define RTRI__VLT_d(a, b) RTRI__VCMP_d(a, b, RTRI__LT)
+#define RTRI__VGE_d(a, b) RTRI__VCMP_d(a, b, RTRI__GE)
+#define RTRI__VLE_d(a, b) RTRI__VCMP_d(a, b, RTRI__LE)
+#define RTRI__B(op, S) rtri__bv_##op##_##S
+#define RTRI__BV_OP2(S, name, OP)                                             \
+RTRI__KERNEL rtri__bv##S RTRI__B(name, S)(rtri__bv##S a, rtri__bv##S b)       \
+{                                                                             \
+    rtri__bv##S o;                                                            \
+    int i;                                                                    \
+    for (i = 0; i < RTRI__NV; i++) o.r[i] = OP(a.r[i], b.r[i]);           \
+    return o;                                                                 \
+}
 #define RTRI__DEFINE_BATCH_SIMD(T, S)                                         \
-RTRI_DEF RTRI__VT_##S rtri__vdot_##S(RTRI__VT_##S ax, RTRI__VT_##S ay, RTRI__VT_##S az, \
-                                     RTRI__VT_##S bx, RTRI__VT_##S by, RTRI__VT_##S bz) \
-{ /* (ax*bx + ay*by) + az*bz, as rtri__dot_##S */                             \
-    return RTRI__VADD_##S(RTRI__VADD_##S(RTRI__VMUL_##S(ax, bx), RTRI__VMUL_##S(ay, by)), \
-                          RTRI__VMUL_##S(az, bz));                            \
+typedef struct { RTRI__VT_##S r[RTRI__NV]; } rtri__bv##S; /* one step */                 \
+RTRI__BV_OP2(S, add, RTRI__VADD_##S)                                          \
+RTRI__BV_OP2(S, sub, RTRI__VSUB_##S)                                          \
+RTRI__BV_OP2(S, mul, RTRI__VMUL_##S)                                          \
+RTRI__BV_OP2(S, div, RTRI__VDIV_##S)                                          \
+RTRI__BV_OP2(S, and, RTRI__VAND_##S)                                          \
+RTRI__BV_OP2(S, or, RTRI__VOR_##S)                                            \
+RTRI__BV_OP2(S, andn, RTRI__VANDN_##S) /* ~a & b */                           \
+RTRI__BV_OP2(S, max, RTRI__VMAX_##S)                                          \
+RTRI__BV_OP2(S, gt, RTRI__VGT_##S)                                            \
+RTRI__BV_OP2(S, lt, RTRI__VLT_##S)                                            \
+RTRI__BV_OP2(S, ge, RTRI__VGE_##S)                                            \
+RTRI__BV_OP2(S, le, RTRI__VLE_##S)                                            \
+RTRI__KERNEL rtri__bv##S RTRI__B(set, S)(T x)                                 \
+{                                                                             \
+    rtri__bv##S o;                                                            \
+    int i;                                                                    \
+    for (i = 0; i < RTRI__NV; i++) o.r[i] = RTRI__VSET_##S(x);            \
+    return o;                                                                 \
 }                                                                             \
-RTRI__KERNEL RTRI__VT_##S rtri__vcull_##S(RTRI__VT_##S ok, RTRI__VT_##S front, int cb, int cf) \
+RTRI__KERNEL rtri__bv##S RTRI__B(ld, S)(const T *p) /* 64-byte aligned */     \
+{                                                                             \
+    rtri__bv##S o;                                                            \
+    int i;                                                                    \
+    for (i = 0; i < RTRI__NV; i++) o.r[i] = RTRI__VLD_##S(p + i * RTRI__VL_##S); \
+    return o;                                                                 \
+}                                                                             \
+RTRI__KERNEL unsigned RTRI__B(msk, S)(rtri__bv##S a) /* bit k = lane k */     \
+{                                                                             \
+    unsigned m = 0;                                                           \
+    int i;                                                                    \
+    for (i = 0; i < RTRI__NV; i++)                                        \
+        m |= (unsigned)RTRI__VMSK_##S(a.r[i]) << (i * RTRI__VL_##S);          \
+    return m;                                                                 \
+}                                                                             \
+RTRI__KERNEL rtri__bv##S RTRI__B(dot, S)(rtri__bv##S ax, rtri__bv##S ay, rtri__bv##S az, \
+                                         rtri__bv##S bx, rtri__bv##S by, rtri__bv##S bz) \
+{ /* (ax*bx + ay*by) + az*bz, as rtri__dot_##S */                             \
+    return RTRI__B(add, S)(RTRI__B(add, S)(RTRI__B(mul, S)(ax, bx), RTRI__B(mul, S)(ay, by)), \
+                           RTRI__B(mul, S)(az, bz));                          \
+}                                                                             \
+RTRI__KERNEL rtri__bv##S RTRI__B(cull, S)(rtri__bv##S ok, rtri__bv##S front, int cb, int cf) \
 { /* drops back faces if cb, front faces if cf */                             \
-    if (cb) ok = RTRI__VAND_##S(ok, front);                                   \
-    if (cf) ok = RTRI__VANDN_##S(front, ok);                                  \
+    if (cb) ok = RTRI__B(and, S)(ok, front);                                  \
+    if (cf) ok = RTRI__B(andn, S)(front, ok);                                 \
     return ok;                                                                \
 }                                                                             \
 RTRI__KERNEL unsigned rtri__vmask_moller_##S(const T *b, const rtri_ray##S *ray, int cb, int cf) \
 {                                                                             \
-    const RTRI__VT_##S ox = RTRI__VSET_##S(ray->org.x), oy = RTRI__VSET_##S(ray->org.y); \
-    const RTRI__VT_##S oz = RTRI__VSET_##S(ray->org.z), dx = RTRI__VSET_##S(ray->dir.x); \
-    const RTRI__VT_##S dy = RTRI__VSET_##S(ray->dir.y), dz = RTRI__VSET_##S(ray->dir.z); \
-    const RTRI__VT_##S tmin = RTRI__VSET_##S(ray->tmin), tmax = RTRI__VSET_##S(ray->tmax); \
-    const RTRI__VT_##S zero = RTRI__VSET_##S((T)0), one = RTRI__VSET_##S((T)1); \
-    const RTRI__VT_##S sign = RTRI__VSET_##S((T)-0.0), big = RTRI__VSET_##S(RTRI__MAX_##S); \
     const size_t w = (size_t)RTRI__W_##S;                                     \
+    const rtri__bv##S ox = RTRI__B(set, S)(ray->org.x), oy = RTRI__B(set, S)(ray->org.y); \
+    const rtri__bv##S oz = RTRI__B(set, S)(ray->org.z), dx = RTRI__B(set, S)(ray->dir.x); \
+    const rtri__bv##S dy = RTRI__B(set, S)(ray->dir.y), dz = RTRI__B(set, S)(ray->dir.z); \
+    const rtri__bv##S zero = RTRI__B(set, S)((T)0), one = RTRI__B(set, S)((T)1); \
+    const rtri__bv##S sign = RTRI__B(set, S)((T)-0.0), big = RTRI__B(set, S)(RTRI__MAX_##S); \
     unsigned mask = 0;                                                        \
     size_t h;                                                                 \
-    for (h = 0; h < w; h += RTRI__VL_##S) {                                   \
-        RTRI__VT_##S v0x = RTRI__VLD_##S(b + h), v0y = RTRI__VLD_##S(b + w + h); \
-        RTRI__VT_##S v0z = RTRI__VLD_##S(b + 2 * w + h);                      \
-        RTRI__VT_##S e1x = RTRI__VSUB_##S(RTRI__VLD_##S(b + 3 * w + h), v0x); \
-        RTRI__VT_##S e1y = RTRI__VSUB_##S(RTRI__VLD_##S(b + 4 * w + h), v0y); \
-        RTRI__VT_##S e1z = RTRI__VSUB_##S(RTRI__VLD_##S(b + 5 * w + h), v0z); \
-        RTRI__VT_##S e2x = RTRI__VSUB_##S(RTRI__VLD_##S(b + 6 * w + h), v0x); \
-        RTRI__VT_##S e2y = RTRI__VSUB_##S(RTRI__VLD_##S(b + 7 * w + h), v0y); \
-        RTRI__VT_##S e2z = RTRI__VSUB_##S(RTRI__VLD_##S(b + 8 * w + h), v0z); \
+    for (h = 0; h < w; h += RTRI__CH_##S) {                                   \
+        const T *c = b + h;                                                   \
+        rtri__bv##S v0x = RTRI__B(ld, S)(c), v0y = RTRI__B(ld, S)(c + w);     \
+        rtri__bv##S v0z = RTRI__B(ld, S)(c + 2 * w);                          \
+        rtri__bv##S e1x = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 3 * w), v0x);    \
+        rtri__bv##S e1y = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 4 * w), v0y);    \
+        rtri__bv##S e1z = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 5 * w), v0z);    \
+        rtri__bv##S e2x = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 6 * w), v0x);    \
+        rtri__bv##S e2y = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 7 * w), v0y);    \
+        rtri__bv##S e2z = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 8 * w), v0z);    \
         /* p = dir x e2, s = org - v0, q = s x e1 */                          \
-        RTRI__VT_##S px = RTRI__VSUB_##S(RTRI__VMUL_##S(dy, e2z), RTRI__VMUL_##S(dz, e2y)); \
-        RTRI__VT_##S py = RTRI__VSUB_##S(RTRI__VMUL_##S(dz, e2x), RTRI__VMUL_##S(dx, e2z)); \
-        RTRI__VT_##S pz = RTRI__VSUB_##S(RTRI__VMUL_##S(dx, e2y), RTRI__VMUL_##S(dy, e2x)); \
-        RTRI__VT_##S sx = RTRI__VSUB_##S(ox, v0x), sy = RTRI__VSUB_##S(oy, v0y); \
-        RTRI__VT_##S sz = RTRI__VSUB_##S(oz, v0z);                            \
-        RTRI__VT_##S qx = RTRI__VSUB_##S(RTRI__VMUL_##S(sy, e1z), RTRI__VMUL_##S(sz, e1y)); \
-        RTRI__VT_##S qy = RTRI__VSUB_##S(RTRI__VMUL_##S(sz, e1x), RTRI__VMUL_##S(sx, e1z)); \
-        RTRI__VT_##S qz = RTRI__VSUB_##S(RTRI__VMUL_##S(sx, e1y), RTRI__VMUL_##S(sy, e1x)); \
-        RTRI__VT_##S det = rtri__vdot_##S(e1x, e1y, e1z, px, py, pz);         \
-        RTRI__VT_##S sgn = RTRI__VOR_##S(RTRI__VAND_##S(det, sign), one); /* copysign */ \
-        RTRI__VT_##S adet = RTRI__VANDN_##S(sign, det);                   /* fabs */ \
-        RTRI__VT_##S u = RTRI__VMUL_##S(sgn, rtri__vdot_##S(sx, sy, sz, px, py, pz)); \
-        RTRI__VT_##S v = RTRI__VMUL_##S(sgn, rtri__vdot_##S(dx, dy, dz, qx, qy, qz)); \
-        RTRI__VT_##S tn = RTRI__VMUL_##S(sgn, rtri__vdot_##S(e2x, e2y, e2z, qx, qy, qz)); \
-        RTRI__VT_##S ok = RTRI__VAND_##S(RTRI__VCMP_##S(adet, zero, RTRI__GT), \
-                                         RTRI__VCMP_##S(adet, big, RTRI__LE)); \
-        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(u, zero, RTRI__GE));           \
-        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(v, zero, RTRI__GE));           \
-        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(RTRI__VADD_##S(u, v), adet, RTRI__LE)); \
-        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(tn, RTRI__VMUL_##S(tmin, adet), RTRI__GT)); \
-        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(tn, RTRI__VMUL_##S(tmax, adet), RTRI__LT)); \
-        ok = rtri__vcull_##S(ok, RTRI__VCMP_##S(det, zero, RTRI__GT), cb, cf); \
-        mask |= (unsigned)RTRI__VMSK_##S(ok) << h;                            \
+        rtri__bv##S px = RTRI__B(sub, S)(RTRI__B(mul, S)(dy, e2z), RTRI__B(mul, S)(dz, e2y)); \
+        rtri__bv##S py = RTRI__B(sub, S)(RTRI__B(mul, S)(dz, e2x), RTRI__B(mul, S)(dx, e2z)); \
+        rtri__bv##S pz = RTRI__B(sub, S)(RTRI__B(mul, S)(dx, e2y), RTRI__B(mul, S)(dy, e2x)); \
+        rtri__bv##S sx = RTRI__B(sub, S)(ox, v0x), sy = RTRI__B(sub, S)(oy, v0y); \
+        rtri__bv##S sz = RTRI__B(sub, S)(oz, v0z);                            \
+        rtri__bv##S qx = RTRI__B(sub, S)(RTRI__B(mul, S)(sy, e1z), RTRI__B(mul, S)(sz, e1y)); \
+        rtri__bv##S qy = RTRI__B(sub, S)(RTRI__B(mul, S)(sz, e1x), RTRI__B(mul, S)(sx, e1z)); \
+        rtri__bv##S qz = RTRI__B(sub, S)(RTRI__B(mul, S)(sx, e1y), RTRI__B(mul, S)(sy, e1x)); \
+        rtri__bv##S det = RTRI__B(dot, S)(e1x, e1y, e1z, px, py, pz);         \
+        rtri__bv##S sgn = RTRI__B(or, S)(RTRI__B(and, S)(det, sign), one); /* copysign */ \
+        rtri__bv##S adet = RTRI__B(andn, S)(sign, det);                   /* fabs */ \
+        rtri__bv##S u = RTRI__B(mul, S)(sgn, RTRI__B(dot, S)(sx, sy, sz, px, py, pz)); \
+        rtri__bv##S v = RTRI__B(mul, S)(sgn, RTRI__B(dot, S)(dx, dy, dz, qx, qy, qz)); \
+        rtri__bv##S tn = RTRI__B(mul, S)(sgn, RTRI__B(dot, S)(e2x, e2y, e2z, qx, qy, qz)); \
+        rtri__bv##S ok = RTRI__B(and, S)(RTRI__B(gt, S)(adet, zero), RTRI__B(le, S)(adet, big)); \
+        ok = RTRI__B(and, S)(ok, RTRI__B(ge, S)(u, zero));                    \
+        ok = RTRI__B(and, S)(ok, RTRI__B(ge, S)(v, zero));                    \
+        ok = RTRI__B(and, S)(ok, RTRI__B(le, S)(RTRI__B(add, S)(u, v), adet)); \
+        ok = RTRI__B(and, S)(ok, RTRI__B(gt, S)(tn, RTRI__B(mul, S)(RTRI__B(set, S)(ray->tmin), adet))); \
+        ok = RTRI__B(and, S)(ok, RTRI__B(lt, S)(tn, RTRI__B(mul, S)(RTRI__B(set, S)(ray->tmax), adet))); \
+        ok = RTRI__B(cull, S)(ok, RTRI__B(gt, S)(det, zero), cb, cf);         \
+        mask |= RTRI__B(msk, S)(ok) << h;                                     \
     }                                                                         \
     return mask;                                                              \
 }                                                                             \
 RTRI__KERNEL unsigned rtri__vmask_plane_##S(const T *b, const rtri_ray##S *ray, int cb, int cf) \
 {                                                                             \
-    const RTRI__VT_##S ox = RTRI__VSET_##S(ray->org.x), oy = RTRI__VSET_##S(ray->org.y); \
-    const RTRI__VT_##S oz = RTRI__VSET_##S(ray->org.z), dx = RTRI__VSET_##S(ray->dir.x); \
-    const RTRI__VT_##S dy = RTRI__VSET_##S(ray->dir.y), dz = RTRI__VSET_##S(ray->dir.z); \
-    const RTRI__VT_##S tmin = RTRI__VSET_##S(ray->tmin), tmax = RTRI__VSET_##S(ray->tmax); \
-    const RTRI__VT_##S zero = RTRI__VSET_##S((T)0), one = RTRI__VSET_##S((T)1); \
     const size_t w = (size_t)RTRI__W_##S;                                     \
+    const rtri__bv##S ox = RTRI__B(set, S)(ray->org.x), oy = RTRI__B(set, S)(ray->org.y); \
+    const rtri__bv##S oz = RTRI__B(set, S)(ray->org.z), dx = RTRI__B(set, S)(ray->dir.x); \
+    const rtri__bv##S dy = RTRI__B(set, S)(ray->dir.y), dz = RTRI__B(set, S)(ray->dir.z); \
+    const rtri__bv##S zero = RTRI__B(set, S)((T)0), one = RTRI__B(set, S)((T)1); \
     unsigned mask = 0;                                                        \
     size_t h;                                                                 \
-    for (h = 0; h < w; h += RTRI__VL_##S) {                                   \
-        RTRI__VT_##S nx = RTRI__VLD_##S(b + h), ny = RTRI__VLD_##S(b + w + h); \
-        RTRI__VT_##S nz = RTRI__VLD_##S(b + 2 * w + h);                       \
-        RTRI__VT_##S qx = RTRI__VSUB_##S(RTRI__VLD_##S(b + 3 * w + h), ox);   \
-        RTRI__VT_##S qy = RTRI__VSUB_##S(RTRI__VLD_##S(b + 4 * w + h), oy);   \
-        RTRI__VT_##S qz = RTRI__VSUB_##S(RTRI__VLD_##S(b + 5 * w + h), oz);   \
-        RTRI__VT_##S num = rtri__vdot_##S(nx, ny, nz, qx, qy, qz);            \
-        RTRI__VT_##S det = rtri__vdot_##S(nx, ny, nz, dx, dy, dz);            \
-        RTRI__VT_##S t = RTRI__VDIV_##S(num, det);                            \
-        RTRI__VT_##S px = RTRI__VSUB_##S(RTRI__VMUL_##S(t, dx), qx);          \
-        RTRI__VT_##S py = RTRI__VSUB_##S(RTRI__VMUL_##S(t, dy), qy);          \
-        RTRI__VT_##S pz = RTRI__VSUB_##S(RTRI__VMUL_##S(t, dz), qz);          \
-        RTRI__VT_##S u = rtri__vdot_##S(RTRI__VLD_##S(b + 6 * w + h), RTRI__VLD_##S(b + 7 * w + h), \
-                                        RTRI__VLD_##S(b + 8 * w + h), px, py, pz); \
-        RTRI__VT_##S v = rtri__vdot_##S(RTRI__VLD_##S(b + 9 * w + h), RTRI__VLD_##S(b + 10 * w + h), \
-                                        RTRI__VLD_##S(b + 11 * w + h), px, py, pz); \
-        RTRI__VT_##S ok = RTRI__VAND_##S(RTRI__VCMP_##S(t, tmin, RTRI__GT),   \
-                                         RTRI__VCMP_##S(t, tmax, RTRI__LT));  \
-        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(u, zero, RTRI__GE));           \
-        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(v, zero, RTRI__GE));           \
-        ok = RTRI__VAND_##S(ok, RTRI__VCMP_##S(RTRI__VADD_##S(u, v), one, RTRI__LE)); \
-        ok = rtri__vcull_##S(ok, RTRI__VCMP_##S(det, zero, RTRI__LT), cb, cf); \
-        mask |= (unsigned)RTRI__VMSK_##S(ok) << h;                            \
+    for (h = 0; h < w; h += RTRI__CH_##S) {                                   \
+        const T *c = b + h;                                                   \
+        rtri__bv##S nx = RTRI__B(ld, S)(c), ny = RTRI__B(ld, S)(c + w);       \
+        rtri__bv##S nz = RTRI__B(ld, S)(c + 2 * w);                           \
+        rtri__bv##S qx = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 3 * w), ox);      \
+        rtri__bv##S qy = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 4 * w), oy);      \
+        rtri__bv##S qz = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 5 * w), oz);      \
+        rtri__bv##S num = RTRI__B(dot, S)(nx, ny, nz, qx, qy, qz);            \
+        rtri__bv##S det = RTRI__B(dot, S)(nx, ny, nz, dx, dy, dz);            \
+        rtri__bv##S t = RTRI__B(div, S)(num, det);                            \
+        rtri__bv##S px = RTRI__B(sub, S)(RTRI__B(mul, S)(t, dx), qx);         \
+        rtri__bv##S py = RTRI__B(sub, S)(RTRI__B(mul, S)(t, dy), qy);         \
+        rtri__bv##S pz = RTRI__B(sub, S)(RTRI__B(mul, S)(t, dz), qz);         \
+        rtri__bv##S u = RTRI__B(dot, S)(RTRI__B(ld, S)(c + 6 * w), RTRI__B(ld, S)(c + 7 * w), \
+                                        RTRI__B(ld, S)(c + 8 * w), px, py, pz); \
+        rtri__bv##S v = RTRI__B(dot, S)(RTRI__B(ld, S)(c + 9 * w), RTRI__B(ld, S)(c + 10 * w), \
+                                        RTRI__B(ld, S)(c + 11 * w), px, py, pz); \
+        rtri__bv##S ok = RTRI__B(and, S)(RTRI__B(gt, S)(t, RTRI__B(set, S)(ray->tmin)), \
+                                         RTRI__B(lt, S)(t, RTRI__B(set, S)(ray->tmax))); \
+        ok = RTRI__B(and, S)(ok, RTRI__B(ge, S)(u, zero));                    \
+        ok = RTRI__B(and, S)(ok, RTRI__B(ge, S)(v, zero));                    \
+        ok = RTRI__B(and, S)(ok, RTRI__B(le, S)(RTRI__B(add, S)(u, v), one)); \
+        ok = RTRI__B(cull, S)(ok, RTRI__B(lt, S)(det, zero), cb, cf);         \
+        mask |= RTRI__B(msk, S)(ok) << h;                                     \
     }                                                                         \
     return mask;                                                              \
 }                                                                             \
 /* the conservative filter of rtri__pmask_wt_##S (derivation there) */        \
-RTRI_DEF unsigned rtri__vmask_wt_##S(const T *b, const rtri__wtray##S *r, size_t ox, \
-                                     size_t oy, size_t oz)                    \
+RTRI__KERNEL unsigned rtri__vmask_wt_##S(const T *b, const rtri__wtray##S *r, size_t ox, \
+                                         size_t oy, size_t oz)                \
 {                                                                             \
-    const RTRI__VT_##S gam = RTRI__VSET_##S((T)(80.0 * RTRI__U_##S));         \
-    const RTRI__VT_##S tiny = RTRI__VSET_##S((T)(16 * RTRI__TINY_##S));       \
-    const RTRI__VT_##S sign = RTRI__VSET_##S((T)-0.0);                        \
-    const RTRI__VT_##S rox = RTRI__VSET_##S(r->ox), roy = RTRI__VSET_##S(r->oy); \
-    const RTRI__VT_##S roz = RTRI__VSET_##S(r->oz), rsx = RTRI__VSET_##S(r->sx); \
-    const RTRI__VT_##S rsy = RTRI__VSET_##S(r->sy);                           \
     const size_t w = (size_t)RTRI__W_##S;                                     \
+    const rtri__bv##S gam = RTRI__B(set, S)((T)(80.0 * RTRI__U_##S));         \
+    const rtri__bv##S tiny = RTRI__B(set, S)((T)(16 * RTRI__TINY_##S));       \
+    const rtri__bv##S sign = RTRI__B(set, S)((T)-0.0);                        \
+    const rtri__bv##S rox = RTRI__B(set, S)(r->ox), roy = RTRI__B(set, S)(r->oy); \
+    const rtri__bv##S roz = RTRI__B(set, S)(r->oz), rsx = RTRI__B(set, S)(r->sx); \
+    const rtri__bv##S rsy = RTRI__B(set, S)(r->sy);                           \
     unsigned mask = 0;                                                        \
     size_t h;                                                                 \
-    for (h = 0; h < w; h += RTRI__VL_##S) {                                   \
-        RTRI__VT_##S a0 = RTRI__VSUB_##S(RTRI__VLD_##S(b + ox + h), rox);     \
-        RTRI__VT_##S b0 = RTRI__VSUB_##S(RTRI__VLD_##S(b + oy + h), roy);     \
-        RTRI__VT_##S c0 = RTRI__VSUB_##S(RTRI__VLD_##S(b + oz + h), roz);     \
-        RTRI__VT_##S a1 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 3 * w + ox + h), rox); \
-        RTRI__VT_##S b1 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 3 * w + oy + h), roy); \
-        RTRI__VT_##S c1 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 3 * w + oz + h), roz); \
-        RTRI__VT_##S a2 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 6 * w + ox + h), rox); \
-        RTRI__VT_##S b2 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 6 * w + oy + h), roy); \
-        RTRI__VT_##S c2 = RTRI__VSUB_##S(RTRI__VLD_##S(b + 6 * w + oz + h), roz); \
-        RTRI__VT_##S x0 = RTRI__VSUB_##S(a0, RTRI__VMUL_##S(rsx, c0));        \
-        RTRI__VT_##S y0 = RTRI__VSUB_##S(b0, RTRI__VMUL_##S(rsy, c0));        \
-        RTRI__VT_##S x1 = RTRI__VSUB_##S(a1, RTRI__VMUL_##S(rsx, c1));        \
-        RTRI__VT_##S y1 = RTRI__VSUB_##S(b1, RTRI__VMUL_##S(rsy, c1));        \
-        RTRI__VT_##S x2 = RTRI__VSUB_##S(a2, RTRI__VMUL_##S(rsx, c2));        \
-        RTRI__VT_##S y2 = RTRI__VSUB_##S(b2, RTRI__VMUL_##S(rsy, c2));        \
-        RTRI__VT_##S e0 = RTRI__VSUB_##S(RTRI__VMUL_##S(x2, y1), RTRI__VMUL_##S(y2, x1)); \
-        RTRI__VT_##S e1 = RTRI__VSUB_##S(RTRI__VMUL_##S(x0, y2), RTRI__VMUL_##S(y0, x2)); \
-        RTRI__VT_##S e2 = RTRI__VSUB_##S(RTRI__VMUL_##S(x1, y0), RTRI__VMUL_##S(y1, x0)); \
-        RTRI__VT_##S mm = RTRI__VMAX_##S(RTRI__VANDN_##S(sign, a0), RTRI__VANDN_##S(sign, b0)); \
-        RTRI__VT_##S bound, nbound, pos, neg;                                 \
-        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, c0));                   \
-        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, a1));                   \
-        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, b1));                   \
-        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, c1));                   \
-        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, a2));                   \
-        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, b2));                   \
-        mm = RTRI__VMAX_##S(mm, RTRI__VANDN_##S(sign, c2));                   \
-        bound = RTRI__VADD_##S(RTRI__VMUL_##S(RTRI__VMUL_##S(gam, mm), mm), tiny); \
-        nbound = RTRI__VOR_##S(bound, sign); /* -bound */                     \
-        pos = RTRI__VOR_##S(RTRI__VOR_##S(RTRI__VCMP_##S(e0, bound, RTRI__GT), \
-                                          RTRI__VCMP_##S(e1, bound, RTRI__GT)), \
-                            RTRI__VCMP_##S(e2, bound, RTRI__GT));             \
-        neg = RTRI__VOR_##S(RTRI__VOR_##S(RTRI__VCMP_##S(e0, nbound, RTRI__LT), \
-                                          RTRI__VCMP_##S(e1, nbound, RTRI__LT)), \
-                            RTRI__VCMP_##S(e2, nbound, RTRI__LT));            \
+    for (h = 0; h < w; h += RTRI__CH_##S) {                                   \
+        const T *c = b + h;                                                   \
+        /* vertex by vertex: a, b, c = vertex - origin, the sheared x, y,     \
+           mm = max |a|, |b|, |c| so far, in the portable loop's order (a, b, \
+           c die early: fewer registers spilled, 7% faster with AVX2) */      \
+        rtri__bv##S a, bb, cc, x0, y0, x1, y1, x2, y2, e0, e1, e2, mm;        \
+        rtri__bv##S bound, nbound, pos, neg;                                  \
+        a = RTRI__B(sub, S)(RTRI__B(ld, S)(c + ox), rox);                     \
+        bb = RTRI__B(sub, S)(RTRI__B(ld, S)(c + oy), roy);                    \
+        cc = RTRI__B(sub, S)(RTRI__B(ld, S)(c + oz), roz);                    \
+        x0 = RTRI__B(sub, S)(a, RTRI__B(mul, S)(rsx, cc));                    \
+        y0 = RTRI__B(sub, S)(bb, RTRI__B(mul, S)(rsy, cc));                   \
+        mm = RTRI__B(max, S)(RTRI__B(andn, S)(sign, a), RTRI__B(andn, S)(sign, bb)); \
+        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, cc));                 \
+        a = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 3 * w + ox), rox);             \
+        bb = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 3 * w + oy), roy);            \
+        cc = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 3 * w + oz), roz);            \
+        x1 = RTRI__B(sub, S)(a, RTRI__B(mul, S)(rsx, cc));                    \
+        y1 = RTRI__B(sub, S)(bb, RTRI__B(mul, S)(rsy, cc));                   \
+        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, a));                  \
+        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, bb));                 \
+        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, cc));                 \
+        a = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 6 * w + ox), rox);             \
+        bb = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 6 * w + oy), roy);            \
+        cc = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 6 * w + oz), roz);            \
+        x2 = RTRI__B(sub, S)(a, RTRI__B(mul, S)(rsx, cc));                    \
+        y2 = RTRI__B(sub, S)(bb, RTRI__B(mul, S)(rsy, cc));                   \
+        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, a));                  \
+        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, bb));                 \
+        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, cc));                 \
+        e0 = RTRI__B(sub, S)(RTRI__B(mul, S)(x2, y1), RTRI__B(mul, S)(y2, x1)); \
+        e1 = RTRI__B(sub, S)(RTRI__B(mul, S)(x0, y2), RTRI__B(mul, S)(y0, x2)); \
+        e2 = RTRI__B(sub, S)(RTRI__B(mul, S)(x1, y0), RTRI__B(mul, S)(y1, x0)); \
+        bound = RTRI__B(add, S)(RTRI__B(mul, S)(RTRI__B(mul, S)(gam, mm), mm), tiny); \
+        nbound = RTRI__B(or, S)(bound, sign); /* -bound */                    \
+        pos = RTRI__B(or, S)(RTRI__B(or, S)(RTRI__B(gt, S)(e0, bound), RTRI__B(gt, S)(e1, bound)), \
+                             RTRI__B(gt, S)(e2, bound));                      \
+        neg = RTRI__B(or, S)(RTRI__B(or, S)(RTRI__B(lt, S)(e0, nbound), RTRI__B(lt, S)(e1, nbound)), \
+                             RTRI__B(lt, S)(e2, nbound));                     \
         /* keep unless an edge is surely positive and another surely negative */ \
-        mask |= (unsigned)(~RTRI__VMSK_##S(RTRI__VAND_##S(pos, neg)) &        \
-                           ((1 << RTRI__VL_##S) - 1)) << h;                   \
+        mask |= (~RTRI__B(msk, S)(RTRI__B(and, S)(pos, neg)) &                \
+                 ((1u << RTRI__CH_##S) - 1u)) << h;                           \
     }                                                                         \
     return mask;                                                              \
 }
