@@ -50,12 +50,17 @@
        report a hit only for a ray passing within rounding of its segment.
      - Compiled with -ffast-math the compiler may drop NaN checks and reorder
        the watertight arithmetic; rtri.h warns (define RTRI_NO_FAST_MATH_WARNING
-       to silence it).  Contraction into FMA (-ffp-contract=fast, gcc's
-       default in GNU mode) is safe: the watertight edge tests are written so
-       that it cannot change their signs.  It can change the last bits of
-       Moller-Trumbore's and the plane test's results, and differently at
-       two call sites of the same routine; build with -ffp-contract=off if
-       you need bitwise reproducible results from those two.
+       to silence it).  Contraction into FMA: under clang, rtri.h turns it
+       off for its own code (#pragma STDC FP_CONTRACT OFF, restored to the
+       command line's setting at its end), so clang's default
+       -ffp-contract=on changes nothing.  gcc ignores that pragma; its
+       -ffp-contract=fast (the default in GNU modes, with an FMA target:
+       -march=native on x86-64, every aarch64) and clang's =fast are safe
+       for the watertight test, whose edge signs are written so that fusion
+       cannot change them, but can change the last bits of Moller-Trumbore's
+       and the plane test's results, differently at two call sites of the
+       same routine; build with -ffp-contract=off (or -std=c99/c11, which
+       implies it in gcc) if you need those bitwise reproducible.
 
    THE ROUTINES, WHAT THEY COST, WHEN TO PICK THEM
      int rtri_moller_f(const rtri_rayf *ray, rtri_vec3f v0, rtri_vec3f v1,
@@ -166,20 +171,15 @@
        accept), and each lane that passes is confirmed, in index order, by
        the scalar routine itself, which also computes the hit record.  So
        barycentrics are computed for the few confirmed triangles only and
-       RTRI_NO_UV saves nothing measurable.  Caveat: with FMA contraction
-       (gcc's default in GNU modes, or -ffp-contract=fast, with an FMA
-       target such as -march=native) compilers fuse the same source
-       differently at different inlining sites, so two calls of the scalar
-       rtri_moller_f or rtri_plane_f can already differ in the last bit, and
-       the batch agrees with a user's loop only up to that.  clang's default
-       (-ffp-contract=on) fuses within an expression: the scalar routines
-       and the portable lanes alike, but not the AVX2 or NEON intrinsics,
-       so those two paths' Moller and plane verdicts can differ from the
-       scalar loop there (clang 14 on tests/batch's random and edge-aimed
-       rays: 2.6-3.2% of the Moller and 0.6-0.7% of the plane answers,
-       float and double, the same counts on AVX2 and NEON).  Every
-       aarch64 target has FMA, so on Arm both gcc and clang contract by
-       default: build with -ffp-contract=off for bitwise agreement.  The
+       RTRI_NO_UV saves nothing measurable.  Caveat: with gcc's FMA
+       contraction (its default in GNU modes with an FMA target such as
+       -march=native or any aarch64, or -ffp-contract=fast anywhere)
+       compilers fuse the same source differently at different inlining
+       sites, so two calls of the scalar rtri_moller_f or rtri_plane_f can
+       already differ in the last bit, and the batch agrees with a user's
+       loop only up to that.  clang's default (-ffp-contract=on) does not
+       reach rtri.h's code (see NUMERICAL CONTRACT): every path equals the
+       scalar loop bit for bit there (tests/batch, test_batch_clang_*).  The
        watertight batch keeps the scalar verdicts under any contraction and
        never leaks (tests/batch checks it in every build).
      Cost (bench/batch_bench.c, one core of an AMD EPYC Zen2, gcc 12 -O3
@@ -252,6 +252,17 @@
 
 #include <float.h>
 #include <math.h>
+
+/* No contraction into FMA inside rtri.h where the compiler lets a header say
+   so: clang honours the C99 pragma under its default -ffp-contract=on, so
+   the scalar routines, the portable lanes and the intrinsics round alike and
+   the batch answers equal the scalar loop's bit for bit (-ffp-contract=fast
+   overrides pragmas; gcc ignores them, see NUMERICAL CONTRACT).  DEFAULT at
+   the end of the header restores the command line's setting. */
+#if defined(__clang__)
+#define RTRI__FP_PRAGMAS
+#pragma STDC FP_CONTRACT OFF
+#endif
 
 #if defined(__FAST_MATH__) && !defined(RTRI_NO_FAST_MATH_WARNING)
 #warning "rtri.h: -ffast-math breaks NaN handling and watertightness; rtri needs IEEE semantics"
@@ -1546,6 +1557,9 @@ RTRI__DEFINE_GLM(double, d)
 #endif /* GLM_VERSION */
 #endif /* __cplusplus */
 
+#ifdef RTRI__FP_PRAGMAS
+#pragma STDC FP_CONTRACT DEFAULT
+#endif
 #endif /* RTRI_H */
 
 /*

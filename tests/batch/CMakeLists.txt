@@ -6,6 +6,7 @@
 #                            by the compiler for the same machine: bitwise equal
 #   test_batch_fma_{f,d}     -march=native -ffp-contract=fast: the watertight batch
 #                            bitwise equal and leak-free; Moller/plane differences printed
+#   test_batch_clang_{f,d}   clang -march=native, clang's default contraction: bitwise equal
 # "-march=native" stands for RTRI_NATIVE_FLAGS (tests/CMakeLists.txt): when
 # cross-compiling, RTRI_TARGET_FLAGS, empty by default, and then the native
 # variant is the default one and is left out (aarch64: the default build
@@ -87,6 +88,32 @@ foreach(p f d)
     target_compile_definitions(test_batch_fma_${p} PRIVATE RTRI_TEST_CONTRACTED)
   else()
     message(STATUS "rtri batch tests: ${RTRI_NATIVE_FLAGS} or -ffp-contract not supported, native/fma variants skipped")
+  endif()
+  # clang's default contraction (-ffp-contract=on, fusing within an
+  # expression): rtri.h's STDC FP_CONTRACT pragma keeps its own code unfused,
+  # so every path must equal the scalar loop bit for bit.  With clang as the
+  # compiler, a normal target; otherwise with a clang found beside it.
+  if(RTRI_BATCH_HAS_NATIVE AND NOT CMAKE_CROSSCOMPILING)
+    rtri_batch_expected_path(cpath OFF ${RTRI_NATIVE_FLAGS})
+    if(CMAKE_C_COMPILER_ID MATCHES "Clang")
+      rtri_batch_test(test_batch_clang_${p} ${p} OFF ${RTRI_NATIVE_FLAGS})
+    else()
+      find_program(RTRI_BATCH_CLANG NAMES clang clang-14 clang-15 clang-16)
+      if(RTRI_BATCH_CLANG)
+        set(cargs -std=c99 -O2 ${RTRI_NATIVE_FLAGS} -DRTRI_TEST_PRECISION_${p}
+                  "-DRTRI_TEST_EXPECT_PATH=\"${cpath}\"" -I${PROJECT_SOURCE_DIR}/include
+                  -I${CMAKE_CURRENT_SOURCE_DIR}/..)
+        if(RTRI_BATCH_MESHES)
+          list(APPEND cargs -I${PROJECT_SOURCE_DIR} "-DRTRI_TEST_MESH_DIR=\"${RTRI_BATCH_MESH_DIR}\"")
+        endif()
+        string(REPLACE ";" "|" cargs "${cargs}")
+        add_test(NAME test_batch_clang_${p}
+                 COMMAND ${CMAKE_COMMAND} -DCC=${RTRI_BATCH_CLANG} "-DARGS=${cargs}"
+                         -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/test_batch.c
+                         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/test_batch_clang_${p}
+                         -P ${CMAKE_CURRENT_SOURCE_DIR}/other_cc.cmake)
+      endif()
+    endif()
   endif()
   # RTRI_LONG_TESTS: 20 times the rays, on the best path for this machine
   if(RTRI_LONG_TESTS AND RTRI_BATCH_HAS_NATIVE AND RTRI_BATCH_HAS_FP_CONTRACT)
