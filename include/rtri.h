@@ -184,21 +184,22 @@
        never leaks (tests/batch checks it in every build).
      Cost (bench/batch_bench.c, one core of an AMD EPYC Zen2, gcc 12 -O3
        -march=native -ffp-contract=off, AVX2 path, random rays, closest
-       hit, 1,000 to 100,000 triangles): float 0.91 ns per ray-triangle test
-       (plane), 1.15-1.23 (Moller, watertight), i.e. 17-23x GLM's
-       glm::intersectRayTriangle loop in the same process; double 1.84-2.29
-       (plane), 2.33-2.58 (Moller, watertight), 8-11x GLM.  Contraction into
-       FMA (gcc's GNU-mode default) is 8-15% faster still.  At 1,000,000
-       triangles (36 MB, past the caches) the loop is bound by memory:
-       float 3.3-3.9 ns, within 1.15x of the time to read the same set and
-       1.15-1.35x of bytes/triangle over the measured read bandwidth.
-       Without -march (x86-64 SSE2) and RTRI_NO_SIMD: float 2.0-2.6 ns
-       (8-10x GLM), double 4.9-9.7 ns (2.1-4.2x GLM).
+       hit, 1,000 to 100,000 triangles; docs/batch-run.md): float 0.81-0.88
+       ns per ray-triangle test (plane), 1.02-1.20 (Moller, watertight),
+       i.e. 17-26x GLM's glm::intersectRayTriangle loop in the same process;
+       double 1.69-2.38 (plane), 2.08-2.37 (Moller, watertight), 9-12x GLM.
+       Contraction into FMA (gcc's GNU-mode default) is 8-15% faster still.
+       At 1,000,000 triangles (36 MB, past the caches) the loop is bound by
+       memory: float 2.75-3.72 ns, 1.23-1.29x the time to read the same set
+       and 1.27-1.30x bytes/triangle over the measured read bandwidth
+       (double 1.30-1.33x).  Without -march (x86-64 SSE2) and RTRI_NO_SIMD:
+       float 2.0-2.6 ns (8-10x GLM), double 4.2-5.3 ns (3.8-4.9x GLM).
      Code paths, chosen at compile time (RTRI_BATCH_PATH names the one
        compiled: "avx2", "neon" or "portable"): with __AVX2__ (-mavx2,
        -march=native on x86-64) the per-block tests use AVX2 intrinsics
        (rtri__vmask_*, 8-19% faster than the compiler's own vectorization
-       of the portable loops, measured); on aarch64 (__ARM_NEON, which
+       of the portable loops, measured before they worked two registers at
+       a time, which gained another 7-11%); on aarch64 (__ARM_NEON, which
        every aarch64 target defines) the same tests in NEON intrinsics,
        4 floats or 2 doubles per register; otherwise, or with
        RTRI_NO_SIMD, plain C loops over the 16 or 8 lanes of a block, which
@@ -209,8 +210,8 @@
        test-aarch64, a cross build); it has not been timed on Arm hardware.
        As a rough cost proxy (instructions counted under QEMU, not a
        timing), gcc 12 -O3 runs about as many per block on it as on its own
-       vectorization of the portable loops (float Moller: 380 vs 374 when
-       no lane passes), 2-14% fewer when some lanes pass.
+       vectorization of the portable loops (float Moller: 382 vs 374 when
+       no lane passes).
        No AVX-512 intrinsics yet.  The flags are tested once per block
        outside the lane arithmetic (constant and run-time flags measure the
        same).
