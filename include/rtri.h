@@ -1433,6 +1433,25 @@ RTRI__KERNEL unsigned rtri__vmask_plane_##S(const T *b, const rtri_ray##S *ray, 
     }                                                                         \
     return mask;                                                              \
 }                                                                             \
+/* one vertex of the watertight filter, at p in its block: a, b, c = vertex  \
+   - origin (o[0..2]), the sheared x = a - sx c, y = b - sy c (o[3], o[4]),   \
+   and mm = max |a|, |b|, |c| (o[5]: the sign bit), folded in that order    \
+   into mm unless first (a constant: the branch compiles away). */           \
+RTRI__KERNEL void RTRI__B(wtv, S)(const T *p, size_t ox, size_t oy, size_t oz, \
+                                  const rtri__bv##S *o, int first,            \
+                                  rtri__bv##S *x, rtri__bv##S *y,             \
+                                  rtri__bv##S *mm)                            \
+{                                                                             \
+    rtri__bv##S a = RTRI__B(sub, S)(RTRI__B(ld, S)(p + ox), o[0]);            \
+    rtri__bv##S b = RTRI__B(sub, S)(RTRI__B(ld, S)(p + oy), o[1]);            \
+    rtri__bv##S c = RTRI__B(sub, S)(RTRI__B(ld, S)(p + oz), o[2]);            \
+    *x = RTRI__B(sub, S)(a, RTRI__B(mul, S)(o[3], c));                        \
+    *y = RTRI__B(sub, S)(b, RTRI__B(mul, S)(o[4], c));                        \
+    a = RTRI__B(andn, S)(o[5], a);                                            \
+    *mm = first ? a : RTRI__B(max, S)(*mm, a);                                \
+    *mm = RTRI__B(max, S)(*mm, RTRI__B(andn, S)(o[5], b));                    \
+    *mm = RTRI__B(max, S)(*mm, RTRI__B(andn, S)(o[5], c));                    \
+}                                                                             \
 /* the conservative filter of rtri__pmask_wt_##S (derivation there) */        \
 RTRI__KERNEL unsigned rtri__vmask_wt_##S(const T *b, const rtri__wtray##S *r, size_t ox, \
                                          size_t oy, size_t oz)                \
@@ -1441,41 +1460,20 @@ RTRI__KERNEL unsigned rtri__vmask_wt_##S(const T *b, const rtri__wtray##S *r, si
     const rtri__bv##S gam = RTRI__B(set, S)((T)(80.0 * RTRI__U_##S));         \
     const rtri__bv##S tiny = RTRI__B(set, S)((T)(16 * RTRI__TINY_##S));       \
     const rtri__bv##S sign = RTRI__B(set, S)((T)-0.0);                        \
-    const rtri__bv##S rox = RTRI__B(set, S)(r->ox), roy = RTRI__B(set, S)(r->oy); \
-    const rtri__bv##S roz = RTRI__B(set, S)(r->oz), rsx = RTRI__B(set, S)(r->sx); \
-    const rtri__bv##S rsy = RTRI__B(set, S)(r->sy);                           \
+    rtri__bv##S o[6]; /* the ray: origin, shear, and the sign bit */        \
     unsigned mask = 0;                                                        \
     size_t h;                                                                 \
+    o[0] = RTRI__B(set, S)(r->ox); o[1] = RTRI__B(set, S)(r->oy);             \
+    o[2] = RTRI__B(set, S)(r->oz); o[3] = RTRI__B(set, S)(r->sx);             \
+    o[4] = RTRI__B(set, S)(r->sy); o[5] = sign;                               \
     for (h = 0; h < w; h += RTRI__CH_##S) {                                   \
         const T *c = b + h;                                                   \
-        /* vertex by vertex: a, b, c = vertex - origin, the sheared x, y,     \
-           mm = max |a|, |b|, |c| so far, in the portable loop's order (a, b, \
-           c die early: fewer registers spilled, 7% faster with AVX2) */      \
-        rtri__bv##S a, bb, cc, x0, y0, x1, y1, x2, y2, e0, e1, e2, mm;        \
+        /* vertex by vertex (fewer registers spilled: 7% faster with AVX2) */ \
+        rtri__bv##S x0, y0, x1, y1, x2, y2, e0, e1, e2, mm;                   \
         rtri__bv##S bound, nbound, pos, neg;                                  \
-        a = RTRI__B(sub, S)(RTRI__B(ld, S)(c + ox), rox);                     \
-        bb = RTRI__B(sub, S)(RTRI__B(ld, S)(c + oy), roy);                    \
-        cc = RTRI__B(sub, S)(RTRI__B(ld, S)(c + oz), roz);                    \
-        x0 = RTRI__B(sub, S)(a, RTRI__B(mul, S)(rsx, cc));                    \
-        y0 = RTRI__B(sub, S)(bb, RTRI__B(mul, S)(rsy, cc));                   \
-        mm = RTRI__B(max, S)(RTRI__B(andn, S)(sign, a), RTRI__B(andn, S)(sign, bb)); \
-        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, cc));                 \
-        a = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 3 * w + ox), rox);             \
-        bb = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 3 * w + oy), roy);            \
-        cc = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 3 * w + oz), roz);            \
-        x1 = RTRI__B(sub, S)(a, RTRI__B(mul, S)(rsx, cc));                    \
-        y1 = RTRI__B(sub, S)(bb, RTRI__B(mul, S)(rsy, cc));                   \
-        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, a));                  \
-        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, bb));                 \
-        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, cc));                 \
-        a = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 6 * w + ox), rox);             \
-        bb = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 6 * w + oy), roy);            \
-        cc = RTRI__B(sub, S)(RTRI__B(ld, S)(c + 6 * w + oz), roz);            \
-        x2 = RTRI__B(sub, S)(a, RTRI__B(mul, S)(rsx, cc));                    \
-        y2 = RTRI__B(sub, S)(bb, RTRI__B(mul, S)(rsy, cc));                   \
-        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, a));                  \
-        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, bb));                 \
-        mm = RTRI__B(max, S)(mm, RTRI__B(andn, S)(sign, cc));                 \
+        RTRI__B(wtv, S)(c, ox, oy, oz, o, 1, &x0, &y0, &mm);                  \
+        RTRI__B(wtv, S)(c + 3 * w, ox, oy, oz, o, 0, &x1, &y1, &mm);          \
+        RTRI__B(wtv, S)(c + 6 * w, ox, oy, oz, o, 0, &x2, &y2, &mm);          \
         e0 = RTRI__B(sub, S)(RTRI__B(mul, S)(x2, y1), RTRI__B(mul, S)(y2, x1)); \
         e1 = RTRI__B(sub, S)(RTRI__B(mul, S)(x0, y2), RTRI__B(mul, S)(y0, x2)); \
         e2 = RTRI__B(sub, S)(RTRI__B(mul, S)(x1, y0), RTRI__B(mul, S)(y1, x0)); \
