@@ -650,17 +650,21 @@ RTRI__KERNEL int rtri__wt_core_##S(const rtri__wtray##S *r, const rtri_ray##S *r
 {                                                                             \
     /* vertices relative to the origin, sheared: the ray is the +z axis */    \
     T c0 = pz0 - r->oz, c1 = pz1 - r->oz, c2 = pz2 - r->oz;                   \
-    T x0 = (px0 - r->ox) - r->sx * c0, y0 = (py0 - r->oy) - r->sy * c0;       \
-    T x1 = (px1 - r->ox) - r->sx * c1, y1 = (py1 - r->oy) - r->sy * c1;       \
-    T x2 = (px2 - r->ox) - r->sx * c2, y2 = (py2 - r->oy) - r->sy * c2;       \
-    T xlo = x0 < x1 ? x0 : x1, xhi = x0 > x1 ? x0 : x1;                       \
-    T ylo = y0 < y1 ? y0 : y1, yhi = y0 > y1 ? y0 : y1;                       \
-    xlo = x2 < xlo ? x2 : xlo; xhi = x2 > xhi ? x2 : xhi;                     \
-    ylo = y2 < ylo ? y2 : ylo; yhi = y2 > yhi ? y2 : yhi;                     \
-    /* early exit: the ray (the origin here) outside the bounding box of    \
+    T x0 = (px0 - r->ox) - r->sx * c0;                                        \
+    T x1 = (px1 - r->ox) - r->sx * c1;                                        \
+    T x2 = (px2 - r->ox) - r->sx * c2, y0, y1, y2;                            \
+    T blo = x0 < x1 ? x0 : x1, bhi = x0 > x1 ? x0 : x1;                       \
+    blo = x2 < blo ? x2 : blo; bhi = x2 > bhi ? x2 : bhi;                     \
+    /* early exits: the ray (the origin here) outside the bounding box of   \
        the projected vertices, which holds the triangle; exact, so no        \
-       verdict changes, and taken on most tests (a predictable branch) */    \
-    if ((xlo > 0) + (xhi < 0) + (ylo > 0) + (yhi < 0) != 0) return 0;         \
+       verdict changes, and taken on most tests (predictable branches) */    \
+    if ((blo > 0) + (bhi < 0) != 0) return 0;                                 \
+    y0 = (py0 - r->oy) - r->sy * c0;                                          \
+    y1 = (py1 - r->oy) - r->sy * c1;                                          \
+    y2 = (py2 - r->oy) - r->sy * c2;                                          \
+    blo = y0 < y1 ? y0 : y1; bhi = y0 > y1 ? y0 : y1;                         \
+    blo = y2 < blo ? y2 : blo; bhi = y2 > bhi ? y2 : bhi;                     \
+    if ((blo > 0) + (bhi < 0) != 0) return 0;                                 \
     /* 2D edge functions with exact signs; e0/det is the weight of v0 */      \
     double e0 = rtri__edge_##S(x2, y1, y2, x1);                               \
     double e1 = rtri__edge_##S(x0, y2, y0, x2);                               \
