@@ -187,16 +187,16 @@
        never leaks (tests/batch checks it in every build).
      Cost (bench/batch_bench.c, one core of an AMD EPYC Zen2, gcc 12 -O3
        -march=native -ffp-contract=off, AVX2 path, random rays, closest
-       hit, 1,000 to 100,000 triangles; docs/batch-run.md): float 0.81-0.88
-       ns per ray-triangle test (plane), 1.02-1.20 (Moller, watertight),
+       hit, 1,000 to 100,000 triangles; docs/batch-run.md): float 0.81-0.87
+       ns per ray-triangle test (plane), 1.00-1.19 (Moller, watertight),
        i.e. 17-26x GLM's glm::intersectRayTriangle loop in the same process;
-       double 1.69-2.38 (plane), 2.08-2.37 (Moller, watertight), 9-12x GLM.
+       double 1.70-2.19 (plane), 2.04-2.36 (Moller, watertight), 9-12x GLM.
        Contraction into FMA (gcc's GNU-mode default) is 8-15% faster still.
        At 1,000,000 triangles (36 MB, past the caches) the loop is bound by
-       memory: float 2.75-3.72 ns, 1.23-1.29x the time to read the same set
-       and 1.27-1.30x bytes/triangle over the measured read bandwidth
-       (double 1.30-1.33x).  Without -march (x86-64 SSE2) and RTRI_NO_SIMD:
-       float 2.0-2.6 ns (8-10x GLM), double 4.2-5.3 ns (3.8-4.9x GLM).
+       memory: float 2.71-3.60 ns, 1.26-1.31x the time to read the same set
+       and 1.29x bytes/triangle over the measured read bandwidth (double
+       1.24-1.26x).  Without -march (x86-64 SSE2) and RTRI_NO_SIMD: float
+       2.0-2.6 ns (8-10x GLM), double 4.2-5.3 ns (3.8-4.8x GLM).
      Code paths, chosen at compile time (RTRI_BATCH_PATH names the one
        compiled: "avx2", "neon" or "portable"): with __AVX2__ (-mavx2,
        -march=native on x86-64) the per-block tests use AVX2 intrinsics
