@@ -799,19 +799,43 @@ RTRI_DEF int rtri_batch_##NAME##_##S(const rtri_batch##S *set,                \
                                       (flags & RTRI_CULL_FRONT) != 0);        \
 }
 
-/* The confirmation loop of the three batch queries: every lane k of block bl
-   whose bit is set in mask is tested, in index order, by the scalar routine
-   TEST (which fills h); a hit shrinks ray.tmax, or ends an any-hit query. */
-#define RTRI__BATCH_CONFIRM(S, TEST)                                          \
-    for (k = 0; k < RTRI__W_##S; k++) {                                       \
-        size_t i = bl * RTRI__W_##S + k;                                      \
-        if (!((mask >> k) & 1u) || i >= set->count) continue;                 \
-        if (TEST) {                                                           \
-            found = 1; best = h; besti = i;                                   \
-            if (flags & RTRI_ANY_HIT) goto done;                              \
-            ray.tmax = h.t;                                                   \
+/* The three batch queries share their frame: RTRI__BATCH_VARS declares
+   (cull flags, the working ray whose tmax shrinks, the hit records, the best
+   index), RTRI__BATCH_START rejects a bad call and copies the ray, and
+   RTRI__BATCH_SCAN walks the blocks: MASK gives the lanes of block b that
+   may hit, and each lane k whose bit is set is tested, in index order, by
+   the scalar routine TEST (which fills h); a hit shrinks ray.tmax, or ends
+   an any-hit query.  AHEAD: prefetch RTRI__AHEAD blocks ahead (1 or 0). */
+#define RTRI__BATCH_VARS(S)                                                   \
+    const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);         \
+    rtri_ray##S ray;                                                          \
+    rtri_hit##S h, best;                                                      \
+    size_t bl, k, besti = 0;                                                  \
+    int found = 0
+#define RTRI__BATCH_START(KIND)                                               \
+    if (!set || !ray0 || !hit || set->kind != (KIND)) return 0;               \
+    ray = *ray0;                                                              \
+    best.t = best.u = best.v = 0; best.front = 0
+#define RTRI__BATCH_SCAN(S, T, KIND, AHEAD, MASK, TEST)                       \
+    for (bl = 0; bl < set->nblocks; bl++) {                                   \
+        const T *b = set->blocks + bl * rtri__batch_bsize_##S(KIND);          \
+        unsigned mask;                                                        \
+        if ((AHEAD) && bl + RTRI__AHEAD < set->nblocks)                       \
+            rtri__prefetch_##S(b + RTRI__AHEAD * rtri__batch_bsize_##S(KIND)); \
+        mask = (MASK);                                                        \
+        if (!mask) continue;                                                  \
+        for (k = 0; k < RTRI__W_##S; k++) {                                   \
+            size_t i = bl * RTRI__W_##S + k;                                  \
+            if (!((mask >> k) & 1u) || i >= set->count) continue;             \
+            if (TEST) {                                                       \
+                found = 1; best = h; besti = i;                               \
+                if (flags & RTRI_ANY_HIT) goto done;                          \
+                ray.tmax = h.t;                                               \
+            }                                                                 \
         }                                                                     \
-    }
+    }                                                                         \
+done:                                                                         \
+    return rtri__batch_end_##S(found, flags, &best, besti, hit, index)
 
 #define RTRI__DEFINE_BATCH(T, S)                                              \
 typedef struct rtri_batch##S {                                                \
@@ -1091,27 +1115,14 @@ RTRI__KERNEL int rtri__batch_moller_k_##S(const rtri_batch##S *set,          \
                                            unsigned flags, rtri_hit##S *hit,  \
                                            size_t *index, int cb, int cf)     \
 {                                                                             \
-    const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);         \
-    rtri_ray##S ray;                                                          \
-    rtri_hit##S h, best;                                                      \
-    size_t bl, k, besti = 0;                                                  \
-    int found = 0;                                                            \
-    if (!set || !ray0 || !hit || set->kind != RTRI_BATCH_VERTS) return 0;     \
-    ray = *ray0;                                                              \
-    best.t = best.u = best.v = 0; best.front = 0;                             \
-    for (bl = 0; bl < set->nblocks; bl++) {                                   \
-        const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_VERTS); \
-        if (bl + RTRI__AHEAD < set->nblocks)                                  \
-            rtri__prefetch_##S(b + RTRI__AHEAD * rtri__batch_bsize_##S(RTRI_BATCH_VERTS)); \
-        unsigned mask = RTRI__BMASK(moller, S)(b, &ray, cb, cf);              \
-        if (!mask) continue;                                                  \
-        RTRI__BATCH_CONFIRM(S, rtri_moller_##S(&ray, rtri__lane_##S(b, 0, k),   \
-                                               rtri__lane_##S(b, 3, k),       \
-                                               rtri__lane_##S(b, 6, k), cull, &h)) \
-    }                                                                         \
-done:                                                                         \
-    return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
-}                                                                            \
+    RTRI__BATCH_VARS(S);                                                      \
+    RTRI__BATCH_START(RTRI_BATCH_VERTS);                                      \
+    RTRI__BATCH_SCAN(S, T, RTRI_BATCH_VERTS, 1,                               \
+                     RTRI__BMASK(moller, S)(b, &ray, cb, cf),                 \
+                     rtri_moller_##S(&ray, rtri__lane_##S(b, 0, k),           \
+                                     rtri__lane_##S(b, 3, k),                 \
+                                     rtri__lane_##S(b, 6, k), cull, &h));     \
+}                                                                             \
                                                                               \
 RTRI__BATCH_DISPATCH(moller, S)                                                \
                                                                               \
@@ -1120,23 +1131,12 @@ RTRI__KERNEL int rtri__batch_plane_k_##S(const rtri_batch##S *set,           \
                                           unsigned flags, rtri_hit##S *hit,   \
                                           size_t *index, int cb, int cf)      \
 {                                                                             \
-    const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);         \
-    rtri_ray##S ray;                                                          \
-    rtri_hit##S h, best;                                                      \
-    size_t bl, k, besti = 0;                                                  \
-    int found = 0;                                                            \
-    if (!set || !ray0 || !hit || set->kind != RTRI_BATCH_PLANE) return 0;     \
-    ray = *ray0;                                                              \
-    best.t = best.u = best.v = 0; best.front = 0;                             \
-    for (bl = 0; bl < set->nblocks; bl++) {                                   \
-        const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_PLANE); \
-        unsigned mask = RTRI__BMASK(plane, S)(b, &ray, cb, cf);               \
-        if (!mask) continue;                                                  \
-        RTRI__BATCH_CONFIRM(S, rtri__plane_lane_##S(&ray, b, k, cull, &h))    \
-    }                                                                         \
-done:                                                                         \
-    return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
-}                                                                            \
+    RTRI__BATCH_VARS(S);                                                      \
+    RTRI__BATCH_START(RTRI_BATCH_PLANE);                                      \
+    RTRI__BATCH_SCAN(S, T, RTRI_BATCH_PLANE, 0,                               \
+                     RTRI__BMASK(plane, S)(b, &ray, cb, cf),                  \
+                     rtri__plane_lane_##S(&ray, b, k, cull, &h));             \
+}                                                                             \
                                                                               \
 RTRI__BATCH_DISPATCH(plane, S)                                                \
                                                                               \
@@ -1145,32 +1145,20 @@ RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
                                        unsigned flags, rtri_hit##S *hit,      \
                                        size_t *index)                         \
 {                                                                             \
-    const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);         \
-    rtri_ray##S ray;                                                          \
+    RTRI__BATCH_VARS(S);                                                      \
     rtri__wtray##S r;                                                         \
-    rtri_hit##S h, best;                                                      \
-    size_t bl, k, besti = 0, w = (size_t)RTRI__W_##S;                         \
-    size_t ox, oy, oz;                                                        \
-    int found = 0;                                                            \
-    if (!set || !ray0 || !hit || set->kind != RTRI_BATCH_VERTS) return 0;     \
-    ray = *ray0;                                                              \
+    size_t w = (size_t)RTRI__W_##S, ox, oy, oz;                               \
+    RTRI__BATCH_START(RTRI_BATCH_VERTS);                                      \
     if (!rtri__wt_setup_##S(&r, &ray)) return 0;                              \
     if (!rtri__finite3_##S(ray.org)) return 0; /* a miss in the scalar too */ \
     ox = (size_t)r.kx * w; oy = (size_t)r.ky * w; oz = (size_t)r.kz * w;      \
-    best.t = best.u = best.v = 0; best.front = 0;                             \
-    for (bl = 0; bl < set->nblocks; bl++) {                                   \
-        const T *b = set->blocks + bl * rtri__batch_bsize_##S(RTRI_BATCH_VERTS); \
-        if (bl + RTRI__AHEAD < set->nblocks)                                  \
-            rtri__prefetch_##S(b + RTRI__AHEAD * rtri__batch_bsize_##S(RTRI_BATCH_VERTS)); \
-        unsigned mask = RTRI__BMASK(wt, S)(b, &r, ox, oy, oz);                \
-        if (!mask) continue;                                                  \
-        RTRI__BATCH_CONFIRM(S, rtri__wt_test_##S(&r, &ray, rtri__lane_##S(b, 0, k), \
-                                                 rtri__lane_##S(b, 3, k),     \
-                                                 rtri__lane_##S(b, 6, k), cull, &h)) \
-    }                                                                         \
-done:                                                                         \
-    return rtri__batch_end_##S(found, flags, &best, besti, hit, index);       \
+    RTRI__BATCH_SCAN(S, T, RTRI_BATCH_VERTS, 1,                               \
+                     RTRI__BMASK(wt, S)(b, &r, ox, oy, oz),                   \
+                     rtri__wt_test_##S(&r, &ray, rtri__lane_##S(b, 0, k),     \
+                                       rtri__lane_##S(b, 3, k),               \
+                                       rtri__lane_##S(b, 6, k), cull, &h));   \
 }
+
 
 /* The explicit paths, chosen at compile time: AVX2 (x86-64, by __AVX2__, e.g.
    -march=native or -mavx2) and NEON (aarch64, by __ARM_NEON, which every
