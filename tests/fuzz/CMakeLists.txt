@@ -6,6 +6,13 @@ file(GLOB RTRI_FUZZ_CORPUS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/
 add_executable(fuzz_replay fuzz_rtri.c)
 target_compile_definitions(fuzz_replay PRIVATE RTRI_FUZZ_REPLAY)
 target_link_libraries(fuzz_replay PRIVATE rtri::rtri rtri_dev_flags)
+# The batch checks demand the scalar loop's bits; gcc's default contraction
+# on FMA targets (every aarch64) may fuse the two differently (rtri.h BATCH).
+include(CheckCCompilerFlag)
+check_c_compiler_flag(-ffp-contract=off RTRI_FUZZ_HAS_FP_CONTRACT)
+if(RTRI_FUZZ_HAS_FP_CONTRACT)
+  target_compile_options(fuzz_replay PRIVATE -ffp-contract=off)
+endif()
 add_test(NAME fuzz_replay COMMAND fuzz_replay ${RTRI_FUZZ_CORPUS})
 
 if(CMAKE_C_COMPILER_ID MATCHES "Clang")

@@ -31,7 +31,11 @@
        interval ends: robust in the sense of exact.h in float.  Every float
        and double routine must give the verdict of a plain double
        Moller-Trumbore evaluation (its own error is ~1e-15 S there), and t
-       within 64 u S / (|dir| |cos|) + 2 eps |t| of it. */
+       within 64 u S / (|dir| |cos|) + 2 eps |t| of it;
+     - every batch query (closest and any hit, Moller, plane, watertight, both
+       precisions) on a set built from the case's triangle returns what the
+       scalar routine returns in a closest-hit loop, bit for bit (see
+       FZ_DEFINE_BATCH). */
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
@@ -128,6 +132,98 @@ static double fz_value(fz_in *in, int enc)
     }
 FZ_DEFINE(float, f, FLT_EPSILON, FLT_MAX)
 FZ_DEFINE(double, d, DBL_EPSILON, DBL_MAX)
+
+/* ---- the batch queries against the scalar loop, one body for both ----
+   The case's triangle fills a set of FZ_NTRI triangles: triangle i has its
+   vertices rotated by i % 3, mirrored (v0, v2, v1) when (i / 3) is odd, and
+   scaled by 2^(i / 6 - 1) (exact unless it overflows or underflows, which
+   the lanes must handle as the scalar routine does); every seventh is all
+   zeros.  19 triangles: one full float block of 16 and a partial one, two
+   full double blocks of 8 and a partial one.  Each query, closest hit and
+   any hit, must return what the scalar routine returns in the loop
+   "if (hit) ray.tmax = h.t" -- the same index and the same bits. */
+#define FZ_NTRI 19
+#define FZ_DEFINE_BATCH(T, S)                                                                   \
+    static void fz_batch_tri_##S(const fz_case *c, size_t i, rtri_vec3##S v[3])           \
+    {                                                                                     \
+        size_t j, r = i % 3, m = (i / 3) % 2;                                             \
+        T sc = (T)ldexp(1.0, (int)(i / 6) - 1);                                           \
+        for (j = 0; j < 3; j++) {                                                         \
+            size_t src = m ? (r + 3 - j) % 3 : (r + j) % 3;                               \
+            v[j] = rtri_vec3_##S((T)c->v[src][0] * sc, (T)c->v[src][1] * sc,              \
+                                 (T)c->v[src][2] * sc);                                   \
+            if (i % 7 == 6) v[j] = rtri_vec3_##S(0, 0, 0);                                \
+        }                                                                                 \
+    }                                                                                     \
+    static int fz_scalar_##S(int which, const rtri_ray##S *ray, const rtri_vec3##S *v,    \
+                             unsigned cull, rtri_hit##S *h)                               \
+    {                                                                                     \
+        rtri_plane##S pl;                                                                 \
+        if (which == 0) return rtri_moller_##S(ray, v[0], v[1], v[2], cull, h);           \
+        if (which == 1) {                                                                 \
+            rtri_plane_prepare_##S(&pl, v[0], v[1], v[2]);                                \
+            return rtri_plane_##S(ray, &pl, cull, h);                                     \
+        }                                                                                 \
+        return rtri_watertight_##S(ray, v[0], v[1], v[2], cull, h);                       \
+    }                                                                                     \
+    static void fz_batch_##S(const fz_case *c)                                            \
+    {                                                                                     \
+        static const char *names[3] = {"batch_moller_" #S, "batch_plane_" #S,             \
+                                       "batch_watertight_" #S};                           \
+        T xyz[FZ_NTRI * 9];                                                               \
+        rtri_vec3##S v[FZ_NTRI][3];                                                       \
+        rtri_batch##S verts, planes;                                                      \
+        rtri_ray##S ray0;                                                                 \
+        size_t i, j;                                                                      \
+        int which, any;                                                                   \
+        ray0.org = rtri_vec3_##S((T)c->org[0], (T)c->org[1], (T)c->org[2]);              \
+        ray0.dir = rtri_vec3_##S((T)c->dir[0], (T)c->dir[1], (T)c->dir[2]);              \
+        ray0.tmin = (T)c->tmin;                                                           \
+        ray0.tmax = (T)c->tmax;                                                           \
+        for (i = 0; i < FZ_NTRI; i++) {                                                   \
+            fz_batch_tri_##S(c, i, v[i]);                                                 \
+            for (j = 0; j < 3; j++) {                                                     \
+                xyz[9 * i + 3 * j] = v[i][j].x;                                           \
+                xyz[9 * i + 3 * j + 1] = v[i][j].y;                                       \
+                xyz[9 * i + 3 * j + 2] = v[i][j].z;                                       \
+            }                                                                             \
+        }                                                                                 \
+        if (rtri_batch_build_##S(&verts, RTRI_BATCH_VERTS, xyz, 3 * FZ_NTRI, 0, NULL, 0,  \
+                                 FZ_NTRI, NULL, 0) != RTRI_BATCH_OK ||                    \
+            rtri_batch_build_##S(&planes, RTRI_BATCH_PLANE, xyz, 3 * FZ_NTRI, 0, NULL, 0, \
+                                 FZ_NTRI, NULL, 0) != RTRI_BATCH_OK)                      \
+            fz_fail(c, "batch_build_" #S, "building a set of 19 triangles failed");      \
+        for (which = 0; which < 3; which++)                                               \
+            for (any = 0; any < 2; any++) {                                               \
+                unsigned flags = c->flags | (any ? RTRI_ANY_HIT : 0u);                    \
+                rtri_ray##S ray = ray0;                                                   \
+                rtri_hit##S hb, hs, h;                                                    \
+                size_t ib = (size_t)-1, is = (size_t)-1;                                  \
+                int rb, rs = 0;                                                           \
+                memset(&hb, 0x5A, sizeof hb);                                             \
+                memset(&hs, 0x5A, sizeof hs);                                             \
+                rb = which == 0 ? rtri_batch_moller_##S(&verts, &ray0, flags, &hb, &ib)   \
+                   : which == 1 ? rtri_batch_plane_##S(&planes, &ray0, flags, &hb, &ib)   \
+                                : rtri_batch_watertight_##S(&verts, &ray0, flags, &hb, &ib); \
+                for (i = 0; i < FZ_NTRI; i++)                                             \
+                    if (fz_scalar_##S(which, &ray, v[i], c->flags, &h)) {                 \
+                        rs = 1; hs = h; is = i; ray.tmax = h.t;                           \
+                        if (any) break;                                                   \
+                    }                                                                     \
+                if (rb != rs) fz_fail(c, names[which], rs ? "the scalar loop hits, the batch misses" \
+                                                          : "the batch hits, the scalar loop misses"); \
+                if (rb && (ib != is || memcmp(&hb.t, &hs.t, sizeof hb.t) ||               \
+                           memcmp(&hb.u, &hs.u, sizeof hb.u) ||                           \
+                           memcmp(&hb.v, &hs.v, sizeof hb.v) || hb.front != hs.front))    \
+                    fz_fail(c, names[which], "index or bits of the hit differ from the scalar loop"); \
+                if (!rb && memcmp(&hb, &hs, sizeof hb))                                   \
+                    fz_fail(c, names[which], "a batch miss wrote *hit");                  \
+            }                                                                             \
+        rtri_batch_free_##S(&verts);                                                      \
+        rtri_batch_free_##S(&planes);                                                     \
+    }
+FZ_DEFINE_BATCH(float, f)
+FZ_DEFINE_BATCH(double, d)
 
 /* the double reference of a float case, or 0 when it is not well-conditioned */
 static int fz_reference(const fz_case *c, int *hit, double *t, double *ttol)
@@ -260,6 +356,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             }
         }
     }
+    fz_batch_f(&c);
+    fz_batch_d(&c);
     /* enc 1: the same bytes as doubles, unrounded, for the double routines */
     if (enc == 1) {
         in.at = 1;
@@ -269,6 +367,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             rtri_hitd hd;
             (void)fz_run_d(&c, which, &hd);
         }
+        fz_batch_d(&c);
     }
     return 0;
 }
