@@ -12,11 +12,7 @@
 #include "bench.h"
 
 #ifdef RB_HAVE_EMBREE
-#if RTRI_EMBREE_MAJOR >= 4
-#include <embree4/rtcore.h>
-#else
-#include <embree3/rtcore.h>
-#endif
+#include "embree_ray.h" /* tools/: the Embree header and rtri_embree_rayhit */
 
 typedef struct rb_embree {
     RTCDevice dev;
@@ -97,20 +93,8 @@ static void rb_embree_run(const rb_scene *s, const void *prep, size_t r0, size_t
     for (r = r0; r < r1; r++) {
         const float *q = s->rf + 6 * r;
         struct RTCRayHit rh;
-        rh.ray.org_x = q[0]; rh.ray.org_y = q[1]; rh.ray.org_z = q[2];
-        rh.ray.dir_x = q[3]; rh.ray.dir_y = q[4]; rh.ray.dir_z = q[5];
-        rh.ray.tnear = s->tint ? (float)s->tint[2 * r] : 0.0f;
-        rh.ray.tfar = s->tint ? (float)s->tint[2 * r + 1] : (float)HUGE_VAL;
-        rh.ray.time = 0;
-        rh.ray.mask = (unsigned)-1; /* Embree 4 needs every mask bit set */
-        rh.ray.id = 0;
-        rh.ray.flags = 0;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-#ifdef RTC_GEOMETRY_INSTANCE_ARRAY
-        rh.hit.instPrimID[0] = RTC_INVALID_GEOMETRY_ID; /* Embree 4.3's instance arrays */
-#endif
+        rtri_embree_rayhit(&rh, q, q + 3, s->tint ? (float)s->tint[2 * r] : 0.0f,
+                           s->tint ? (float)s->tint[2 * r + 1] : (float)HUGE_VAL);
 #if RTRI_EMBREE_MAJOR >= 4
         rtcIntersect1(e->scene, &rh, &args);
 #else

@@ -167,6 +167,7 @@ int main(void)
     target_link_libraries(rtri_embree INTERFACE embree)
     target_link_options(rtri_embree INTERFACE ${_re_link_options})
     target_compile_definitions(rtri_embree INTERFACE RTRI_EMBREE_MAJOR=${RTRI_EMBREE_MAJOR})
+    target_include_directories(rtri_embree INTERFACE ${PROJECT_SOURCE_DIR}/tools) # embree_ray.h
     if(RTRI_EMBREE_RUNTIME)
       message(STATUS "rtri: Embree ${RTRI_EMBREE_VERSION} (${_re_lib}), run with the C library in ${RTRI_EMBREE_RUNTIME}")
     else()

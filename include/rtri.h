@@ -784,10 +784,20 @@ RTRI_DEF const char *rtri_batch_error(int code)
 #define RTRI__TINY_d (DBL_MIN * DBL_EPSILON)
 #define RTRI__ALIGN 64
 
-/* The public Moller and plane queries: two copies of the kernel, without
-   culling (the usual case, no culling code at all) and with it, whether the
-   caller's flags are constant or not. */
-#define RTRI__BATCH_DISPATCH(NAME, S)                                         \
+/* The public Moller and plane queries: the kernel over blocks of KIND
+   (MASK, TEST, AHEAD as in RTRI__BATCH_SCAN below), and the public function
+   calling two copies of it, without culling (the usual case, no culling
+   code at all) and with it, whether the caller's flags are constant or not. */
+#define RTRI__BATCH_QUERY(NAME, S, T, KIND, AHEAD, MASK, TEST)                \
+RTRI__KERNEL int rtri__batch_##NAME##_k_##S(const rtri_batch##S *set,         \
+                                            const rtri_ray##S *ray0,          \
+                                            unsigned flags, rtri_hit##S *hit, \
+                                            size_t *index, int cb, int cf)    \
+{                                                                             \
+    RTRI__BATCH_VARS(S);                                                      \
+    RTRI__BATCH_START(KIND);                                                  \
+    RTRI__BATCH_SCAN(S, T, KIND, AHEAD, MASK, TEST);                          \
+}                                                                             \
 RTRI_DEF int rtri_batch_##NAME##_##S(const rtri_batch##S *set,                \
                                      const rtri_ray##S *ray0, unsigned flags, \
                                      rtri_hit##S *hit, size_t *index)         \
@@ -1110,35 +1120,15 @@ RTRI_DEF int rtri__plane_lane_##S(const rtri_ray##S *ray, const T *b, size_t k, 
     return rtri_plane_##S(ray, &tri, cull, h);                                \
 }                                                                             \
                                                                               \
-RTRI__KERNEL int rtri__batch_moller_k_##S(const rtri_batch##S *set,          \
-                                           const rtri_ray##S *ray0,           \
-                                           unsigned flags, rtri_hit##S *hit,  \
-                                           size_t *index, int cb, int cf)     \
-{                                                                             \
-    RTRI__BATCH_VARS(S);                                                      \
-    RTRI__BATCH_START(RTRI_BATCH_VERTS);                                      \
-    RTRI__BATCH_SCAN(S, T, RTRI_BATCH_VERTS, 1,                               \
-                     RTRI__BMASK(moller, S)(b, &ray, cb, cf),                 \
-                     rtri_moller_##S(&ray, rtri__lane_##S(b, 0, k),           \
-                                     rtri__lane_##S(b, 3, k),                 \
-                                     rtri__lane_##S(b, 6, k), cull, &h));     \
-}                                                                             \
+RTRI__BATCH_QUERY(moller, S, T, RTRI_BATCH_VERTS, 1,                         \
+                  RTRI__BMASK(moller, S)(b, &ray, cb, cf),                    \
+                  rtri_moller_##S(&ray, rtri__lane_##S(b, 0, k),              \
+                                  rtri__lane_##S(b, 3, k),                    \
+                                  rtri__lane_##S(b, 6, k), cull, &h))         \
                                                                               \
-RTRI__BATCH_DISPATCH(moller, S)                                                \
-                                                                              \
-RTRI__KERNEL int rtri__batch_plane_k_##S(const rtri_batch##S *set,           \
-                                          const rtri_ray##S *ray0,            \
-                                          unsigned flags, rtri_hit##S *hit,   \
-                                          size_t *index, int cb, int cf)      \
-{                                                                             \
-    RTRI__BATCH_VARS(S);                                                      \
-    RTRI__BATCH_START(RTRI_BATCH_PLANE);                                      \
-    RTRI__BATCH_SCAN(S, T, RTRI_BATCH_PLANE, 0,                               \
-                     RTRI__BMASK(plane, S)(b, &ray, cb, cf),                  \
-                     rtri__plane_lane_##S(&ray, b, k, cull, &h));             \
-}                                                                             \
-                                                                              \
-RTRI__BATCH_DISPATCH(plane, S)                                                \
+RTRI__BATCH_QUERY(plane, S, T, RTRI_BATCH_PLANE, 0,                           \
+                  RTRI__BMASK(plane, S)(b, &ray, cb, cf),                     \
+                  rtri__plane_lane_##S(&ray, b, k, cull, &h))                 \
                                                                               \
 RTRI_DEF int rtri_batch_watertight_##S(const rtri_batch##S *set,              \
                                        const rtri_ray##S *ray0,               \

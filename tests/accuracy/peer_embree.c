@@ -5,11 +5,7 @@
    context), mask = -1, tnear/tfar = the interval, flags = 0, geomID, instID
    (and Embree 4.3's instPrimID) = RTC_INVALID_GEOMETRY_ID before the call.
    RTRI_EMBREE_MAJOR (cmake/rtri_embree.cmake) says which Embree. */
-#if RTRI_EMBREE_MAJOR >= 4
-#include <embree4/rtcore.h>
-#else
-#include <embree3/rtcore.h>
-#endif
+#include "embree_ray.h" /* tools/: the Embree header and rtri_embree_rayhit */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -61,20 +57,7 @@ static int acc__cast(RTCScene scene, const float org[3], const float dir[3], flo
 #else
     rtcInitIntersectContext(&ctx);
 #endif
-    rh.ray.org_x = org[0]; rh.ray.org_y = org[1]; rh.ray.org_z = org[2];
-    rh.ray.dir_x = dir[0]; rh.ray.dir_y = dir[1]; rh.ray.dir_z = dir[2];
-    rh.ray.tnear = tmin;
-    rh.ray.tfar = tmax;
-    rh.ray.time = 0;
-    rh.ray.mask = (unsigned)-1;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-#ifdef RTC_GEOMETRY_INSTANCE_ARRAY
-    rh.hit.instPrimID[0] = RTC_INVALID_GEOMETRY_ID;
-#endif
+    rtri_embree_rayhit(&rh, org, dir, tmin, tmax);
 #if RTRI_EMBREE_MAJOR >= 4
     rtcIntersect1(scene, &rh, &args);
 #else
