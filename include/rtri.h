@@ -1456,7 +1456,7 @@ RTRI__KERNEL unsigned rtri__vmask_wt_##S(const T *b, const rtri__wtray##S *r, si
     o[4] = RTRI__B(set, S)(r->sy); o[5] = sign;                               \
     for (h = 0; h < w; h += RTRI__CH_##S) {                                   \
         const T *c = b + h;                                                   \
-        /* vertex by vertex (fewer registers spilled: 7% faster with AVX2) */ \
+        /* vertex by vertex (fewer registers spilled: 11-13% faster, AVX2) */ \
         rtri__bv##S x0, y0, x1, y1, x2, y2, e0, e1, e2, mm;                   \
         rtri__bv##S bound, nbound, pos, neg;                                  \
         RTRI__B(wtv, S)(c, ox, oy, oz, o, 1, &x0, &y0, &mm);                  \
