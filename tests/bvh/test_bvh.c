@@ -1,0 +1,675 @@
+/* test_bvh.c - the BVH against the brute-force watertight batch query, built
+   once per precision (RTRI_TEST_PRECISION_f or _d).
+   Every answer of rtri_bvh_intersect_* must equal rtri_batch_watertight_*
+   over the same triangles: the same verdict, index and bits of t, u, v,
+   front, for every flag combination; any-hit answers must name a triangle
+   the scalar test hits.  Closed meshes must not leak rays aimed at their
+   vertices and edges.  Many threads query one tree. */
+#if !defined(_WIN32)
+#define _POSIX_C_SOURCE 200809L
+#endif
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "rtri.h"
+#include "rtri_test.h"
+#if defined(RTRI_TEST_BVH_DRAFT)
+#include "rtri_bvh_draft.h"
+#endif
+#include "../../tools/mesh.h"
+#include "../../tools/gen_mesh.h"
+#if defined(RTRI_TEST_THREADS)
+#include <pthread.h>
+#endif
+
+#if defined(RTRI_TEST_PRECISION_f)
+typedef float real;
+typedef rtri_vec3f vec3;
+typedef rtri_rayf ray_t;
+typedef rtri_hitf hit_t;
+typedef rtri_bvhf bvh_t;
+typedef rtri_batchf batch_t;
+#define P(name) name##_f
+#define PRECISION "float"
+#else
+typedef double real;
+typedef rtri_vec3d vec3;
+typedef rtri_rayd ray_t;
+typedef rtri_hitd hit_t;
+typedef rtri_bvhd bvh_t;
+typedef rtri_batchd batch_t;
+#define P(name) name##_d
+#define PRECISION "double"
+#endif
+
+/* a mesh in this precision: positions (3 per vertex) and indices */
+typedef struct mesh {
+    real *pos;
+    size_t nverts;
+    unsigned *idx;
+    size_t ntris;
+    const char *name;
+} mesh;
+
+static mesh mesh_from(const rtri_mesh *m, const char *name)
+{
+    mesh r;
+    size_t i;
+    r.nverts = m->nverts;
+    r.ntris = m->ntris;
+    r.name = name;
+    r.pos = (real *)malloc((3 * r.nverts + 1) * sizeof(real));
+    r.idx = (unsigned *)malloc((3 * r.ntris + 1) * sizeof(unsigned));
+    for (i = 0; i < 3 * r.nverts; i++) r.pos[i] = (real)m->pos[i];
+    for (i = 0; i < 3 * r.ntris; i++) r.idx[i] = (unsigned)m->tri[i];
+    return r;
+}
+
+static void mesh_free(mesh *m)
+{
+    free(m->pos);
+    free(m->idx);
+    m->pos = 0;
+    m->idx = 0;
+}
+
+static vec3 vertex(const mesh *m, size_t v)
+{
+    return P(rtri_vec3)(m->pos[3 * v], m->pos[3 * v + 1], m->pos[3 * v + 2]);
+}
+
+/* the centre and radius of the mesh's bounding box */
+static void mesh_sphere(const mesh *m, double c[3], double *radius)
+{
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    double r2 = 0;
+    size_t i;
+    int a;
+    for (i = 0; i < m->nverts; i++)
+        for (a = 0; a < 3; a++) {
+            double x = (double)m->pos[3 * i + (size_t)a];
+            lo[a] = x < lo[a] ? x : lo[a];
+            hi[a] = x > hi[a] ? x : hi[a];
+        }
+    for (a = 0; a < 3; a++) {
+        c[a] = 0.5 * (lo[a] + hi[a]);
+        r2 += (hi[a] - lo[a]) * (hi[a] - lo[a]);
+    }
+    *radius = 0.5 * sqrt(r2);
+    if (!(*radius > 0)) *radius = 1;
+}
+
+static double uniform(rtri_test_rng *g, double lo, double hi)
+{
+    return lo + (hi - lo) * rtri_test_uniform(g);
+}
+
+/* a point uniformly on the sphere of this centre and radius */
+static void on_sphere(rtri_test_rng *g, const double c[3], double radius, double p[3])
+{
+    double z = uniform(g, -1, 1), phi = uniform(g, 0, 6.283185307179586), s = sqrt(1 - z * z);
+    p[0] = c[0] + radius * s * cos(phi);
+    p[1] = c[1] + radius * s * sin(phi);
+    p[2] = c[2] + radius * z;
+}
+
+static ray_t make_ray(const double o[3], const double target[3])
+{
+    return P(rtri_ray)(P(rtri_vec3)((real)o[0], (real)o[1], (real)o[2]),
+                       P(rtri_vec3)((real)(target[0] - o[0]), (real)(target[1] - o[1]),
+                                    (real)(target[2] - o[2])));
+}
+
+/* ray families: which kinds of rays a mesh is tested with */
+enum family { RANDOM, CAMERA, AT_VERTEX, AT_EDGE, AXIS, INSIDE, NFAMILIES };
+static const char *family_name[NFAMILIES] = {"random", "camera", "vertex-aimed", "edge-aimed",
+                                              "axis-aligned", "origin inside"};
+
+static ray_t family_ray(const mesh *m, enum family f, size_t i, rtri_test_rng *g)
+{
+    double c[3], radius, o[3], t[3];
+    int a;
+    mesh_sphere(m, c, &radius);
+    switch (f) {
+    case RANDOM:
+        on_sphere(g, c, 2 * radius, o);
+        on_sphere(g, c, uniform(g, 0, 1.2) * radius, t);
+        break;
+    case CAMERA: {
+        /* a 64 x 64 pinhole grid framing the bounding sphere, from +z */
+        size_t pixel = (i * 997) % 4096; /* spread over the image */
+        double px = ((double)(pixel % 64) + 0.5) / 64 * 2 - 1, py = ((double)(pixel / 64) + 0.5) / 64 * 2 - 1;
+        o[0] = c[0]; o[1] = c[1]; o[2] = c[2] + 3 * radius;
+        t[0] = c[0] + px * radius; t[1] = c[1] + py * radius; t[2] = c[2];
+        break;
+    }
+    case AT_VERTEX: {
+        size_t v = (size_t)(rtri_test_next(g) % m->nverts);
+        on_sphere(g, c, 2 * radius, o);
+        for (a = 0; a < 3; a++) t[a] = (double)m->pos[3 * v + (size_t)a];
+        break;
+    }
+    case AT_EDGE: {
+        size_t tri = (size_t)(rtri_test_next(g) % m->ntris);
+        int e = (int)(rtri_test_next(g) % 3);
+        double s = uniform(g, 0, 1);
+        vec3 p = vertex(m, m->idx[3 * tri + (size_t)e]), q = vertex(m, m->idx[3 * tri + (size_t)(e + 1) % 3]);
+        on_sphere(g, c, 2 * radius, o);
+        t[0] = (double)p.x + s * ((double)q.x - (double)p.x);
+        t[1] = (double)p.y + s * ((double)q.y - (double)p.y);
+        t[2] = (double)p.z + s * ((double)q.z - (double)p.z);
+        break;
+    }
+    case AXIS: {
+        /* along +-x, +-y or +-z, with the other components +0, -0 or tiny */
+        static const double other[4] = {0.0, -0.0, 1e-30, -1e-41};
+        ray_t r;
+        int axis = (int)(rtri_test_next(g) % 3), sign = (int)(rtri_test_next(g) % 2);
+        real d[3];
+        for (a = 0; a < 3; a++) {
+            o[a] = uniform(g, c[a] - radius, c[a] + radius);
+            d[a] = (real)other[rtri_test_next(g) % 4];
+        }
+        o[axis] = c[axis] + (sign ? 2 : -2) * radius;
+        d[axis] = (real)(sign ? -1 : 1);
+        r = P(rtri_ray)(P(rtri_vec3)((real)o[0], (real)o[1], (real)o[2]), P(rtri_vec3)(d[0], d[1], d[2]));
+        return r;
+    }
+    default: /* INSIDE: origin in the bounding box, any direction */
+        for (a = 0; a < 3; a++) o[a] = uniform(g, c[a] - 0.6 * radius, c[a] + 0.6 * radius);
+        on_sphere(g, o, radius, t);
+        break;
+    }
+    return make_ray(o, t);
+}
+
+static const unsigned flag_sets[] = {0,
+                                     RTRI_CULL_BACK,
+                                     RTRI_CULL_FRONT,
+                                     RTRI_NO_UV,
+                                     RTRI_CULL_BACK | RTRI_NO_UV,
+                                     RTRI_ANY_HIT,
+                                     RTRI_ANY_HIT | RTRI_CULL_FRONT};
+#define NFLAGS (sizeof flag_sets / sizeof flag_sets[0])
+
+static int same_bits(real a, real b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/* the BVH answer against the batch's for one ray and flag set; returns 1
+   when they agree */
+static int compare_one(const mesh *m, const bvh_t *bvh, const batch_t *set, ray_t ray,
+                       unsigned flags, long *hits)
+{
+    hit_t hb, hs;
+    size_t ib = (size_t)-1, is = (size_t)-1;
+    int rb, rs;
+    /* sentinels: a miss must leave the record untouched, NO_UV must leave
+       u and v */
+    hb.t = hs.t = (real)-7; hb.u = hs.u = (real)-5; hb.v = hs.v = (real)-3; hb.front = hs.front = 9;
+    rb = P(rtri_bvh_intersect)(bvh, &ray, flags, &hb, &ib);
+    rs = P(rtri_batch_watertight)(set, &ray, flags, &hs, &is);
+#ifdef RTRI_TEST_DEBUG
+    if (!(flags & RTRI_ANY_HIT) && (rb != rs || (rb && (ib != is || hb.t != hs.t))))
+        printf("    bvh %d %zu t %.17g   batch %d %zu t %.17g\n", rb, ib, (double)hb.t, rs, is, (double)hs.t);
+#endif
+    if (rb != rs) return 0;
+    if (!rb) return hb.t == (real)-7 && hb.u == (real)-5 && hb.front == 9 && ib == (size_t)-1;
+    (*hits)++;
+    if (flags & RTRI_NO_UV) {
+        if (!(hb.u == (real)-5 && hb.v == (real)-3)) return 0;
+    }
+    if (flags & RTRI_ANY_HIT) {
+        /* any hitting triangle may be returned: the scalar test must agree */
+        hit_t h;
+        ray_t r = ray;
+        if (ib >= m->ntris) return 0;
+        if (!P(rtri_watertight)(&r, vertex(m, m->idx[3 * ib]), vertex(m, m->idx[3 * ib + 1]),
+                                vertex(m, m->idx[3 * ib + 2]), flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT), &h))
+            return 0;
+        return same_bits(h.t, hb.t) && h.front == hb.front;
+    }
+    return ib == is && same_bits(hb.t, hs.t) && hb.front == hs.front &&
+           ((flags & RTRI_NO_UV) || (same_bits(hb.u, hs.u) && same_bits(hb.v, hs.v)));
+}
+
+/* every family and flag set on one mesh; n rays per family */
+static void check_mesh(const mesh *m, size_t n, unsigned long long seed)
+{
+    bvh_t bvh;
+    batch_t set;
+    int err = P(rtri_bvh_build)(&bvh, m->pos, m->nverts, 0, m->idx, 0, m->ntris, 0);
+    int berr = P(rtri_batch_build)(&set, RTRI_BATCH_VERTS, m->pos, m->nverts, 0, m->idx, 0,
+                                   m->ntris, NULL, 0);
+    int f;
+    CHECK(err == 0 && berr == 0, "%s: build %d, batch build %d", m->name, err, berr);
+    if (err || berr) return;
+    for (f = 0; f < NFAMILIES; f++) {
+        rtri_test_rng g;
+        long bad = 0, hits = 0, total = 0;
+        size_t i, k;
+        g.s = seed + (unsigned long long)f;
+        for (i = 0; i < n; i++) {
+            ray_t ray = family_ray(m, (enum family)f, i, &g);
+            for (k = 0; k < NFLAGS; k++) {
+                total++;
+                if (!compare_one(m, &bvh, &set, ray, flag_sets[k], &hits)) {
+                    if (bad < 3)
+                        printf("  %s %s ray %zu flags %u: BVH and batch differ\n", m->name,
+                               family_name[f], i, flag_sets[k]);
+                    bad++;
+                }
+            }
+        }
+        CHECK(bad == 0, "%s, %s rays: %ld of %ld answers differ from the batch (%ld hits)",
+              m->name, family_name[f], bad, total, hits);
+        /* a family that never hits would test nothing of the hit path */
+        CHECK(hits > 0 || m->ntris == 0 || f == AXIS, "%s, %s rays: no hit at all", m->name,
+              family_name[f]);
+    }
+    P(rtri_bvh_free)(&bvh);
+    P(rtri_batch_free)(&set);
+}
+
+/* the unit normal of triangle t, in double */
+static void face_normal(const mesh *m, size_t t, double n[3])
+{
+    vec3 a = vertex(m, m->idx[3 * t]), b = vertex(m, m->idx[3 * t + 1]), c = vertex(m, m->idx[3 * t + 2]);
+    double e1[3] = {(double)b.x - (double)a.x, (double)b.y - (double)a.y, (double)b.z - (double)a.z};
+    double e2[3] = {(double)c.x - (double)a.x, (double)c.y - (double)a.y, (double)c.z - (double)a.z};
+    double len;
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (len > 0) { n[0] /= len; n[1] /= len; n[2] /= len; }
+}
+
+/* Leak rays, as the accuracy suite's leak test makes them: a target (a
+   vertex, or a point within rounding of an edge), the mean unit normal n of
+   the triangles around it (all of which must face along n: dot >= 0.25),
+   the origin 2 L along n (L the mean length of the edges at the target)
+   and dir = target - origin, rounded.  Seen from there the triangles around
+   the target cover a neighbourhood of its direction far wider than the
+   rounding of dir, so the exact ray crosses one of them: a miss is a leak.
+   Returns 0 when the target does not qualify. */
+static int leak_ray(const mesh *m, const size_t *fan, const size_t *fan_start, int on_edge,
+                    rtri_test_rng *g, ray_t *ray)
+{
+    double target[3], n[3] = {0, 0, 0}, L = 0, o[3];
+    size_t faces[64], nf = 0, k;
+    int a;
+    if (!on_edge) {
+        size_t v = (size_t)(rtri_test_next(g) % m->nverts);
+        vec3 p = vertex(m, v);
+        target[0] = (double)p.x; target[1] = (double)p.y; target[2] = (double)p.z;
+        for (k = fan_start[v]; k < fan_start[v + 1] && nf < 64; k++) faces[nf++] = fan[k];
+    } else {
+        /* an edge of triangle t and the triangle across it (the other face
+           around both endpoints) */
+        size_t t = (size_t)(rtri_test_next(g) % m->ntris), ea, eb, j, l;
+        int e = (int)(rtri_test_next(g) % 3);
+        real s = (real)uniform(g, 0.05, 0.95);
+        vec3 p, q;
+        ea = m->idx[3 * t + (size_t)e];
+        eb = m->idx[3 * t + (size_t)(e + 1) % 3];
+        p = vertex(m, ea);
+        q = vertex(m, eb);
+        /* the point in the working precision, within rounding of the edge */
+        target[0] = (double)(p.x + s * (q.x - p.x));
+        target[1] = (double)(p.y + s * (q.y - p.y));
+        target[2] = (double)(p.z + s * (q.z - p.z));
+        faces[nf++] = t;
+        for (j = fan_start[ea]; j < fan_start[ea + 1]; j++)
+            for (l = fan_start[eb]; l < fan_start[eb + 1]; l++)
+                if (fan[j] == fan[l] && fan[j] != t && nf < 64) faces[nf++] = fan[j];
+        if (nf != 2) return 0;
+    }
+    if (!nf) return 0;
+    for (k = 0; k < nf; k++) {
+        double fn[3];
+        int c;
+        face_normal(m, faces[k], fn);
+        for (a = 0; a < 3; a++) n[a] += fn[a];
+        for (c = 0; c < 3; c++) {
+            vec3 p = vertex(m, m->idx[3 * faces[k] + (size_t)c]);
+            double d = sqrt(((double)p.x - target[0]) * ((double)p.x - target[0]) +
+                            ((double)p.y - target[1]) * ((double)p.y - target[1]) +
+                            ((double)p.z - target[2]) * ((double)p.z - target[2]));
+            L += d / (double)(3 * nf);
+        }
+    }
+    {
+        double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (!(len > 0)) return 0;
+        for (a = 0; a < 3; a++) n[a] /= len;
+    }
+    for (k = 0; k < nf; k++) {
+        double fn[3];
+        face_normal(m, faces[k], fn);
+        if (fn[0] * n[0] + fn[1] * n[1] + fn[2] * n[2] < 0.25) return 0;
+    }
+    for (a = 0; a < 3; a++) o[a] = target[a] + 2 * L * n[a];
+    *ray = make_ray(o, target);
+    return 1;
+}
+
+/* Closed meshes: rays aimed at vertices and edge points (leak_ray) must
+   hit. */
+static void check_leaks(const mesh *m, size_t n, unsigned long long seed)
+{
+    bvh_t bvh;
+    long leaks[2] = {0, 0}, shot[2] = {0, 0};
+    size_t *fan = (size_t *)malloc(3 * m->ntris * sizeof *fan);
+    size_t *fan_start = (size_t *)calloc(m->nverts + 2, sizeof *fan_start);
+    size_t i, t;
+    int f;
+    /* the triangles around each vertex, CSR */
+    for (i = 0; i < 3 * m->ntris; i++) fan_start[m->idx[i] + 2]++;
+    for (i = 2; i < m->nverts + 2; i++) fan_start[i] += fan_start[i - 1];
+    for (t = 0; t < m->ntris; t++)
+        for (f = 0; f < 3; f++) fan[fan_start[m->idx[3 * t + (size_t)f] + 1]++] = t;
+    if (P(rtri_bvh_build)(&bvh, m->pos, m->nverts, 0, m->idx, 0, m->ntris, 0)) {
+        CHECK(0, "%s: build failed", m->name);
+        free(fan);
+        free(fan_start);
+        return;
+    }
+    for (f = 0; f < 2; f++) {
+        rtri_test_rng g;
+        g.s = seed + 100 + (unsigned long long)f;
+        for (i = 0; i < 4 * n && (size_t)shot[f] < n; i++) {
+            ray_t ray;
+            hit_t h;
+            size_t idx;
+            if (!leak_ray(m, fan, fan_start, f, &g, &ray)) continue;
+            shot[f]++;
+            if (!P(rtri_bvh_intersect)(&bvh, &ray, 0, &h, &idx)) leaks[f]++;
+        }
+    }
+    CHECK(shot[0] > (long)n / 2 && shot[1] > (long)n / 2, "%s: too few leak targets (%ld, %ld)",
+          m->name, shot[0], shot[1]);
+    CHECK(leaks[0] == 0 && leaks[1] == 0, "%s: %ld of %ld vertex-aimed and %ld of %ld edge-aimed rays leak",
+          m->name, leaks[0], shot[0], leaks[1], shot[1]);
+    printf("  leaks, %s (%s): %ld of %ld vertex-aimed, %ld of %ld edge-aimed\n", m->name, PRECISION,
+           leaks[0], shot[0], leaks[1], shot[1]);
+    P(rtri_bvh_free)(&bvh);
+    free(fan);
+    free(fan_start);
+}
+
+/* a flat square grid of 2 n^2 triangles in the plane z = 0 */
+static mesh flat_grid(int n)
+{
+    mesh r;
+    int i, j;
+    size_t t = 0;
+    r.nverts = (size_t)(n + 1) * (size_t)(n + 1);
+    r.ntris = 2 * (size_t)n * (size_t)n;
+    r.name = "flat grid";
+    r.pos = (real *)malloc(3 * r.nverts * sizeof(real));
+    r.idx = (unsigned *)malloc(3 * r.ntris * sizeof(unsigned));
+    for (j = 0; j <= n; j++)
+        for (i = 0; i <= n; i++) {
+            size_t v = (size_t)j * (size_t)(n + 1) + (size_t)i;
+            r.pos[3 * v] = (real)i;
+            r.pos[3 * v + 1] = (real)j;
+            r.pos[3 * v + 2] = 0;
+        }
+    for (j = 0; j < n; j++)
+        for (i = 0; i < n; i++) {
+            unsigned a = (unsigned)(j * (n + 1) + i), b = a + 1, c = a + (unsigned)(n + 1), d = c + 1;
+            unsigned q[6] = {a, b, d, a, d, c};
+            memcpy(r.idx + 6 * t / 2 * 1, q, sizeof q);
+            t += 2;
+        }
+    return r;
+}
+
+/* the same triangle copied n times, and a mesh followed by its own copy:
+   hits at exactly equal t must go to the lowest index */
+static mesh repeated(const mesh *m, size_t copies, const char *name)
+{
+    mesh r;
+    size_t c, i;
+    r.nverts = m->nverts;
+    r.ntris = m->ntris * copies;
+    r.name = name;
+    r.pos = (real *)malloc(3 * r.nverts * sizeof(real));
+    r.idx = (unsigned *)malloc(3 * r.ntris * sizeof(unsigned));
+    memcpy(r.pos, m->pos, 3 * r.nverts * sizeof(real));
+    for (c = 0; c < copies; c++)
+        for (i = 0; i < 3 * m->ntris; i++) r.idx[c * 3 * m->ntris + i] = m->idx[i];
+    return r;
+}
+
+static mesh scaled(const mesh *m, double s, const char *name)
+{
+    mesh r = repeated(m, 1, name);
+    size_t i;
+    for (i = 0; i < 3 * r.nverts; i++) r.pos[i] = (real)((double)m->pos[i] * s);
+    return r;
+}
+
+static void check_small_and_bad_input(void)
+{
+    real v[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
+    unsigned idx[6] = {0, 1, 2, 1, 3, 2}, bad_idx[6] = {0, 1, 2, 1, 4, 2};
+    bvh_t bvh;
+    ray_t ray = P(rtri_ray)(P(rtri_vec3)((real)0.25, (real)0.25, 1), P(rtri_vec3)(0, 0, -1));
+    hit_t h;
+    size_t i = 99;
+    int n;
+    /* 0 triangles: built, every query a miss */
+    CHECK(P(rtri_bvh_build)(&bvh, v, 4, 0, idx, 0, 0, 0) == 0, "0 triangles: build");
+    CHECK(!P(rtri_bvh_intersect)(&bvh, &ray, 0, &h, &i) && i == 99, "0 triangles: a miss");
+    P(rtri_bvh_free)(&bvh);
+    /* 1 and 2 triangles */
+    for (n = 1; n <= 2; n++) {
+        CHECK(P(rtri_bvh_build)(&bvh, v, 4, 0, idx, 0, (size_t)n, 0) == 0, "%d triangles: build", n);
+        CHECK(P(rtri_bvh_intersect)(&bvh, &ray, 0, &h, &i) && i == 0 && h.t == 1,
+              "%d triangles: hit triangle 0 at t 1 (got index %zu, t %g)", n, i, (double)h.t);
+        P(rtri_bvh_free)(&bvh);
+    }
+    /* bad index: reported with the triangle, nothing allocated */
+    CHECK(P(rtri_bvh_build)(&bvh, v, 4, 0, bad_idx, 0, 2, 0) == RTRI_BVH_EINDEX && bvh.bad == 1,
+          "an index >= nverts gives RTRI_BVH_EINDEX naming triangle 1 (bad %zu)", bvh.bad);
+    CHECK(bvh.alloc == 0 && !P(rtri_bvh_intersect)(&bvh, &ray, 0, &h, &i), "failed build: empty, a miss");
+    P(rtri_bvh_free)(&bvh);
+    /* bad arguments */
+    CHECK(P(rtri_bvh_build)(&bvh, NULL, 4, 0, idx, 0, 2, 0) == RTRI_BVH_EARG, "NULL vertices");
+    CHECK(P(rtri_bvh_build)(&bvh, v, 4, sizeof(real) + 1, idx, 0, 2, 0) == RTRI_BVH_EARG,
+          "vertex stride not a multiple of the element size");
+    CHECK(P(rtri_bvh_build)(&bvh, v, 4, 2 * sizeof(real), idx, 0, 2, 0) == RTRI_BVH_EARG,
+          "vertex stride too small");
+    CHECK(P(rtri_bvh_build)(&bvh, v, 4, 0, NULL, 0, 2, 0) == RTRI_BVH_EARG,
+          "a soup of 2 triangles needs 6 vertices");
+    CHECK(P(rtri_bvh_build)(NULL, v, 4, 0, idx, 0, 2, 0) == RTRI_BVH_EARG, "NULL bvh");
+    CHECK(strcmp(rtri_batch_error(RTRI_BVH_EINDEX), rtri_batch_error(RTRI_BATCH_EINDEX)) == 0,
+          "one error-message function");
+    /* strided input: vertices 4 reals apart, triangles 4 indices apart */
+    {
+        real sv[16];
+        unsigned si[8] = {0, 1, 2, 77, 1, 3, 2, 77};
+        int k;
+        for (k = 0; k < 4; k++) {
+            sv[4 * k] = v[3 * k]; sv[4 * k + 1] = v[3 * k + 1]; sv[4 * k + 2] = v[3 * k + 2];
+            sv[4 * k + 3] = (real)NAN; /* never read */
+        }
+        CHECK(P(rtri_bvh_build)(&bvh, sv, 4, 4 * sizeof(real), si, 4 * sizeof(unsigned), 2, 0) == 0,
+              "strided build");
+        ray.org = P(rtri_vec3)((real)0.75, (real)0.75, 1);
+        CHECK(P(rtri_bvh_intersect)(&bvh, &ray, 0, &h, &i) && i == 1, "strided: triangle 1 hit (%zu)", i);
+        P(rtri_bvh_free)(&bvh);
+    }
+    /* degenerate and non-finite triangles are kept out and never hit */
+    {
+        real dv[27] = {0, 0, 0, 1, 0, 0, 0, 1, 0,                  /* a good one */
+                       0, 0, 0, 0, 0, 0, 1, 1, 0,                  /* repeated vertex */
+                       0, 0, 0, (real)NAN, 0, 0, 0, 1, 0};         /* NaN vertex */
+        CHECK(P(rtri_bvh_build)(&bvh, dv, 9, 0, NULL, 0, 3, 0) == 0 && bvh.ntris == 1 && bvh.ninput == 3,
+              "degenerate triangles left out: kept %zu of %zu", bvh.ntris, bvh.ninput);
+        ray.org = P(rtri_vec3)((real)0.1, (real)0.1, 1);
+        CHECK(P(rtri_bvh_intersect)(&bvh, &ray, 0, &h, &i) && i == 0, "the good triangle is hit");
+        P(rtri_bvh_free)(&bvh);
+    }
+    /* non-finite and zero rays are misses that leave the record alone */
+    CHECK(P(rtri_bvh_build)(&bvh, v, 4, 0, idx, 0, 2, 0) == 0, "build");
+    {
+        static const double bad[][6] = {{NAN, 0, 1, 0, 0, -1}, {0.25, 0.25, 1, 0, 0, NAN},
+                                        {INFINITY, 0, 1, 0, 0, -1}, {0.25, 0.25, 1, 0, 0, -INFINITY},
+                                        {0.25, 0.25, 1, 0, 0, 0}};
+        size_t k;
+        for (k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+            ray_t r = P(rtri_ray)(P(rtri_vec3)((real)bad[k][0], (real)bad[k][1], (real)bad[k][2]),
+                                  P(rtri_vec3)((real)bad[k][3], (real)bad[k][4], (real)bad[k][5]));
+            h.t = -1;
+            i = 99;
+            CHECK(!P(rtri_bvh_intersect)(&bvh, &r, 0, &h, &i) && h.t == -1 && i == 99,
+                  "bad ray %zu: a miss, record untouched", k);
+        }
+        ray = P(rtri_ray)(P(rtri_vec3)((real)0.25, (real)0.25, 1), P(rtri_vec3)(0, 0, -1));
+        ray.tmin = (real)NAN;
+        CHECK(!P(rtri_bvh_intersect)(&bvh, &ray, 0, &h, &i), "NaN tmin: a miss");
+    }
+    P(rtri_bvh_free)(&bvh);
+}
+
+/* the same input gives the same tree, bit for bit */
+static void check_deterministic(const mesh *m)
+{
+    bvh_t a, b;
+    int ea = P(rtri_bvh_build)(&a, m->pos, m->nverts, 0, m->idx, 0, m->ntris, 0);
+    int eb = P(rtri_bvh_build)(&b, m->pos, m->nverts, 0, m->idx, 0, m->ntris, 0);
+    CHECK(ea == 0 && eb == 0 && a.nnodes == b.nnodes && a.nleaves == b.nleaves &&
+              memcmp(a.nodes, b.nodes, a.nnodes * sizeof *a.nodes) == 0 &&
+              memcmp(a.leaves, b.leaves, a.nleaves * sizeof *a.leaves) == 0 &&
+              memcmp(a.index, b.index, a.nleaves * sizeof a.leaves->v[0] / sizeof a.leaves->v[0][0] *
+                                           sizeof *a.index) == 0,
+          "%s: two builds give the same tree", m->name);
+    printf("  %s: %zu triangles, %zu nodes, %zu leaves, %zu bytes (%.1f per triangle)\n", m->name,
+           m->ntris, a.nnodes, a.nleaves, a.bytes, (double)a.bytes / (double)(m->ntris ? m->ntris : 1));
+    P(rtri_bvh_free)(&a);
+    P(rtri_bvh_free)(&b);
+}
+
+#if defined(RTRI_TEST_THREADS)
+typedef struct job {
+    const bvh_t *bvh;
+    const ray_t *rays;
+    size_t n;
+    size_t *index; /* answers: triangle index, or (size_t)-1 for a miss */
+    real *t;
+} job;
+
+static void *run_job(void *arg)
+{
+    job *j = (job *)arg;
+    size_t i;
+    for (i = 0; i < j->n; i++) {
+        hit_t h;
+        size_t idx = (size_t)-1;
+        j->t[i] = P(rtri_bvh_intersect)(j->bvh, j->rays + i, 0, &h, &idx) ? h.t : (real)-1;
+        j->index[i] = idx;
+    }
+    return 0;
+}
+
+/* four threads trace the same rays on one tree: the same answers as one */
+static void check_threads(const mesh *m)
+{
+    enum { NT = 4, NR = 4000 };
+    bvh_t bvh;
+    ray_t *rays = (ray_t *)malloc(NR * sizeof *rays);
+    size_t *idx = (size_t *)malloc((NT + 1) * NR * sizeof *idx);
+    real *t = (real *)malloc((NT + 1) * NR * sizeof *t);
+    pthread_t th[NT];
+    job jobs[NT + 1];
+    rtri_test_rng g;
+    size_t i;
+    int k, started = 0, same = 1;
+    g.s = 4242;
+    P(rtri_bvh_build)(&bvh, m->pos, m->nverts, 0, m->idx, 0, m->ntris, 0);
+    for (i = 0; i < NR; i++) rays[i] = family_ray(m, RANDOM, i, &g);
+    for (k = 0; k <= NT; k++) {
+        jobs[k].bvh = &bvh;
+        jobs[k].rays = rays;
+        jobs[k].n = NR;
+        jobs[k].index = idx + (size_t)k * NR;
+        jobs[k].t = t + (size_t)k * NR;
+    }
+    run_job(&jobs[NT]); /* the reference, on this thread */
+    for (k = 0; k < NT; k++) started += pthread_create(&th[k], NULL, run_job, &jobs[k]) == 0;
+    CHECK(started == NT, "%d of %d threads started", started, NT);
+    for (k = 0; k < started; k++) pthread_join(th[k], NULL);
+    for (k = 0; k < started; k++)
+        for (i = 0; i < NR; i++)
+            same &= jobs[k].index[i] == jobs[NT].index[i] && same_bits(jobs[k].t[i], jobs[NT].t[i]);
+    CHECK(same, "%s: %d threads on one tree give the single-thread answers", m->name, started);
+    P(rtri_bvh_free)(&bvh);
+    free(rays);
+    free(idx);
+    free(t);
+}
+#endif
+
+int main(void)
+{
+    rtri_mesh gm;
+    mesh sphere, torus, box, grid, copies, twice, huge, tiny, spot;
+    int have_spot = 0;
+    printf("test_bvh (%s)\n", PRECISION);
+    check_small_and_bad_input();
+
+    rtri_gen_icosphere(&gm, 3);
+    sphere = mesh_from(&gm, "icosphere(3)");
+    rtri_mesh_free(&gm);
+    rtri_gen_torus(&gm, 48, 24, 1.0, 0.35);
+    torus = mesh_from(&gm, "torus");
+    rtri_mesh_free(&gm);
+    rtri_gen_box(&gm);
+    box = mesh_from(&gm, "box");
+    rtri_mesh_free(&gm);
+    grid = flat_grid(24);
+    copies = repeated(&box, 40, "box x40 (equal t)");
+    twice = repeated(&sphere, 2, "icosphere twice (duplicates)");
+    huge = scaled(&sphere, 1e30, "icosphere x1e30");
+    tiny = scaled(&sphere, 1e-30, "icosphere x1e-30");
+#if defined(RTRI_TEST_SPOT)
+    if (rtri_mesh_load(&gm, RTRI_TEST_SPOT)) {
+        spot = mesh_from(&gm, "spot");
+        have_spot = 1;
+    }
+    rtri_mesh_free(&gm);
+    CHECK(have_spot, "spot (%s) loads", RTRI_TEST_SPOT);
+#endif
+
+    check_mesh(&sphere, 500, 1);
+    check_mesh(&torus, 500, 2);
+    check_mesh(&box, 500, 3);
+    check_mesh(&grid, 500, 4);
+    check_mesh(&copies, 200, 5);
+    check_mesh(&twice, 300, 6);
+    check_mesh(&huge, 300, 7);
+    check_mesh(&tiny, 300, 8);
+    if (have_spot) check_mesh(&spot, 500, 9);
+
+    check_leaks(&sphere, 20000, 11);
+    check_leaks(&torus, 20000, 12);
+    check_leaks(&box, 20000, 13);
+    if (have_spot) check_leaks(&spot, 20000, 14);
+
+    check_deterministic(&torus);
+    if (have_spot) check_deterministic(&spot);
+#if defined(RTRI_TEST_THREADS)
+    check_threads(&torus);
+#endif
+    mesh_free(&sphere);
+    mesh_free(&torus);
+    mesh_free(&box);
+    mesh_free(&grid);
+    mesh_free(&copies);
+    mesh_free(&twice);
+    mesh_free(&huge);
+    mesh_free(&tiny);
+    if (have_spot) mesh_free(&spot);
+    return rtri_test_summary("test_bvh");
+}
