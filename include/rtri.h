@@ -618,6 +618,42 @@ RTRI_DEF int rtri__wt_setup_##S(rtri__wtray##S *r, const rtri_ray##S *ray)    \
     return 1;                                                                 \
 }                                                                             \
                                                                               \
+/* The 2D verdict and the plane's t must describe one point: org + t*dir    \
+   within the triangle's bounding box, widened by the 2D test's error (16u   \
+   of the largest |vertex - org|, as the BVH's box test) and by t's.  A ray  \
+   almost in the triangle's plane can pass the 2D test (its rounded shear is \
+   a slightly different direction) while the plane meets the exact ray far  \
+   from the triangle: such a "hit" is no point of the triangle, a miss. */   \
+RTRI_DEF int rtri__wt_near_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
+                               T px0, T py0, T pz0, T px1, T py1, T pz1,      \
+                               T px2, T py2, T pz2, double t, double dt)      \
+{                                                                             \
+    const double v[3][3] = {{px0, py0, pz0}, {px1, py1, pz1}, {px2, py2, pz2}}; \
+    const double o[3] = {r->ox, r->oy, r->oz};                                \
+    const double d[3] = {RTRI__COMP(ray->dir, r->kx), RTRI__COMP(ray->dir, r->ky), \
+                         RTRI__COMP(ray->dir, r->kz)};                        \
+    double m = 0, dmax = 0, margin;                                           \
+    int a, i;                                                                 \
+    for (a = 0; a < 3; a++) {                                                 \
+        for (i = 0; i < 3; i++) {                                             \
+            double e = fabs(v[i][a] - o[a]);                                  \
+            m = e > m ? e : m;                                                \
+        }                                                                     \
+        dmax = fabs(d[a]) > dmax ? fabs(d[a]) : dmax;                         \
+    }                                                                         \
+    /* 16u m (the 2D test), t's error along dir, 4 roundings of p */         \
+    margin = 16.0 * RTRI__U_##S * m + dt * dmax + 4.0 * RTRI__U_d * (m + fabs(t) * dmax); \
+    for (a = 0; a < 3; a++) {                                                 \
+        double p = o[a] + t * d[a];                                           \
+        double lo = v[0][a] < v[1][a] ? v[0][a] : v[1][a];                    \
+        double hi = v[0][a] > v[1][a] ? v[0][a] : v[1][a];                    \
+        lo = v[2][a] < lo ? v[2][a] : lo;                                     \
+        hi = v[2][a] > hi ? v[2][a] : hi;                                     \
+        if (!(p >= lo - margin && p <= hi + margin)) return 0;                \
+    }                                                                         \
+    return 1;                                                                 \
+}                                                                             \
+                                                                              \
 /* the hit path of the watertight test: t, its bound, the stores */         \
 RTRI_DEF int rtri__wt_finish_##S(const rtri__wtray##S *r, const rtri_ray##S *ray, \
                                  T px0, T py0, T pz0, T px1, T py1, T pz1,    \
@@ -635,6 +671,8 @@ RTRI_DEF int rtri__wt_finish_##S(const rtri__wtray##S *r, const rtri_ray##S *ray
                        &t, &dt))                                              \
         return 0; /* the plane is too uncertain to place the hit */          \
     if (!(t - dt > (double)ray->tmin && t < (double)ray->tmax)) return 0;     \
+    if (!rtri__wt_near_##S(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, t, dt)) \
+        return 0;                                                             \
     tf = (T)t;                                                                \
     if (!(tf > ray->tmin && tf < ray->tmax)) return 0;                        \
     hit->t = tf; hit->u = (T)(e1 / det); hit->v = (T)(e2 / det);              \

@@ -533,6 +533,32 @@ static void check_small_and_bad_input(void)
     P(rtri_bvh_free)(&bvh);
 }
 
+/* Found by fuzz_bvh: a sliver almost in the plane x = 0 and a ray almost
+   parallel to it.  The watertight test's rounded shear is a slightly other
+   direction, along which the line does cross the triangle, but the exact
+   ray meets the plane at t = 4.4e6, 1e34 away from the triangle: that is
+   no hit (rtri__wt_near), for the scalar test, the batch and the BVH. */
+static void check_grazing_sliver(void)
+{
+    real v[9];
+    static const double tri[9] = {-0x1.38d20ap-64, 0x1.840e48p-75, -0x1.b8a638p-122,
+                                  0x1.8720f8p-40, -0x1.2fd6bcp-83, 0x1.13c802p+34,
+                                  -0x1.75514ap-114, 0x1.233cdep+123, -0x1.ba0156p-19};
+    bvh_t bvh;
+    ray_t ray = P(rtri_ray)(P(rtri_vec3)((real)-0x1.36880cp-122, (real)-0x1.3ff112p+109, (real)0x1.de27f4p-27),
+                            P(rtri_vec3)((real)-0x1.25a3dap-86, (real)-0x1p+93, 0));
+    hit_t h;
+    size_t i;
+    int k;
+    for (k = 0; k < 9; k++) v[k] = (real)tri[k];
+    CHECK(!P(rtri_watertight)(&ray, P(rtri_vec3)(v[0], v[1], v[2]), P(rtri_vec3)(v[3], v[4], v[5]),
+                              P(rtri_vec3)(v[6], v[7], v[8]), 0, &h),
+          "grazing sliver: the scalar test misses");
+    CHECK(P(rtri_bvh_build)(&bvh, v, 3, 0, NULL, 0, 1, 0) == 0 && !P(rtri_bvh_intersect)(&bvh, &ray, 0, &h, &i),
+          "grazing sliver: the BVH misses");
+    P(rtri_bvh_free)(&bvh);
+}
+
 /* the same input gives the same tree, bit for bit */
 static void check_deterministic(const mesh *m)
 {
@@ -618,6 +644,7 @@ int main(void)
     int have_spot = 0;
     printf("test_bvh (%s)\n", PRECISION);
     check_small_and_bad_input();
+    check_grazing_sliver();
 
     rtri_gen_icosphere(&gm, 3);
     sphere = mesh_from(&gm, "icosphere(3)");
