@@ -86,6 +86,20 @@ static inline double rtri__next_up_d(double x) { return nextafter(x, HUGE_VAL); 
 #define RTRI__BVH_VLE(a, b) _mm256_cmp_ps(a, b, _CMP_LE_OQ)
 #define RTRI__BVH_VMASK _mm256_movemask_ps
 #define RTRI__BVH_VABS(a) _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a)
+#define RTRI__BVH_L __m128
+#define RTRI__BVH_LLOAD _mm_loadu_ps
+#define RTRI__BVH_LSET _mm_set1_ps
+#define RTRI__BVH_LSUB _mm_sub_ps
+#define RTRI__BVH_LMUL _mm_mul_ps
+#define RTRI__BVH_LADD _mm_add_ps
+#define RTRI__BVH_LMAX _mm_max_ps
+#define RTRI__BVH_LOR _mm_or_ps
+#define RTRI__BVH_LAND _mm_and_ps
+#define RTRI__BVH_LGT(a, b) _mm_cmp_ps(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm_cmp_ps(a, b, _CMP_LT_OQ)
+#define RTRI__BVH_LMASK _mm_movemask_ps
+#define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
+#define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
 #include "rtri_bvh_draft.h" /* itself, found beside itself whatever the -I paths */
 #undef RTRI__BVH_V
 #undef RTRI__BVH_VLANES
@@ -100,6 +114,20 @@ static inline double rtri__next_up_d(double x) { return nextafter(x, HUGE_VAL); 
 #undef RTRI__BVH_VLE
 #undef RTRI__BVH_VMASK
 #undef RTRI__BVH_VABS
+#undef RTRI__BVH_L
+#undef RTRI__BVH_LLOAD
+#undef RTRI__BVH_LSET
+#undef RTRI__BVH_LSUB
+#undef RTRI__BVH_LMUL
+#undef RTRI__BVH_LADD
+#undef RTRI__BVH_LMAX
+#undef RTRI__BVH_LOR
+#undef RTRI__BVH_LAND
+#undef RTRI__BVH_LGT
+#undef RTRI__BVH_LLT
+#undef RTRI__BVH_LMASK
+#undef RTRI__BVH_LABS
+#undef RTRI__BVH_LNEG
 
 #undef RTRI__REAL
 #undef RTRI__FN
@@ -128,6 +156,20 @@ static inline double rtri__next_up_d(double x) { return nextafter(x, HUGE_VAL); 
 #define RTRI__BVH_VLE(a, b) _mm256_cmp_pd(a, b, _CMP_LE_OQ)
 #define RTRI__BVH_VMASK _mm256_movemask_pd
 #define RTRI__BVH_VABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
+#define RTRI__BVH_L __m256d
+#define RTRI__BVH_LLOAD _mm256_loadu_pd
+#define RTRI__BVH_LSET _mm256_set1_pd
+#define RTRI__BVH_LSUB _mm256_sub_pd
+#define RTRI__BVH_LMUL _mm256_mul_pd
+#define RTRI__BVH_LADD _mm256_add_pd
+#define RTRI__BVH_LMAX _mm256_max_pd
+#define RTRI__BVH_LOR _mm256_or_pd
+#define RTRI__BVH_LAND _mm256_and_pd
+#define RTRI__BVH_LGT(a, b) _mm256_cmp_pd(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm256_cmp_pd(a, b, _CMP_LT_OQ)
+#define RTRI__BVH_LMASK _mm256_movemask_pd
+#define RTRI__BVH_LABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
+#define RTRI__BVH_LNEG(a) _mm256_xor_pd(_mm256_set1_pd(-0.0), a)
 #include "rtri_bvh_draft.h" /* itself, found beside itself whatever the -I paths */
 #undef RTRI__BVH_V
 #undef RTRI__BVH_VLANES
@@ -142,6 +184,20 @@ static inline double rtri__next_up_d(double x) { return nextafter(x, HUGE_VAL); 
 #undef RTRI__BVH_VLE
 #undef RTRI__BVH_VMASK
 #undef RTRI__BVH_VABS
+#undef RTRI__BVH_L
+#undef RTRI__BVH_LLOAD
+#undef RTRI__BVH_LSET
+#undef RTRI__BVH_LSUB
+#undef RTRI__BVH_LMUL
+#undef RTRI__BVH_LADD
+#undef RTRI__BVH_LMAX
+#undef RTRI__BVH_LOR
+#undef RTRI__BVH_LAND
+#undef RTRI__BVH_LGT
+#undef RTRI__BVH_LLT
+#undef RTRI__BVH_LMASK
+#undef RTRI__BVH_LABS
+#undef RTRI__BVH_LNEG
 
 #undef RTRI__REAL
 #undef RTRI__FN
@@ -166,10 +222,12 @@ static inline double rtri__next_up_d(double x) { return nextafter(x, HUGE_VAL); 
 typedef struct RTRI__TYPE(rtri__bvh_node) {
     RTRI__REAL bounds[6][RTRI__BVH_WIDTH];
     uint32_t child[RTRI__BVH_WIDTH];
+    RTRI__REAL reach; /* the largest |coordinate| of the children's boxes */
     /* the slots in use (bit k: child k), which the widened box test cannot
        tell from an empty box */
     uint32_t used;
-    uint32_t pad[7]; /* to a multiple of 64 bytes: 256 (float), 448 (double) */
+    /* to a multiple of 64 bytes: 256 (float), 448 (double) */
+    uint32_t pad[(64 - (48 * sizeof(RTRI__REAL) + 32 + sizeof(RTRI__REAL) + 4) % 64) % 64 / 4];
 } RTRI__TYPE(rtri__bvh_node);
 
 /* A leaf: up to RTRI__BVH_LANES triangles as structure of arrays, v[3i + a][k]
@@ -478,11 +536,13 @@ RTRI_DEF void RTRI__FN(rtri__bvh_collapse)(RTRI__TYPE(rtri__bvh_builder) *bld,
     }
     memset(node->pad, 0, sizeof node->pad);
     node->used = (1u << nk) - 1u;
+    node->reach = 0;
     for (k = 0; k < nk; k++) {
         const RTRI__TYPE(rtri__bvh_bnode) *c = bn + kids[k];
         for (a = 0; a < 3; a++) {
             node->bounds[2 * a][k] = c->lo[a];
             node->bounds[2 * a + 1][k] = c->hi[a];
+            node->reach = rtri__bvh_max(node->reach, rtri__bvh_max(rtri__bvh_abs(c->lo[a]), rtri__bvh_abs(c->hi[a])));
         }
         if (c->count) {
             size_t leaf = bvh->nleaves++;
@@ -621,6 +681,7 @@ typedef struct RTRI__TYPE(rtri__bvh_ray) {
     RTRI__REAL step[3]; /* +1 or -1: the sign of dir (of -0 too) */
     int near_row[3], far_row[3]; /* rows of bounds[] met first and last per axis */
     RTRI__REAL tmin;
+    RTRI__REAL org_reach; /* the largest |org| component */
 } RTRI__TYPE(rtri__bvh_ray);
 
 #if defined(__AVX2__) && !defined(RTRI_NO_SIMD)
@@ -678,35 +739,29 @@ RTRI_DEF unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *no
     const RTRI__REAL *nx = node->bounds[r->near_row[0]], *fx = node->bounds[r->far_row[0]];
     const RTRI__REAL *ny = node->bounds[r->near_row[1]], *fy = node->bounds[r->far_row[1]];
     const RTRI__REAL *nz = node->bounds[r->near_row[2]], *fz = node->bounds[r->far_row[2]];
-    const RTRI__REAL ox = r->org[0], oy = r->org[1], oz = r->org[2];
     const RTRI__REAL ix = r->inv[0], iy = r->inv[1], iz = r->inv[2];
-    const RTRI__REAL sx = r->step[0], sy = r->step[1], sz = r->step[2];
+    /* the widening: M <= reach + |org|, for all eight boxes at once */
+    const RTRI__REAL delta = (node->reach + r->org_reach) * RTRI__FN(rtri__bvh_widen)();
+    /* the widened planes, relative to org: near - (org + delta s) and
+       far - (org - delta s), s the sign of dir */
+    const RTRI__REAL onx = r->org[0] + delta * r->step[0], ofx = r->org[0] - delta * r->step[0];
+    const RTRI__REAL ony = r->org[1] + delta * r->step[1], ofy = r->org[1] - delta * r->step[1];
+    const RTRI__REAL onz = r->org[2] + delta * r->step[2], ofz = r->org[2] - delta * r->step[2];
     unsigned mask = 0;
     int k;
 #if defined(RTRI__BVH_AVX2)
     /* the loop below, eight lanes (float) or four (double) per instruction,
        the mask by movemask */
     for (k = 0; k < RTRI__BVH_WIDTH; k += RTRI__BVH_VLANES) {
-        RTRI__BVH_V anx = RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(ox));
-        RTRI__BVH_V any = RTRI__BVH_VSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(oy));
-        RTRI__BVH_V anz = RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nz + k), RTRI__BVH_VSET(oz));
-        RTRI__BVH_V afx = RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(ox));
-        RTRI__BVH_V afy = RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(oy));
-        RTRI__BVH_V afz = RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(oz));
-        RTRI__BVH_V m = RTRI__BVH_VMAX(RTRI__BVH_VMAX(RTRI__BVH_VABS(anx), RTRI__BVH_VABS(afx)),
-                                       RTRI__BVH_VMAX(RTRI__BVH_VABS(any), RTRI__BVH_VABS(afy)));
-        RTRI__BVH_V delta, a, b, c, d, e, f, n, x;
-        m = RTRI__BVH_VMAX(m, RTRI__BVH_VMAX(RTRI__BVH_VABS(anz), RTRI__BVH_VABS(afz)));
-        delta = RTRI__BVH_VMUL(m, RTRI__BVH_VSET(RTRI__FN(rtri__bvh_widen)()));
-        a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(anx, RTRI__BVH_VMUL(delta, RTRI__BVH_VSET(sx))), RTRI__BVH_VSET(ix));
-        b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(any, RTRI__BVH_VMUL(delta, RTRI__BVH_VSET(sy))), RTRI__BVH_VSET(iy));
-        c = RTRI__BVH_VMUL(RTRI__BVH_VSUB(anz, RTRI__BVH_VMUL(delta, RTRI__BVH_VSET(sz))), RTRI__BVH_VSET(iz));
-        d = RTRI__BVH_VMUL(RTRI__BVH_VADD(afx, RTRI__BVH_VMUL(delta, RTRI__BVH_VSET(sx))), RTRI__BVH_VSET(ix));
-        e = RTRI__BVH_VMUL(RTRI__BVH_VADD(afy, RTRI__BVH_VMUL(delta, RTRI__BVH_VSET(sy))), RTRI__BVH_VSET(iy));
-        f = RTRI__BVH_VMUL(RTRI__BVH_VADD(afz, RTRI__BVH_VMUL(delta, RTRI__BVH_VSET(sz))), RTRI__BVH_VSET(iz));
+        RTRI__BVH_V a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(onx)), RTRI__BVH_VSET(ix));
+        RTRI__BVH_V b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(ony)), RTRI__BVH_VSET(iy));
+        RTRI__BVH_V c = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nz + k), RTRI__BVH_VSET(onz)), RTRI__BVH_VSET(iz));
+        RTRI__BVH_V d = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(ofx)), RTRI__BVH_VSET(ix));
+        RTRI__BVH_V e = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(ofy)), RTRI__BVH_VSET(iy));
+        RTRI__BVH_V f = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(ofz)), RTRI__BVH_VSET(iz));
         /* max(a, n) keeps n when a is NaN, min likewise: as a > n ? a : n */
-        n = RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin));
-        x = RTRI__BVH_VMIN(d, RTRI__BVH_VSET(tfar));
+        RTRI__BVH_V n = RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin));
+        RTRI__BVH_V x = RTRI__BVH_VMIN(d, RTRI__BVH_VSET(tfar));
         n = RTRI__BVH_VMAX(b, n);
         n = RTRI__BVH_VMAX(c, n);
         x = RTRI__BVH_VMIN(e, x);
@@ -720,19 +775,9 @@ RTRI_DEF unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *no
 #else
     RTRI__REAL tn[RTRI__BVH_WIDTH], tf[RTRI__BVH_WIDTH];
     for (k = 0; k < RTRI__BVH_WIDTH; k++) {
-        RTRI__REAL anx = nx[k] - ox, any = ny[k] - oy, anz = nz[k] - oz;
-        RTRI__REAL afx = fx[k] - ox, afy = fy[k] - oy, afz = fz[k] - oz;
-        RTRI__REAL m = rtri__bvh_max(rtri__bvh_max(rtri__bvh_abs(anx), rtri__bvh_abs(afx)),
-                                     rtri__bvh_max(rtri__bvh_abs(any), rtri__bvh_abs(afy)));
-        RTRI__REAL delta, a, b, c, d, e, f, n = r->tmin, x = tfar;
-        m = rtri__bvh_max(m, rtri__bvh_max(rtri__bvh_abs(anz), rtri__bvh_abs(afz)));
-        delta = m * RTRI__FN(rtri__bvh_widen)();
-        a = (anx - delta * sx) * ix;
-        b = (any - delta * sy) * iy;
-        c = (anz - delta * sz) * iz;
-        d = (afx + delta * sx) * ix;
-        e = (afy + delta * sy) * iy;
-        f = (afz + delta * sz) * iz;
+        RTRI__REAL a = (nx[k] - onx) * ix, b = (ny[k] - ony) * iy, c = (nz[k] - onz) * iz;
+        RTRI__REAL d = (fx[k] - ofx) * ix, e = (fy[k] - ofy) * iy, f = (fz[k] - ofz) * iz;
+        RTRI__REAL n = r->tmin, x = tfar;
         n = a > n ? a : n;
         n = b > n ? b : n;
         n = c > n ? c : n;
@@ -763,6 +808,34 @@ RTRI_DEF unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_lea
     const RTRI__REAL *X1 = leaf->v[3 + r->kx], *Y1 = leaf->v[3 + r->ky], *Z1 = leaf->v[3 + r->kz];
     const RTRI__REAL *X2 = leaf->v[6 + r->kx], *Y2 = leaf->v[6 + r->ky], *Z2 = leaf->v[6 + r->kz];
     const RTRI__REAL ox = r->ox, oy = r->oy, oz = r->oz, sx = r->sx, sy = r->sy;
+#if defined(RTRI__BVH_AVX2)
+    /* the loop below, all four lanes per instruction */
+    RTRI__BVH_L vox = RTRI__BVH_LSET(ox), voy = RTRI__BVH_LSET(oy), voz = RTRI__BVH_LSET(oz);
+    RTRI__BVH_L vsx = RTRI__BVH_LSET(sx), vsy = RTRI__BVH_LSET(sy);
+    RTRI__BVH_L a0 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(X0), vox), b0 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Y0), voy);
+    RTRI__BVH_L c0 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Z0), voz), a1 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(X1), vox);
+    RTRI__BVH_L b1 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Y1), voy), c1 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Z1), voz);
+    RTRI__BVH_L a2 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(X2), vox), b2 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Y2), voy);
+    RTRI__BVH_L c2 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Z2), voz);
+    RTRI__BVH_L x0 = RTRI__BVH_LSUB(a0, RTRI__BVH_LMUL(vsx, c0)), y0 = RTRI__BVH_LSUB(b0, RTRI__BVH_LMUL(vsy, c0));
+    RTRI__BVH_L x1 = RTRI__BVH_LSUB(a1, RTRI__BVH_LMUL(vsx, c1)), y1 = RTRI__BVH_LSUB(b1, RTRI__BVH_LMUL(vsy, c1));
+    RTRI__BVH_L x2 = RTRI__BVH_LSUB(a2, RTRI__BVH_LMUL(vsx, c2)), y2 = RTRI__BVH_LSUB(b2, RTRI__BVH_LMUL(vsy, c2));
+    RTRI__BVH_L e0 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x2, y1), RTRI__BVH_LMUL(y2, x1));
+    RTRI__BVH_L e1 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x0, y2), RTRI__BVH_LMUL(y0, x2));
+    RTRI__BVH_L e2 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x1, y0), RTRI__BVH_LMUL(y1, x0));
+    RTRI__BVH_L m = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(a0), RTRI__BVH_LABS(b0)),
+                                   RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(a1)));
+    RTRI__BVH_L bound, nbound, pos, neg;
+    m = RTRI__BVH_LMAX(m, RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(b1), RTRI__BVH_LABS(c1)),
+                                         RTRI__BVH_LMAX(RTRI__BVH_LABS(a2), RTRI__BVH_LABS(b2))));
+    m = RTRI__BVH_LMAX(m, RTRI__BVH_LABS(c2));
+    bound = RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam), m), m), RTRI__BVH_LSET(tiny));
+    nbound = RTRI__BVH_LNEG(bound);
+    pos = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LGT(e0, bound), RTRI__BVH_LGT(e1, bound)), RTRI__BVH_LGT(e2, bound));
+    neg = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LLT(e0, nbound), RTRI__BVH_LLT(e1, nbound)), RTRI__BVH_LLT(e2, nbound));
+    /* a lane fails when it surely has edge functions of both signs */
+    return ~(unsigned)RTRI__BVH_LMASK(RTRI__BVH_LAND(pos, neg)) & ((1u << RTRI__BVH_LANES) - 1u);
+#else
     int pass[RTRI__BVH_LANES];
     unsigned mask = 0;
     int k;
@@ -789,6 +862,7 @@ RTRI_DEF unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_lea
     }
     for (k = 0; k < RTRI__BVH_LANES; k++) mask |= (unsigned)pass[k] << k;
     return mask;
+#endif
 }
 
 /* The leaf: the lanes the filter keeps, each by the scalar watertight
@@ -833,7 +907,7 @@ RTRI_DEF void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis, 
     int neg = signbit(d) != 0; /* by the sign bit: -0 enters at the high end */
     RTRI__REAL inv = (RTRI__REAL)1 / d;
     /* 1/d overflowed for a nonzero d: NaN skips this slab */
-    if (d != 0 && !(inv - inv == 0)) inv = (RTRI__REAL)NAN;
+    inv = (rtri__bvh_abs(inv) <= RTRI__REAL_MAX) | (d == 0) ? inv : (RTRI__REAL)NAN;
     br->inv[axis] = inv;
     br->step[axis] = neg ? -1 : 1;
     br->near_row[axis] = 2 * axis + neg;
@@ -861,6 +935,8 @@ RTRI_DEF int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
     br.org[2] = ray->org.z;
     /* NaN or infinite origin: a miss (the direction was checked above) */
     if (!((br.org[0] - br.org[0]) + (br.org[1] - br.org[1]) + (br.org[2] - br.org[2]) == 0)) return 0;
+    br.org_reach = rtri__bvh_max(rtri__bvh_max(rtri__bvh_abs(br.org[0]), rtri__bvh_abs(br.org[1])),
+                                 rtri__bvh_abs(br.org[2]));
     RTRI__FN(rtri__bvh_axis)(&br, 0, ray->dir.x);
     RTRI__FN(rtri__bvh_axis)(&br, 1, ray->dir.y);
     RTRI__FN(rtri__bvh_axis)(&br, 2, ray->dir.z);
