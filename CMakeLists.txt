@@ -4,7 +4,10 @@ cmake_minimum_required(VERSION 3.20)
 file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/include/rtri.h" _rtri_ver REGEX "^#define RTRI_VERSION_(MAJOR|MINOR|PATCH) ")
 string(REGEX REPLACE ".*MAJOR ([0-9]+).*MINOR ([0-9]+).*PATCH ([0-9]+).*" "\\1.\\2.\\3" _rtri_ver "${_rtri_ver}")
 
-project(rtri VERSION ${_rtri_ver} DESCRIPTION "Ray-triangle intersection in one header" LANGUAGES C)
+# No language: the library is a header, and a C++-only project that adds it
+# (add_subdirectory, FetchContent) must not need a C compiler.  The tests,
+# bench and examples enable C and C++ below.
+project(rtri VERSION ${_rtri_ver} DESCRIPTION "Ray-triangle intersection in one header" LANGUAGES NONE)
 
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(RTRI_TOP_LEVEL ON)
@@ -20,6 +23,11 @@ option(RTRI_SANITIZE "Build tests, bench and examples with -fsanitize=address,un
 option(RTRI_WERROR "Treat warnings as errors in tests, bench and examples" OFF)
 option(RTRI_LONG_TESTS "Run the long stress tests (millions of cases) in CTest" OFF)
 
+# Top level, C is ours to enable (GNUInstallDirs wants a language); as a
+# subproject the parent's languages are used and none is added.
+if(RTRI_TOP_LEVEL)
+  enable_language(C)
+endif()
 include(GNUInstallDirs)
 
 add_library(rtri INTERFACE)
@@ -27,10 +35,12 @@ add_library(rtri::rtri ALIAS rtri)
 target_include_directories(rtri INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(rtri INTERFACE c_std_99)
-# sqrt, fabs and fma come from the C maths library
-find_library(RTRI_LIBM m)
-if(RTRI_LIBM)
+# No compile feature: c_std_99 would make CMake demand a C compiler of
+# C++-only consumers; every supported compiler's default is C99 or later
+# (C11/C17) and C++11 or later, which is all the header needs.
+# sqrt, fabs and fma come from the C maths library (libm, part of libc on
+# Windows and macOS).
+if(UNIX AND NOT APPLE)
   target_link_libraries(rtri INTERFACE m)
 endif()
 
@@ -47,12 +57,35 @@ if(RTRI_INSTALL)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rtriConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/rtriConfigVersion.cmake
           DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/rtri)
+  # rtri.pc finds its prefix from its own location (${pcfiledir}), so it is
+  # right for any prefix given at install time (cmake --install --prefix P)
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_DATADIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+    message(FATAL_ERROR "rtri: CMAKE_INSTALL_DATADIR and CMAKE_INSTALL_INCLUDEDIR must be relative for a relocatable rtri.pc")
+  endif()
+  file(RELATIVE_PATH RTRI_PC_TO_PREFIX /p/${CMAKE_INSTALL_DATADIR}/pkgconfig /p)
   configure_file(cmake/rtri.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rtri.pc @ONLY)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rtri.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 endif()
 
 if(RTRI_BUILD_TESTS OR RTRI_BUILD_BENCH OR RTRI_BUILD_EXAMPLES)
+  enable_language(C)
   enable_language(CXX)
+  find_library(RTRI_LIBM m) # for the programs that use tools/ without rtri::rtri
+  # Meshes: data/meshes (in the repository: spot.obj) and generated ones
+  # (tools/gen_mesh.h) are all that any test, bench section or doc needs;
+  # RTRI_MESH_DIR, a folder of more meshes, only adds rows and checks.
+  set(RTRI_DATA_MESHES ${PROJECT_SOURCE_DIR}/data/meshes)
+  set(_rtri_mesh_default "")
+  if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/meshes)
+    get_filename_component(_rtri_mesh_default ${PROJECT_SOURCE_DIR}/../shared/meshes ABSOLUTE)
+  endif()
+  set(RTRI_MESH_DIR "${_rtri_mesh_default}" CACHE PATH
+      "a folder of extra meshes (fandisk.obj, stanford-bunny.obj, ...) for tests and bench; empty: none")
+  if(RTRI_MESH_DIR)
+    message(STATUS "rtri: extra meshes from ${RTRI_MESH_DIR}")
+  else()
+    message(STATUS "rtri: no RTRI_MESH_DIR: tests and bench use data/meshes and generated meshes")
+  endif()
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release)
   endif()

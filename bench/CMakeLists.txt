@@ -46,7 +46,7 @@ endif()
 target_compile_definitions(rtri_bench PRIVATE
   RB_COMPILER="${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}"
   RB_FLAGS="${_rb_flags}"
-  RB_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
+  RB_DATA_MESHES="${RTRI_DATA_MESHES}" RB_MESH_DIR="${RTRI_MESH_DIR}")
 
 # peers, each optional
 if(glm_FOUND)
@@ -117,13 +117,11 @@ add_custom_target(run-bench
 
 if(RTRI_BUILD_TESTS)
   add_test(NAME bench_quick COMMAND rtri_bench --quick)
-  set(_rb_meshes ${PROJECT_SOURCE_DIR}/../shared/meshes)
-  if(EXISTS ${_rb_meshes}/spot.obj)
-    add_test(NAME bench_crosscheck_spot
-             COMMAND rtri_bench --only mesh --mesh ${_rb_meshes}/spot.obj --mesh-rays 24,512)
-  else()
-    message(STATUS "rtri bench: ${_rb_meshes}/spot.obj not found: bench_crosscheck_spot is left out")
-  endif()
+  # spot.obj is in the repository (data/meshes); the generated meshes need no file
+  add_test(NAME bench_crosscheck_spot
+           COMMAND rtri_bench --only mesh --mesh ${RTRI_DATA_MESHES}/spot.obj --mesh-rays 24,512)
+  add_test(NAME bench_crosscheck_generated
+           COMMAND rtri_bench --only mesh --mesh gen:torus --mesh gen:icosphere:4 --mesh-rays 16,256)
   # the checks can fail: a deliberately wrong kernel must be caught (exit 1)
   add_test(NAME bench_selftest_catches_wrong_kernel
            COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rtri_bench>
@@ -142,6 +140,36 @@ if(RTRI_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rtri_bench> -DARGS=--only|mesh|--mesh|${CMAKE_CURRENT_BINARY_DIR}/bad_mesh.obj
                    -DRC=2 "-DMATCH=bad_mesh.obj:3: vertex index 7 out of range"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  # bad input: a clear message and a non-zero exit, never a crash or a pass
+  set(_rb_bad ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+  file(MAKE_DIRECTORY ${_rb_bad})
+  file(WRITE ${_rb_bad}/point.obj "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\nf 3 2 1\n")
+  file(WRITE ${_rb_bad}/collinear.obj "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 1 0 0\nf 1 2 3\nf 1 4 2\n")
+  file(WRITE ${_rb_bad}/mixed.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 0\nf 1 2 3\nf 1 4 4\nf 4 1 1\n")
+  file(WRITE ${_rb_bad}/huge.obj "v 3e38 0 0\nv 3e38 1e38 0\nv 3e38 0 1e38\nf 1 2 3\n")
+  file(WRITE ${_rb_bad}/firstline.ply "ply format ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n")
+  set(_rb_cases
+    "mesh_point|--only|mesh|--mesh|${_rb_bad}/point.obj|2|every vertex is at the same point"
+    "mesh_collinear|--only|mesh|--mesh|${_rb_bad}/collinear.obj|3|no reference ray hits the mesh"
+    "mesh_mixed_degenerate|--only|mesh|--mesh|${_rb_bad}/mixed.obj|--mesh-rays|8,64|0|reference hits"
+    "mesh_huge|--only|mesh|--mesh|${_rb_bad}/huge.obj|2|coordinates too large"
+    "mesh_ply_first_line|--only|mesh|--mesh|${_rb_bad}/firstline.ply|2|firstline.ply:1: not a PLY file"
+    "mesh_unknown_generator|--only|mesh|--mesh|gen:sphere|2|gen:sphere: unknown generated mesh"
+    "csv_unwritable|--only|speed|--ntris|100|--nrays|20|--reps|1|--routines|rtri_moller_f|--csv|/nonexistent/x.csv|2|cannot write /nonexistent/x.csv"
+    "json_unwritable|--only|speed|--ntris|100|--nrays|20|--reps|1|--routines|rtri_moller_f|--json|/nonexistent/x.json|2|cannot write /nonexistent/x.json")
+  if(RTRI_EMBREE_FOUND) # a BVH has no accuracy rows: that run compares nothing
+    list(APPEND _rb_cases "checked_nothing|--only|accuracy|--routines|embree_robust|3|nothing was checked")
+  endif()
+  foreach(_c IN LISTS _rb_cases)
+    string(REPLACE "|" ";" _l "${_c}")
+    list(POP_FRONT _l _name)
+    list(POP_BACK _l _match)
+    list(POP_BACK _l _rc)
+    string(REPLACE ";" "|" _args "${_l}")
+    add_test(NAME bench_bad_${_name}
+             COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rtri_bench> "-DARGS=${_args}" -DRC=${_rc} "-DMATCH=${_match}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  endforeach()
 endif()
 
 if(RTRI_BUILD_TESTS AND RTRI_EMBREE_FOUND)

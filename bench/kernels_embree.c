@@ -28,6 +28,16 @@ static void rb_embree_release(void *p)
     free(e);
 }
 
+/* Embree asserts (and aborts) on rays whose coordinates are not finite or
+   not below its limit (1.844e18), and on a zero direction */
+static int rb_embree_ok(float x) { return fabsf(x) < 1e18f; }
+static int rb_embree_ray_ok(const float *q)
+{
+    int k, ok = 1;
+    for (k = 0; k < 6; k++) ok &= rb_embree_ok(q[k]);
+    return ok && (q[3] != 0 || q[4] != 0 || q[5] != 0);
+}
+
 static void *rb_embree_build(const rb_scene *s, int robust)
 {
     rb_embree *e = (rb_embree *)calloc(1, sizeof *e);
@@ -56,11 +66,15 @@ static void *rb_embree_build(const rb_scene *s, int robust)
         rb_embree_release(e);
         return NULL;
     }
-    /* a triangle soup: bit-identical shared vertices stay bit-identical */
-    for (i = 0; i < 3 * s->ntris; i++) {
-        for (k = 0; k < 3; k++) vb[4 * i + k] = s->tf[3 * i + k];
-        vb[4 * i + 3] = 0;
-        ib[i] = (unsigned)i;
+    /* a triangle soup: bit-identical shared vertices stay bit-identical.  A
+       triangle Embree cannot take (a coordinate non-finite or past its
+       limit) becomes a zero-area one at the origin, which never hits, as
+       rtri's routines treat it */
+    for (i = 0; i < s->ntris; i++) {
+        int ok = 1;
+        for (k = 0; k < 9; k++) ok &= rb_embree_ok(s->tf[9 * i + k]);
+        for (k = 0; k < 12; k++) vb[12 * i + k] = ok && k % 4 != 3 ? s->tf[9 * i + k / 4 * 3 + k % 4] : 0.0f;
+        for (k = 0; k < 3; k++) ib[3 * i + k] = (unsigned)(3 * i + k);
     }
     rtcCommitGeometry(g);
     rtcAttachGeometry(e->scene, g);
@@ -93,6 +107,12 @@ static void rb_embree_run(const rb_scene *s, const void *prep, size_t r0, size_t
     for (r = r0; r < r1; r++) {
         const float *q = s->rf + 6 * r;
         struct RTCRayHit rh;
+        float t0 = s->tint ? (float)s->tint[2 * r] : 0.0f, t1 = s->tint ? (float)s->tint[2 * r + 1] : (float)HUGE_VAL;
+        if (!rb_embree_ray_ok(q) || !(t0 >= 0 && t0 <= t1)) { /* a ray Embree cannot take: a miss, as for rtri */
+            out[r].prim = RB_MISS;
+            out[r].t = HUGE_VAL;
+            continue;
+        }
         rtri_embree_rayhit(&rh, q, q + 3, s->tint ? (float)s->tint[2 * r] : 0.0f,
                            s->tint ? (float)s->tint[2 * r + 1] : (float)HUGE_VAL);
 #if RTRI_EMBREE_MAJOR >= 4

@@ -25,6 +25,7 @@
 #include "bench.h"
 #include "rtri.h"
 #include "../tools/mesh.h"
+#include "../tools/gen_mesh.h"
 #ifdef RB_HAVE_FAMILIES
 #include "families.h"
 #ifdef RB_HAVE_EXACT
@@ -95,8 +96,11 @@ static void rb_help(void)
         "  --hitrate LIST     speed scenes: high (about 95%% of rays hit), low (about 5%%)\n"
         "                     or both (default: both at 1000 triangles, high elsewhere)\n"
         "  --seed S           seed of every random choice (default 1)\n"
-        "  --mesh FILE        a mesh for the cross-check (repeatable; OBJ or PLY;\n"
-        "                     default: every mesh in " RB_MESH_DIR ")\n"
+        "  --mesh FILE        a mesh for the cross-check (repeatable): an OBJ or PLY file,\n"
+        "                     or a generated one: gen:icosphere[:S] (20*4^S triangles),\n"
+        "                     gen:torus[:M,N], gen:box, gen:noisy[:TRIANGLES]; default:\n"
+        "                     spot.obj from " RB_DATA_MESHES ", gen:icosphere:4,\n"
+        "                     gen:torus, and the meshes of RTRI_MESH_DIR (\"" RB_MESH_DIR "\")\n"
         "  --mesh-rays R,N    camera rays R x R and N random rays per mesh (default 16,512)\n"
         "  --cases N          accuracy cases per family and precision (default 2000)\n"
         "  --only LIST        sections to run: speed,accuracy,mesh (default all)\n"
@@ -111,7 +115,9 @@ static void rb_help(void)
         "Exit status: 0 when every rtri routine agrees with the reference up to\n"
         "rounding (speed and mesh sections) and is right on every robust accuracy\n"
         "case; 1 when a real disagreement of an rtri routine was found; 2 for bad\n"
-        "arguments or an unreadable mesh.  Peers' disagreements are reported, not\n"
+        "arguments, an unreadable or unusable mesh, or an output file that cannot\n"
+        "be written; 3 when the run checked nothing (no answer compared, or a\n"
+        "mesh that no reference ray hits).  Peers' disagreements are reported, not\n"
         "fatal.\n");
 }
 
@@ -1124,6 +1130,30 @@ static void rb_section_accuracy(const rb_opts *o, const rb_kernel **ks, int nk)
 /* ------------------------------------------------------------------ */
 /* section: meshes                                                    */
 
+/* a mesh file, or a generated mesh "gen:KIND[:ARGS]" (tools/gen_mesh.h) */
+static int rb_mesh_get(rtri_mesh *m, const char *path)
+{
+    unsigned a = 0, b = 0;
+    char extra;
+    m->pos = NULL;
+    m->tri = NULL;
+    m->nverts = m->ntris = 0;
+    if (strncmp(path, "gen:", 4) != 0) return rtri_mesh_load(m, path);
+    path += 4;
+    if (!strcmp(path, "box")) return rtri_gen_box(m);
+    if (!strcmp(path, "icosphere")) return rtri_gen_icosphere(m, 4);
+    if (sscanf(path, "icosphere:%u%c", &a, &extra) == 1) return rtri_gen_icosphere(m, a > 10 ? 11 : (int)a);
+    if (!strcmp(path, "torus")) return rtri_gen_torus(m, 96, 48, 1.0, 0.35);
+    if (sscanf(path, "torus:%u,%u%c", &a, &b, &extra) == 2)
+        return rtri_gen_torus(m, a > 65536 ? 0 : (int)a, b > 65536 ? 0 : (int)b, 1.0, 0.35);
+    if (!strcmp(path, "noisy")) return rtri_gen_noisy_sphere(m, 1500000, 1);
+    if (sscanf(path, "noisy:%u%c", &a, &extra) == 1 && a <= 100000000) return rtri_gen_noisy_sphere(m, a, 1);
+    snprintf(m->error, sizeof m->error,
+             "gen:%.100s: unknown generated mesh (gen:box, gen:icosphere[:S], gen:torus[:M,N], gen:noisy[:TRIANGLES])",
+             path);
+    return 0;
+}
+
 static int rb_mesh_scene(const char *path, const rb_opts *o, rb_data *d)
 {
     rtri_mesh m;
@@ -1132,7 +1162,7 @@ static int rb_mesh_scene(const char *path, const rb_opts *o, rb_data *d)
     int k;
     rb_rng g;
     memset(d, 0, sizeof *d);
-    if (!rtri_mesh_load(&m, path)) {
+    if (!rb_mesh_get(&m, path)) {
         fprintf(stderr, "rtri_bench: %s\n", m.error);
         return 0;
     }
@@ -1152,6 +1182,19 @@ static int rb_mesh_scene(const char *path, const rb_opts *o, rb_data *d)
         diag += h[k] * h[k];
     }
     diag = 2 * sqrt(diag);
+    /* the rays start 1.5 diagonals out and must be finite floats, and a mesh
+       of one point has no view: refuse both, clearly, before any kernel runs */
+    if (!(diag > 0) || !(fabs(c[0]) + fabs(c[1]) + fabs(c[2]) + 3 * diag < 1e17)) {
+        fprintf(stderr, "rtri_bench: %s: %s (bounding box [%g %g %g] .. [%g %g %g]); the bench needs a mesh "
+                        "of positive size with coordinates below about 1e16, so that its rays (1.5 diagonals "
+                        "out) stay within Embree's limit of 1.8e18\n",
+                path, diag > 0 ? "coordinates too large" : "every vertex is at the same point", lo[0], lo[1], lo[2],
+                hi[0], hi[1], hi[2]);
+        free(d->tf);
+        d->tf = NULL;
+        rtri_mesh_free(&m);
+        return 0;
+    }
     ncam = (size_t)o->mesh_res * (size_t)o->mesh_res;
     nedge = o->mesh_random / 2;
     nrays = ncam + o->mesh_random + nedge;
@@ -1221,6 +1264,15 @@ static int rb_section_mesh(const rb_opts *o, const rb_kernel **ks, int nk, const
         }
         for (r = 0; r < d.s.nrays; r++) hits += ref[r].prim != RB_MISS;
         printf("\n%s: %s; reference hits %zu rays\n", o->mesh[mi], d.desc, hits);
+        if (!hits) {
+            /* every kernel "agrees" on all misses: that checks nothing */
+            fprintf(stderr, "rtri_bench: %s: no reference ray hits the mesh (%zu triangles): nothing would be "
+                            "checked; not timed\n", o->mesh[mi], d.s.ntris);
+            if (!ret) ret = 3;
+            free(ref);
+            rb_data_free(&d);
+            continue;
+        }
         snprintf(label, sizeof label, "mesh %s", base);
         from = g_nrows;
         rb_time_scene(o, &d, label, ref, refk ? RB_U32 : RB_U64, (double)hits / (double)d.s.nrays, ks, nk, 0);
@@ -1252,11 +1304,11 @@ static void rb_json_num(FILE *f, double x)
     else fprintf(f, "null");
 }
 
-static void rb_write_csv(const char *path)
+static int rb_write_csv(const char *path)
 {
     FILE *f = fopen(path, "w");
     size_t i;
-    if (!f) { fprintf(stderr, "rtri_bench: cannot write %s: %s\n", path, strerror(errno)); return; }
+    if (!f) { fprintf(stderr, "rtri_bench: cannot write %s: %s\n", path, strerror(errno)); return 0; }
     fprintf(f, "section,scene,kernel,group,precision,ntris,nrays,hitrate,ns_median,ns_min,ns_max,x_glm,mrays_s,"
                "prepare_ns_per_tri,agree,edge,dup,real,t_err_p50,t_err_p99,t_err_max,cases,false_miss,false_hit,"
                "wrong_robust,exact\n");
@@ -1269,15 +1321,16 @@ static void rb_write_csv(const char *path)
                 r->chk.real, r->chk.terr50, r->chk.terr99, r->chk.terrmax, r->cases, r->false_miss, r->false_hit,
                 r->wrong_robust, r->exact);
     }
-    fclose(f);
+    if (ferror(f) | fclose(f)) { fprintf(stderr, "rtri_bench: error writing %s\n", path); return 0; }
     printf("wrote %s\n", path);
+    return 1;
 }
 
-static void rb_write_json(const char *path, const rb_opts *o, const char *machine)
+static int rb_write_json(const char *path, const rb_opts *o, const char *machine)
 {
     FILE *f = fopen(path, "w");
     size_t i;
-    if (!f) { fprintf(stderr, "rtri_bench: cannot write %s: %s\n", path, strerror(errno)); return; }
+    if (!f) { fprintf(stderr, "rtri_bench: cannot write %s: %s\n", path, strerror(errno)); return 0; }
     fprintf(f, "{\n  \"rtri_version\": \"%d.%d.%d\",\n  \"machine\": ", RTRI_VERSION_MAJOR, RTRI_VERSION_MINOR,
             RTRI_VERSION_PATCH);
     rb_json_str(f, machine);
@@ -1314,8 +1367,9 @@ static void rb_write_json(const char *path, const rb_opts *o, const char *machin
                 r->cases, r->false_miss, r->false_hit, r->wrong_robust, r->exact, i + 1 < g_nrows ? "," : "");
     }
     fprintf(f, "  ]\n}\n");
-    fclose(f);
+    if (ferror(f) | fclose(f)) { fprintf(stderr, "rtri_bench: error writing %s\n", path); return 0; }
     printf("wrote %s\n", path);
+    return 1;
 }
 
 /* one point per kernel: x = ns/test on the reference configuration
@@ -1466,17 +1520,20 @@ int main(int argc, char **argv)
         return 2;
     }
     if ((o.sections & 4) && !o.mesh_given) {
-        static char paths[5][1024];
-        static const char *names[5] = {"spot.obj", "fandisk.obj", "stanford-bunny.obj", "teapot.obj",
-                                       "dragon_vrip_res3.ply"};
+        /* what every clone has, then the extras of RTRI_MESH_DIR */
+        static char paths[6][1024];
+        static const char *extra[5] = {"fandisk.obj", "stanford-bunny.obj", "teapot.obj", "dragon_vrip_res3.ply", NULL};
         int k;
-        for (k = 0; k < 5; k++) {
+        snprintf(paths[0], sizeof paths[0], "%s/spot.obj", RB_DATA_MESHES);
+        o.mesh[o.nmesh++] = paths[0];
+        o.mesh[o.nmesh++] = "gen:icosphere:4";
+        o.mesh[o.nmesh++] = "gen:torus";
+        for (k = 0; extra[k] && RB_MESH_DIR[0]; k++) {
             FILE *f;
-            snprintf(paths[k], sizeof paths[k], "%s/%s", RB_MESH_DIR, names[k]);
-            f = fopen(paths[k], "rb");
-            if (f) { fclose(f); o.mesh[o.nmesh++] = paths[k]; }
+            snprintf(paths[k + 1], sizeof paths[k + 1], "%s/%s", RB_MESH_DIR, extra[k]);
+            f = fopen(paths[k + 1], "rb");
+            if (f) { fclose(f); o.mesh[o.nmesh++] = paths[k + 1]; }
         }
-        if (!o.nmesh) printf("mesh cross-check skipped: no meshes in %s (use --mesh FILE)\n", RB_MESH_DIR);
     }
     rb_machine(machine, sizeof machine);
     printf("rtri_bench %d.%d.%d on %s (%ld CPUs), %s, %s\n", RTRI_VERSION_MAJOR, RTRI_VERSION_MINOR,
@@ -1498,10 +1555,19 @@ int main(int argc, char **argv)
 #endif
     }
     if ((o.sections & 4) && o.nmesh) ret = rb_section_mesh(&o, ks, nk, g_kern, g_nkern);
-    if (o.csv) rb_write_csv(o.csv);
-    if (o.json) rb_write_json(o.json, &o, machine);
+    if (o.csv && !rb_write_csv(o.csv) && !ret) ret = 2;
+    if (o.json && !rb_write_json(o.json, &o, machine) && !ret) ret = 2;
     if (!o.no_plot && (o.sections & 1)) rb_plot(&o, ks, nk, machine);
     printf("total %.1f s\n", rb_now() - g_t0);
+    {
+        /* a run that compared no answer must not pass */
+        size_t j, checked = 0;
+        for (j = 0; j < g_nrows; j++) checked += g_rows[j].chk.n + g_rows[j].cases;
+        if (!checked && !ret) {
+            fprintf(stderr, "rtri_bench: nothing was checked (no kernel ran on any scene, mesh or accuracy case)\n");
+            ret = 3;
+        }
+    }
     free(g_rows);
     if (ret) return ret;
     if (g_fail) {

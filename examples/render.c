@@ -84,6 +84,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: render MESH OUT.ppm|OUT.png [moller|plane|watertight] [WIDTH [HEIGHT]]\n");
         return 2;
     }
+    len = strlen(argv[2]);
+    if (!(len > 4 && (!strcmp(argv[2] + len - 4, ".png") || !strcmp(argv[2] + len - 4, ".ppm")))) {
+        fprintf(stderr, "render: %s: the output must end in .ppm or .png (the only formats written)\n", argv[2]);
+        return 2;
+    }
     if (!strcmp(rname, "moller")) routine = 0;
     else if (!strcmp(rname, "plane")) routine = 1;
     else if (strcmp(rname, "watertight")) { fprintf(stderr, "render: unknown routine %s\n", rname); return 2; }
@@ -144,7 +149,6 @@ int main(int argc, char **argv)
                 hits++;
             }
         }
-    len = strlen(argv[2]);
     f = fopen(argv[2], "wb");
     if (!f) { fprintf(stderr, "render: cannot write %s\n", argv[2]); return 2; }
     if (len > 4 && !strcmp(argv[2] + len - 4, ".png")) ok = write_png(f, img, w, h);

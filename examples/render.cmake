@@ -4,7 +4,7 @@ target_link_libraries(render PRIVATE rtri::rtri rtri_dev_flags)
 set_target_properties(render PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 
 if(RTRI_BUILD_TESTS)
-  set(_rtri_spot ${PROJECT_SOURCE_DIR}/../shared/meshes/spot.obj)
+  set(_rtri_spot ${PROJECT_SOURCE_DIR}/data/meshes/spot.obj) # in the repository
   if(EXISTS ${_rtri_spot})
     # The check reads the PPM back and counts pixels that differ from the
     # background grey (40,40,40): the image must show the mesh, and not only it.
@@ -39,6 +39,11 @@ endif()
                        -P ${CMAKE_CURRENT_BINARY_DIR}/render_check.cmake)
     endforeach()
   else()
-    message(STATUS "rtri: ${_rtri_spot} not found: the render example test is left out")
+    message(FATAL_ERROR "rtri: ${_rtri_spot} is missing from the source tree")
   endif()
+  # an output format it cannot write is refused, not replaced by PPM
+  add_test(NAME example_render_bad_format
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:render> -DARGS=${_rtri_spot}|${CMAKE_CURRENT_BINARY_DIR}/out.jpg
+                   "-DEMU=${_rtri_emu}" -DRC=2 "-DMATCH=must end in .ppm or .png"
+                   -P ${PROJECT_SOURCE_DIR}/bench/expect_exit.cmake)
 endif()

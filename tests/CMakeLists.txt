@@ -41,8 +41,8 @@ foreach(p f d)
   endif()
 endforeach()
 
-# Further suites (accuracy, fuzz, batch, ...) live in their own folders.
-foreach(sub accuracy fuzz batch loaders)
+# Further suites (accuracy, fuzz, batch, loaders, consume) live in their own folders.
+foreach(sub accuracy fuzz batch loaders consume)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
@@ -96,15 +96,4 @@ if(_rtri_compilers)
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compile_check "-DCOMPILERS=${_rtri_compilers_arg}"
            -DGLM_OK=${_glm_ok} ${_rtri_cc_cross}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/compile_check.cmake)
-endif()
-
-# The three ways to consume rtri: copy the header, add_subdirectory, find_package.
-# (Host builds only: the consumers are built and run with the host's tools.)
-if(CMAKE_CROSSCOMPILING)
-  message(STATUS "rtri: cross-compiling: the consume test (host packaging) is skipped")
-else()
-  add_test(NAME consume COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
-           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/consume -DCC=${CMAKE_C_COMPILER}
-           "-DGEN=${CMAKE_GENERATOR}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consume/consume.cmake)
-  set_tests_properties(consume PROPERTIES ENVIRONMENT "CFLAGS=;LDFLAGS=")
 endif()

@@ -28,7 +28,9 @@
      ... m.pos, m.nverts, m.tri, m.ntris ...
      rtri_mesh_free(&m);
    rtri_mesh_load_memory(&m, data, size, name) parses a buffer (name is used
-   in messages; format chosen by content: "ply" on the first line, else OBJ).
+   in messages).  The format: PLY when name ends in ".ply" (any case) or the
+   data starts with the letters "ply" (any case), so a PLY file with a
+   damaged first line is reported as such, not read as OBJ; otherwise OBJ.
    On failure every pointer is NULL, counts are 0 and m.error reads
    "FILE:LINE: what is wrong" (binary PLY: "FILE: byte OFFSET: ...").
    The loader never exits and never reads outside its buffer. */
@@ -641,8 +643,13 @@ static inline int rtri_mesh_load_memory(rtri_mesh *m, const void *data, size_t s
     m->tri = NULL;
     m->nverts = m->ntris = 0;
     m->error[0] = '\0';
-    if (size >= 4 && memcmp(d, "ply", 3) == 0 && (d[3] == '\n' || d[3] == '\r'))
-        return rtri_mesh__ply(m, d, size, name);
+    {
+        size_t n = strlen(name);
+        int ext = n >= 4 && name[n - 4] == '.' && (name[n - 3] | 32) == 'p' && (name[n - 2] | 32) == 'l' &&
+                  (name[n - 1] | 32) == 'y';
+        int magic = size >= 3 && (d[0] | 32) == 'p' && (d[1] | 32) == 'l' && (d[2] | 32) == 'y';
+        if (ext || magic) return rtri_mesh__ply(m, d, size, name);
+    }
     {
         /* OBJ is parsed in place, line by line: work on a copy with room for a NUL */
         char *text = (char *)malloc(size + 1);

@@ -1,7 +1,8 @@
 # Accuracy and numerical-stability suite (issue 3).  Optional pieces are
 # detected and skipped with a message: GMP + MPFR (exact answers computed
 # live; without them the checked-in vectors.txt is used), GLM, cglm, Embree
-# 3 or 4 (peers in the table), the meshes in ../shared/meshes (leak test).
+# 3 or 4 (peers in the table).  Leak test meshes: generated ones and
+# data/meshes/spot.obj always, fandisk and the bunny from RTRI_MESH_DIR.
 
 find_path(RTRI_GMP_INCLUDE gmp.h)
 find_library(RTRI_GMP_LIB gmp)
@@ -75,18 +76,17 @@ if(RTRI_ACC_GMP)
   endif()
 endif()
 
-# watertightness: icospheres always, the real meshes when ../shared/meshes exists
-set(RTRI_ACC_MESHES ${PROJECT_SOURCE_DIR}/../shared/meshes)
-if(EXISTS ${PROJECT_SOURCE_DIR}/tools/mesh.h)
-  target_compile_definitions(rtri_accuracy PRIVATE RTRI_ACC_HAVE_MESH_H)
-  target_include_directories(rtri_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/tools)
-endif()
-if(EXISTS ${RTRI_ACC_MESHES}/spot.obj)
-  add_test(NAME accuracy_leaks COMMAND rtri_accuracy --no-families --leaks --meshes ${RTRI_ACC_MESHES})
-else()
-  message(STATUS "rtri accuracy: ${RTRI_ACC_MESHES} not found: leak test on icospheres only")
-  add_test(NAME accuracy_leaks COMMAND rtri_accuracy --no-families --leaks)
-endif()
+# watertightness: generated meshes and spot.obj (data/meshes) always; the
+# extras of RTRI_MESH_DIR when it has them (each adds rows, none is needed)
+target_compile_definitions(rtri_accuracy PRIVATE RTRI_ACC_HAVE_MESH_H)
+target_include_directories(rtri_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+set(_rtri_acc_meshes --mesh ${RTRI_DATA_MESHES}/spot.obj)
+foreach(_m fandisk.obj stanford-bunny.obj)
+  if(RTRI_MESH_DIR AND EXISTS ${RTRI_MESH_DIR}/${_m})
+    list(APPEND _rtri_acc_meshes --mesh ${RTRI_MESH_DIR}/${_m})
+  endif()
+endforeach()
+add_test(NAME accuracy_leaks COMMAND rtri_accuracy --no-families --leaks ${_rtri_acc_meshes})
 
 if(RTRI_EMBREE_FOUND)
   # rtri_accuracy loads Embree in every test: ctest -L embree (CI's Embree 4 build)
@@ -95,9 +95,27 @@ if(RTRI_EMBREE_FOUND)
 endif()
 
 # docs/accuracy.md, the table the README links: cmake --build <dir> --target accuracy_doc
-add_custom_target(accuracy_doc
-  COMMAND rtri_accuracy --cases 20000 --leaks --meshes ../shared/meshes --markdown docs/accuracy.md
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  DEPENDS rtri_accuracy
-  COMMENT "writing docs/accuracy.md"
-  VERBATIM)
+# Its meshes are the ones every clone has (generated, and data/meshes/spot.obj),
+# so anyone can regenerate it; rtri_accuracy refuses to write it when one of
+# them cannot be loaded, and a build without GMP has no exact families to write.
+if(RTRI_ACC_GMP)
+  add_custom_target(accuracy_doc
+    COMMAND rtri_accuracy --cases 20000 --leaks --mesh data/meshes/spot.obj --markdown docs/accuracy.md
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DEPENDS rtri_accuracy
+    COMMENT "writing docs/accuracy.md"
+    VERBATIM)
+else()
+  add_custom_target(accuracy_doc
+    COMMAND ${CMAKE_COMMAND} -E echo "accuracy_doc: needs GMP and MPFR (Debian: libgmp-dev libmpfr-dev); docs/accuracy.md not written"
+    COMMAND ${CMAKE_COMMAND} -E false
+    VERBATIM)
+endif()
+
+# the refusal itself: a mesh that cannot be loaded means no table is written
+add_test(NAME accuracy_doc_refuses_missing_mesh
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rtri_accuracy>
+                 -DARGS=--no-families|--leaks|--mesh|${CMAKE_CURRENT_BINARY_DIR}/no-such-mesh.obj|--markdown|${CMAKE_CURRENT_BINARY_DIR}/refused.md
+                 -DRC=2 "-DMATCH=NOT writing ${CMAKE_CURRENT_BINARY_DIR}/refused.md"
+                 -DABSENT=${CMAKE_CURRENT_BINARY_DIR}/refused.md
+                 -P ${PROJECT_SOURCE_DIR}/bench/expect_exit.cmake)

@@ -1,10 +1,11 @@
 /* leaks.h - the watertightness test of rtri_accuracy (private to it).
 
    Meshes whose vertices are shared exactly: icospheres of 1,280 and 20,480
-   triangles, randomly rotated, stretched and moved so that no coordinate is
-   round, and (when ../shared/meshes is there) spot.obj and fandisk.obj
-   (closed) and the Stanford bunny (open: targets on its boundary are
-   skipped).  Positions are rounded to the working precision once; every
+   triangles and a torus of 8,192 (tools/gen_mesh.h), randomly rotated,
+   stretched and moved so that no coordinate is round, and the mesh files
+   given with --mesh (data/meshes/spot.obj in every build; fandisk and the
+   Stanford bunny from RTRI_MESH_DIR when there; open meshes such as the
+   bunny: targets on their boundary are skipped).  Positions are rounded to the working precision once; every
    triangle refers to them by index, so neighbours share vertices bit for bit.
 
    Targets: every vertex, and one point A + s (B - A) (s in [0.05, 0.95],
@@ -33,17 +34,16 @@
 #include <string.h>
 #include "families.h"
 #include "routines.h"
-#ifdef RTRI_ACC_HAVE_MESH_H
-/* tools/mesh.h (not ours) draws a false -Wmaybe-uninitialized from gcc 12 at
+/* tools/mesh.h draws a false -Wmaybe-uninitialized from gcc 12 at
    -O3 when inlined here (idx[2] in the OBJ face parser); reported to its owner */
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 #include "mesh.h"
+#include "gen_mesh.h"
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
-#endif
 #endif
 
 typedef struct {
@@ -83,73 +83,27 @@ static int acc__he_cmp_edge(const acc_halfedge *p, const acc_halfedge *q)
     return pa != qa || pb != qb;
 }
 
-/* ---- icosphere: subdivided icosahedron, midpoints shared through a sorted edge list ---- */
-static void acc_icosphere(acc_mesh *m, int levels)
+/* ---- generated meshes (tools/gen_mesh.h): icospheres and a torus ---- */
+static int acc_from_gen(acc_mesh *m, rtri_mesh *g, int ok, const char *name, int convex)
 {
-    static const int f0[20][3] = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
-                                  {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                  {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
-                                  {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-    double g = (1 + sqrt(5.0)) / 2;
-    double v0[12][3] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                        {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
-    unsigned nt = 20, nv = 12, maxv = 12, i, l, k;
-    for (l = 0; l < (unsigned)levels; l++) maxv += 30u << (2 * l);
-    m->pos = (double *)acc__alloc((size_t)maxv * 3, sizeof(double));
-    m->tri = (unsigned *)acc__alloc((size_t)20 << (2 * levels), 3 * sizeof(unsigned));
-    for (i = 0; i < 12; i++) {
-        double len = sqrt(v0[i][0] * v0[i][0] + v0[i][1] * v0[i][1] + v0[i][2] * v0[i][2]);
-        for (k = 0; k < 3; k++) m->pos[3 * i + k] = v0[i][k] / len;
+    size_t i;
+    if (!ok) {
+        fprintf(stderr, "rtri_accuracy: %s: %s\n", name, g->error);
+        return 0;
     }
-    for (i = 0; i < 20; i++)
-        for (k = 0; k < 3; k++) m->tri[3 * i + k] = (unsigned)f0[i][k];
-    for (l = 0; l < (unsigned)levels; l++) {
-        /* one half-edge per triangle side; sorted, the two halves of an edge are adjacent */
-        acc_halfedge *he = (acc_halfedge *)acc__alloc((size_t)nt * 3, sizeof *he);
-        unsigned *mid = (unsigned *)acc__alloc((size_t)nt * 3, sizeof *mid), *nt_tri, j;
-        for (i = 0; i < nt; i++)
-            for (k = 0; k < 3; k++) {
-                he[3 * i + k].a = m->tri[3 * i + k];
-                he[3 * i + k].b = m->tri[3 * i + (k + 1) % 3];
-                he[3 * i + k].t = 3 * i + k; /* slot of the side */
-            }
-        qsort(he, (size_t)nt * 3, sizeof *he, acc__he_cmp);
-        for (j = 0; j < nt * 3; j++) {
-            if (j > 0 && !acc__he_cmp_edge(&he[j - 1], &he[j])) {
-                mid[he[j].t] = mid[he[j - 1].t];
-                continue;
-            }
-            for (k = 0; k < 3; k++) m->pos[3 * nv + k] = (m->pos[3 * he[j].a + k] + m->pos[3 * he[j].b + k]);
-            {
-                double *p = &m->pos[3 * nv], len = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-                p[0] /= len; p[1] /= len; p[2] /= len;
-            }
-            mid[he[j].t] = nv++;
-        }
-        nt_tri = (unsigned *)acc__alloc((size_t)nt * 4, 3 * sizeof(unsigned));
-        for (i = 0; i < nt; i++) {
-            unsigned a = m->tri[3 * i], b = m->tri[3 * i + 1], c = m->tri[3 * i + 2];
-            unsigned ab = mid[3 * i], bc = mid[3 * i + 1], ca = mid[3 * i + 2];
-            unsigned t4[12];
-            t4[0] = a; t4[1] = ab; t4[2] = ca;
-            t4[3] = ab; t4[4] = b; t4[5] = bc;
-            t4[6] = ca; t4[7] = bc; t4[8] = c;
-            t4[9] = ab; t4[10] = bc; t4[11] = ca;
-            memcpy(&nt_tri[12 * i], t4, sizeof t4);
-        }
-        free(m->tri);
-        m->tri = nt_tri;
-        nt *= 4;
-        free(he);
-        free(mid);
-    }
-    m->nv = nv;
-    m->nt = nt;
+    m->nv = (unsigned)g->nverts;
+    m->nt = (unsigned)g->ntris;
+    m->pos = (double *)acc__alloc(g->nverts * 3, sizeof(double));
+    m->tri = (unsigned *)acc__alloc(g->ntris * 3, sizeof(unsigned));
+    memcpy(m->pos, g->pos, g->nverts * 3 * sizeof(double));
+    for (i = 0; i < g->ntris * 3; i++) m->tri[i] = g->tri[i];
     m->closed = 1;
-    m->convex = 1;
-    snprintf(m->name, sizeof m->name, "icosphere %u", nt);
+    m->convex = convex; /* the icospheres: their centre (the origin) is inside */
+    for (i = 0; i < 3; i++) m->center[i] = 0;
+    snprintf(m->name, sizeof m->name, "%s", name);
+    rtri_mesh_free(g);
+    return 1;
 }
-
 
 /* random rotation (unit quaternion), stretch 0.3 ... 3 per axis, offset:
    coordinates stop being round numbers; then round to the precision */
@@ -393,21 +347,16 @@ static void acc_mesh_free(acc_mesh *m)
     m->tri = NULL;
 }
 
-#ifdef RTRI_ACC_HAVE_MESH_H
-/* 1 on success, 0 when the file is missing (skipped), -1 on a load error */
-static int acc_load_mesh(acc_mesh *m, const char *dir, const char *file, int is_float, int closed)
+/* 1 on success, 0 (with a message) when the file cannot be read */
+static int acc_load_mesh(acc_mesh *m, const char *path, int is_float)
 {
-    char path[400]; /* short: mesh.h's messages embed it in a 600-byte buffer (gcc -Wformat-truncation) */
     rtri_mesh rm;
-    FILE *f;
     size_t i;
-    snprintf(path, sizeof path, "%s/%s", dir, file);
-    f = fopen(path, "rb");
-    if (!f) return 0;
-    fclose(f);
+    const char *base = strrchr(path, '/');
+    char why[200];
     if (!rtri_mesh_load(&rm, path)) {
         fprintf(stderr, "rtri_accuracy: %s\n", rm.error);
-        return -1;
+        return 0;
     }
     m->nv = (unsigned)rm.nverts;
     m->nt = (unsigned)rm.ntris;
@@ -415,54 +364,55 @@ static int acc_load_mesh(acc_mesh *m, const char *dir, const char *file, int is_
     m->tri = (unsigned *)acc__alloc(rm.ntris * 3, sizeof(unsigned));
     for (i = 0; i < rm.nverts * 3; i++) m->pos[i] = rtri_acc__R(is_float, rm.pos[i]);
     for (i = 0; i < rm.ntris * 3; i++) m->tri[i] = rm.tri[i];
-    m->closed = closed;
+    m->closed = rtri_mesh_closed(&rm, why, sizeof why); /* open: boundary targets are skipped */
     m->convex = 0;
-    snprintf(m->name, sizeof m->name, "%s", file);
+    snprintf(m->name, sizeof m->name, "%s", base ? base + 1 : path);
     rtri_mesh_free(&rm);
     return 1;
 }
-#endif
 
-#define ACC_MAX_LEAK_ROWS 16
+#define ACC_MAX_LEAK_ROWS 32
 static acc_leak_row leak_rows[ACC_MAX_LEAK_ROWS];
 static int n_leak_rows;
 
-/* runs every mesh in both precisions; returns -1 on a mesh load error */
-static int acc_leaks_run(const char *meshdir, unsigned long long seed)
+/* runs the generated meshes and the mesh files in both precisions;
+   returns the number of files that could not be loaded */
+static int acc_leaks_run(const char *const *files, int nfiles, unsigned long long seed)
 {
-    int pf, ok = 0;
+    int pf, failed = 0;
     for (pf = 1; pf >= 0; pf--) {
-        int lv;
+        int lv, fi;
+        acc_mesh m;
+        rtri_mesh g;
         for (lv = 3; lv <= 5; lv += 2) { /* 1,280 and 20,480 triangles */
-            acc_mesh m;
-            acc_icosphere(&m, lv);
+            char name[64];
+            snprintf(name, sizeof name, "icosphere %u", 20u << (2 * lv));
+            if (!acc_from_gen(&m, &g, rtri_gen_icosphere(&g, lv), name, 1)) { failed++; continue; }
             acc_transform(&m, seed + (unsigned long long)lv, pf);
             acc_leaks_mesh(&m, pf, seed, 1, &leak_rows[n_leak_rows++]);
             acc_mesh_free(&m);
         }
-#ifdef RTRI_ACC_HAVE_MESH_H
-        if (meshdir) {
-            static const char *files[3] = {"spot.obj", "fandisk.obj", "stanford-bunny.obj"};
-            int fi;
-            for (fi = 0; fi < 3; fi++) {
-                acc_mesh m;
-                int st = acc_load_mesh(&m, meshdir, files[fi], pf, fi < 2);
-                if (st < 0) ok = -1;
-                if (st <= 0) {
-                    if (st == 0) printf("leaks: %s/%s not found: skipped\n", meshdir, files[fi]);
-                    continue;
-                }
-                /* the bunny has 104k edges: every 2nd keeps the test short */
-                acc_leaks_mesh(&m, pf, seed, fi == 2 ? 2 : 1, &leak_rows[n_leak_rows++]);
-                acc_mesh_free(&m);
-            }
+        /* genus 1, not convex, 8,192 triangles */
+        if (acc_from_gen(&m, &g, rtri_gen_torus(&g, 128, 32, 1.0, 0.3), "torus 8,192", 0)) {
+            acc_transform(&m, seed + 7, pf);
+            acc_leaks_mesh(&m, pf, seed, 1, &leak_rows[n_leak_rows++]);
+            acc_mesh_free(&m);
+        } else {
+            failed++;
         }
-#else
-        (void)meshdir;
-        if (pf) printf("leaks: tools/mesh.h not available: real meshes skipped\n");
-#endif
+        for (fi = 0; fi < nfiles; fi++) {
+            if (n_leak_rows == ACC_MAX_LEAK_ROWS) {
+                fprintf(stderr, "rtri_accuracy: too many meshes (at most %d rows)\n", ACC_MAX_LEAK_ROWS);
+                failed++;
+                break;
+            }
+            if (!acc_load_mesh(&m, files[fi], pf)) { failed++; continue; }
+            /* a large mesh (the bunny: 104k edges): every 2nd edge keeps the test short */
+            acc_leaks_mesh(&m, pf, seed, m.nt > 50000 ? 2 : 1, &leak_rows[n_leak_rows++]);
+            acc_mesh_free(&m);
+        }
     }
-    return ok;
+    return failed;
 }
 
 static void acc_leaks_table(FILE *f, int markdown)

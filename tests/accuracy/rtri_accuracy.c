@@ -12,9 +12,10 @@
 
    rtri_accuracy [--cases N] [--seed S] [--vectors FILE] [--markdown FILE]
                  [--no-peers] [--verbose] [--verify] [--no-families]
-                 [--leaks] [--meshes DIR]
-   --leaks: also the watertightness test of leaks.h (icospheres, and the
-   meshes of DIR = ../shared/meshes when given); --no-families: only that.
+                 [--leaks] [--mesh FILE]...
+   --leaks: also the watertightness test of leaks.h (icospheres, a torus,
+   and every --mesh FILE); --no-families: only that.  With --markdown, a
+   mesh that cannot be loaded stops the run before the file is written.
    --verify (with --vectors, needs GMP): also re-solve every checked-in case
    with exact.h and check that the stored answer is the exact one. */
 #include <float.h>
@@ -399,7 +400,8 @@ int main(int argc, char **argv)
     unsigned long long seed = 1;
     const char *vectors = NULL, *markdown = NULL;
     int peers = 1, verbose = 0, verify = 0, families = 1, leaks = 0, a, pf, fam, ri;
-    const char *meshdir = NULL;
+    const char *meshes[16];
+    int nmeshes = 0, mesh_failures = 0;
     for (a = 1; a < argc; a++) {
         if (!strcmp(argv[a], "--cases") && a + 1 < argc) ncases = atol(argv[++a]);
         else if (!strcmp(argv[a], "--seed") && a + 1 < argc) seed = strtoull(argv[++a], NULL, 0);
@@ -410,9 +412,9 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[a], "--verify")) verify = 1;
         else if (!strcmp(argv[a], "--no-families")) families = 0;
         else if (!strcmp(argv[a], "--leaks")) leaks = 1;
-        else if (!strcmp(argv[a], "--meshes") && a + 1 < argc) meshdir = argv[++a];
+        else if (!strcmp(argv[a], "--mesh") && a + 1 < argc && nmeshes < 16) meshes[nmeshes++] = argv[++a];
         else {
-            fprintf(stderr, "usage: %s [--cases N] [--seed S] [--vectors FILE] [--markdown FILE] [--no-peers] [--verbose] [--verify] [--no-families] [--leaks] [--meshes DIR]\n", argv[0]);
+            fprintf(stderr, "usage: %s [--cases N] [--seed S] [--vectors FILE] [--markdown FILE] [--no-peers] [--verbose] [--verify] [--no-families] [--leaks] [--mesh FILE]...\n", argv[0]);
             return 2;
         }
     }
@@ -494,7 +496,8 @@ int main(int argc, char **argv)
     printf("\n");
     if (leaks) {
         int li;
-        if (acc_leaks_run(meshdir, seed) < 0) CHECK(0, "a mesh of %s failed to load", meshdir);
+        mesh_failures = acc_leaks_run(meshes, nmeshes, seed);
+        CHECK(mesh_failures == 0, "%d meshes could not be loaded or generated", mesh_failures);
         acc_leaks_table(stdout, 0);
         for (li = 0; li < n_leak_rows; li++)
             for (ri = 0; ri < nroutines; ri++)
@@ -528,6 +531,12 @@ int main(int argc, char **argv)
             ACC_CHECK(r, fam, "robust false miss", s->fm_robust == 0, "%ld robust false misses; %s", s->fm_robust, s->first_fail);
             ACC_CHECK(r, fam, "robust false hit", s->fh_robust == 0, "%ld robust false hits; %s", s->fh_robust, s->first_fail);
         }
+    }
+    if (markdown && mesh_failures) {
+        /* a table with rows missing would read as complete */
+        fprintf(stderr, "rtri_accuracy: NOT writing %s: %d of its meshes could not be loaded (see above), "
+                        "so rows would be missing\n", markdown, mesh_failures);
+        return 2;
     }
     if (markdown) {
         FILE *f = fopen(markdown, "w");

@@ -8,5 +8,5 @@ int main(void)
     if (!rtri_watertight_f(&ray, rtri_vec3_f(-2, 2, 6), rtri_vec3_f(2, 2, 6), rtri_vec3_f(0, -4, 6), 0, &hit))
         return 1;
     printf("consumer: distance %.2f\n", (double)rtri_hit_distance_f(&ray, &hit));
-    return 0;
+    return rtri_hit_distance_f(&ray, &hit) > 6.11f && rtri_hit_distance_f(&ray, &hit) < 6.13f ? 0 : 1;
 }

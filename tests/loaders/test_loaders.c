@@ -4,7 +4,7 @@
    indices, truncated binary PLY, ...) and, when the folder is given, the real
    meshes of ../shared/meshes.  Files are written by this program into the
    folder given as argv[1].
-   usage: test_loaders TMPDIR [MESHDIR] */
+   usage: test_loaders TMPDIR [MESHDIR...] */
 #include "../../tools/mesh.h"
 #include "../rtri_test.h"
 
@@ -354,6 +354,11 @@ static void test_ply_bad(void)
     BAD("nanv.ply", "0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", ":11: item 1 of element 0: not a number");
 #undef BAD
     EXPECT_ERROR("noend.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", "no end_header");
+    /* a damaged first line is a bad PLY file, not an OBJ file without triangles */
+    EXPECT_ERROR("firstline.ply", "ply format ascii 1.0\nelement vertex 0\nend_header\n", ":1: not a PLY file");
+    EXPECT_ERROR("upper.ply", "PLY\nformat ascii 1.0\nelement vertex 0\nend_header\n", ":1: not a PLY file");
+    EXPECT_ERROR("named.PLY", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", ":1: not a PLY file");
+    EXPECT_ERROR("magic.obj", "ply \nformat ascii 1.0\nend_header\n", ":1: not a PLY file");
     EXPECT_ERROR("fmt.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n", ":2: unknown format");
     EXPECT_ERROR("nofmt.ply", "ply\nelement vertex 0\nend_header\n", "no format line");
     EXPECT_ERROR("noxyz.ply",
@@ -412,8 +417,10 @@ static void test_damage(void)
     CHECK(silent == 0, "%d failures without a message", silent);
 }
 
-/* counts from ../shared/meshes/SOURCES.md (computed by its authors) */
-static void test_real(const char *dir)
+/* counts from ../shared/meshes/SOURCES.md (computed by its authors); each
+   file is looked for in the folders in order; spot.obj travels with the
+   repository (data/meshes) and must be found, the others are extras */
+static void test_real(char **dirs, int ndirs)
 {
     static const struct { const char *file; size_t ntris, nverts; } real[] = {
         {"spot.obj", 5856, 2930},
@@ -426,11 +433,15 @@ static void test_real(const char *dir)
     for (k = 0; k < sizeof real / sizeof real[0]; k++) {
         char p[1024];
         rtri_mesh m;
-        FILE *f;
-        snprintf(p, sizeof p, "%s/%s", dir, real[k].file);
-        f = fopen(p, "rb");
+        FILE *f = NULL;
+        int d;
+        for (d = 0; d < ndirs && !f; d++) {
+            snprintf(p, sizeof p, "%s/%s", dirs[d], real[k].file);
+            f = fopen(p, "rb");
+        }
         if (!f) {
-            printf("skip %s: not found\n", p);
+            CHECK(k != 0, "%s not found in the %d folders given (it is in data/meshes)", real[k].file, ndirs);
+            if (k != 0) printf("skip %s: not in the folders given (an extra mesh)\n", real[k].file);
             continue;
         }
         fclose(f);
@@ -453,7 +464,7 @@ int main(int argc, char **argv)
     test_ply_bad();
     test_ply_binary();
     test_damage();
-    if (argc > 2) test_real(argv[2]);
+    if (argc > 2) test_real(argv + 2, argc - 2);
     else printf("skip real meshes: no mesh folder given\n");
     return rtri_test_summary("loaders");
 }

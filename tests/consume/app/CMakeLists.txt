@@ -1,0 +1,32 @@
+# A project that uses rtri, in the language and the way the test asks:
+#   -DAPP_LANG=C|CXX  project(app C) or project(app CXX): a C++-only project
+#                     must not need a C compiler or C compile features
+#   -DHOW=subdir      add_subdirectory(RTRI_SOURCE_DIR)
+#   -DHOW=fetch       FetchContent from the git repository RTRI_GIT_URL
+#   -DHOW=find        find_package(rtri) from CMAKE_PREFIX_PATH
+cmake_minimum_required(VERSION 3.20)
+project(app ${APP_LANG})
+if(HOW STREQUAL "subdir")
+  add_subdirectory(${RTRI_SOURCE_DIR} rtri)
+elseif(HOW STREQUAL "fetch")
+  include(FetchContent)
+  FetchContent_Declare(rtri GIT_REPOSITORY ${RTRI_GIT_URL} GIT_TAG ${RTRI_GIT_TAG})
+  FetchContent_MakeAvailable(rtri)
+elseif(HOW STREQUAL "find")
+  find_package(rtri 0.1 REQUIRED CONFIG)
+else()
+  message(FATAL_ERROR "HOW must be subdir, fetch or find, not '${HOW}'")
+endif()
+if(NOT HOW STREQUAL "find" AND (RTRI_BUILD_TESTS OR RTRI_BUILD_BENCH OR RTRI_BUILD_EXAMPLES))
+  message(FATAL_ERROR "rtri as a subproject must not build its tests, bench or examples")
+endif()
+get_property(_langs GLOBAL PROPERTY ENABLED_LANGUAGES)
+if(APP_LANG STREQUAL "CXX" AND "C" IN_LIST _langs)
+  message(FATAL_ERROR "rtri enabled C in a C++-only project")
+endif()
+if(APP_LANG STREQUAL "CXX")
+  add_executable(consumer ../main.cpp)
+else()
+  add_executable(consumer ../main.c)
+endif()
+target_link_libraries(consumer PRIVATE rtri::rtri)

@@ -1,5 +1,0 @@
-cmake_minimum_required(VERSION 3.20)
-project(rtri_consumer_findpkg C)
-find_package(rtri 0.1 REQUIRED CONFIG)
-add_executable(consumer ../main.c)
-target_link_libraries(consumer PRIVATE rtri::rtri)

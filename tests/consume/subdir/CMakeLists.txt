@@ -1,8 +1,0 @@
-cmake_minimum_required(VERSION 3.20)
-project(rtri_consumer_subdir C)
-add_subdirectory(${RTRI_SOURCE_DIR} rtri)
-if(RTRI_BUILD_TESTS OR RTRI_BUILD_BENCH)
-  message(FATAL_ERROR "rtri as a subproject must not build its tests or bench")
-endif()
-add_executable(consumer ../main.c)
-target_link_libraries(consumer PRIVATE rtri::rtri)
