@@ -242,7 +242,7 @@ static int run_size_##S(size_t n, int reps, double bw, const char *prec, int qui
                 long idx;                                                       \
                 if (K->kind == K_BATCH) idx = K->fn(set, rays + j, &t);         \
                 else if (K->kind == K_STREAM)                                   \
-                    idx = stream_bytes(set->blocks, set->nblocks * rtri__batch_bsize_##S(set->kind) * sizeof(T)); \
+                    idx = stream_bytes(set->blocks, rtri_batch_bytes_##S(set->kind, set->count) - 63); /* less the slack */ \
                 else if (K->kind == K_SCALAR)                                   \
                     idx = scalar_loop_##S(K->method, tri, pl, n, rays + j, &t); \
                 else                                                            \

@@ -1,15 +1,30 @@
 /* rtri's batch queries (one ray against a prepared set of triangles), float
    and double from one macro body, in the same harness as the scalar loops:
    prepare() builds the set from the scene's triangle soup (timed as prepare
-   time), run() asks rtri_batch_X once per ray.  Compiled with the bench's
-   flags (-O2, no -march unless RTRI_BENCH_MARCH): the portable path.
-   Issue 5's own bench (bench/batch_bench.c) measures -march=native. */
+   time), run() asks rtri_batch_X once per ray.
+
+   Compiled once per instruction set (bench/CMakeLists.txt), each time with
+   RB_ISA naming it and that set's flags: portable (RTRI_NO_SIMD), avx2
+   (-mavx2 -mfma), avx512 (-mavx512f ...: rtri.h has no AVX-512 path yet, so
+   that build runs its AVX2 path; the note says which, from RTRI_BATCH_PATH),
+   neon (aarch64).  main.c registers a build only when the CPU has its
+   instructions (__builtin_cpu_supports), so nothing here runs elsewhere.
+   Kernel names: batch_<isa>_<method>_<f|d>. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "rtri.h"
 #include "bench.h"
+
+#ifndef RB_ISA
+#define RB_ISA portable
+#endif
+#define RB_STR2(x) #x
+#define RB_STR(x) RB_STR2(x)
+#define RB_CAT3(a, b, c) a##b##c
+#define RB_REG_NAME(isa) RB_CAT3(rb_register_batch_, isa, )
+#define RB_NOTE " (" RB_STR(RB_ISA) " build, " RTRI_BATCH_PATH " path)"
 
 #ifndef RTRI_NO_BATCH
 #define RB_DEFINE_BATCH(T, S)                                                 \
@@ -78,15 +93,18 @@ static void rb_register_batch_##S(void)                                       \
     k.precision = (int)sizeof(T) * 8;                                         \
     k.release = rb_batch_release_##S;                                         \
     k.prepare = rb_batch_prep_verts_##S;                                      \
-    k.name = "batch_moller_" #S; k.run = rb_batch_moller_##S;                 \
-    k.note = "rtri_batch_moller: one ray, a prepared set (SoA blocks)";       \
+    k.name = "batch_" RB_STR(RB_ISA) "_moller_" #S;                           \
+    k.run = rb_batch_moller_##S;                                              \
+    k.note = "rtri_batch_moller" RB_NOTE;                                     \
     rb_register(&k);                                                          \
-    k.name = "batch_watertight_" #S; k.run = rb_batch_watertight_##S;         \
-    k.note = "rtri_batch_watertight: one ray, a prepared set";                \
+    k.name = "batch_" RB_STR(RB_ISA) "_watertight_" #S;                       \
+    k.run = rb_batch_watertight_##S;                                          \
+    k.note = "rtri_batch_watertight" RB_NOTE;                                 \
     rb_register(&k);                                                          \
     k.prepare = rb_batch_prep_plane_##S;                                      \
-    k.name = "batch_plane_" #S; k.run = rb_batch_plane_##S;                   \
-    k.note = "rtri_batch_plane: one ray, a prepared set of planes";           \
+    k.name = "batch_" RB_STR(RB_ISA) "_plane_" #S;                            \
+    k.run = rb_batch_plane_##S;                                               \
+    k.note = "rtri_batch_plane" RB_NOTE;                                      \
     rb_register(&k);                                                          \
 }
 
@@ -102,7 +120,8 @@ RB_DEFINE_BATCH_RUN(double, d, watertight)
 RB_REGISTER_BATCH(double, d)
 #endif
 
-void rb_register_batch(void)
+void RB_REG_NAME(RB_ISA)(void);
+void RB_REG_NAME(RB_ISA)(void)
 {
 #ifndef RTRI_NO_BATCH
     rb_register_batch_f();

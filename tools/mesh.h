@@ -292,7 +292,7 @@ typedef struct rtri_mesh__plyprop {
 
 typedef struct rtri_mesh__plyelem {
     int kind; /* 0 other, 1 vertex, 2 face */
-    size_t count;
+    unsigned long long count; /* as announced: may exceed size_t on 32-bit targets */
     int nprop;
     rtri_mesh__plyprop prop[RTRI_MESH__PLY_MAXPROP];
 } rtri_mesh__plyelem;
@@ -451,13 +451,12 @@ static inline int rtri_mesh__ply(rtri_mesh *m, const char *data, size_t size, co
             }
             errno = 0;
             c = strtoull(w[2], &end, 10);
-            if (nw < 3 || end == w[2] || *end != '\0' || errno == ERANGE || w[2][0] == '-' ||
-                c > (unsigned long long)(SIZE_MAX / 64)) {
+            if (nw < 3 || end == w[2] || *end != '\0' || errno == ERANGE || w[2][0] == '-') {
                 rtri_mesh__err(m, "%s:%zu: element needs a name and a count", name, line);
                 goto done;
             }
             elem[nelem].kind = strcmp(w[1], "vertex") == 0 ? 1 : strcmp(w[1], "face") == 0 ? 2 : 0;
-            elem[nelem].count = (size_t)c;
+            elem[nelem].count = c;
             elem[nelem].nprop = 0;
             nelem++;
         } else if (strcmp(w[0], "property") == 0) {
@@ -531,7 +530,7 @@ static inline int rtri_mesh__ply(rtri_mesh *m, const char *data, size_t size, co
                 goto done;
             }
             seen_vertex = 1;
-            nverts = el->count;
+            nverts = (size_t)el->count; /* checked against the file's size below */
         }
         if (el->kind == 2 && !(roles & 16)) {
             rtri_mesh__err(m, "%s: face element has no vertex_indices list", name);
@@ -543,9 +542,9 @@ static inline int rtri_mesh__ply(rtri_mesh *m, const char *data, size_t size, co
         }
         if (el->nprop == 0) continue; /* items without properties hold no bytes */
         /* a count the file cannot hold is truncation, caught before allocating */
-        if (el->count && minbytes && (size - in.off + 1) / minbytes < el->count) {
+        if (el->count && minbytes && (unsigned long long)((size - in.off + 1) / minbytes) < el->count) {
             rtri_mesh__plywhere(&in, where, sizeof where, name);
-            rtri_mesh__err(m, "%s: file truncated: %zu items of element %d announced, room for at most %zu",
+            rtri_mesh__err(m, "%s: file truncated: %llu items of element %d announced, room for at most %zu",
                            where, el->count, e, (size - in.off + 1) / minbytes);
             goto done;
         }
@@ -608,7 +607,7 @@ static inline int rtri_mesh__ply(rtri_mesh *m, const char *data, size_t size, co
             bad_value:
                 rtri_mesh__plywhere(&in, where, sizeof where, name);
                 if (r < 0)
-                    rtri_mesh__err(m, "%s: file truncated in item %zu of element %d (%zu announced)",
+                    rtri_mesh__err(m, "%s: file truncated in item %zu of element %d (%llu announced)",
                                    where, i, e, el->count);
                 else
                     rtri_mesh__err(m, "%s: item %zu of element %d: not a number of the declared type",

@@ -113,9 +113,10 @@ else()
 endif()
 
 # the refusal itself: a mesh that cannot be loaded means no table is written
+string(REPLACE ";" "|" _rtri_acc_emu "${CMAKE_CROSSCOMPILING_EMULATOR}")
 add_test(NAME accuracy_doc_refuses_missing_mesh
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rtri_accuracy>
                  -DARGS=--no-families|--leaks|--mesh|${CMAKE_CURRENT_BINARY_DIR}/no-such-mesh.obj|--markdown|${CMAKE_CURRENT_BINARY_DIR}/refused.md
                  -DRC=2 "-DMATCH=NOT writing ${CMAKE_CURRENT_BINARY_DIR}/refused.md"
-                 -DABSENT=${CMAKE_CURRENT_BINARY_DIR}/refused.md
+                 -DABSENT=${CMAKE_CURRENT_BINARY_DIR}/refused.md "-DEMU=${_rtri_acc_emu}"
                  -P ${PROJECT_SOURCE_DIR}/bench/expect_exit.cmake)
