@@ -38,7 +38,7 @@ typedef double real;
 #define PREC "double"
 #endif
 
-/* rtri.h's explicit paths (rtri__vmask_*): AVX2 on x86-64, NEON on aarch64;
+/* rtri.h's explicit paths (rtri__simd_mask_*): AVX2 on x86-64, NEON on aarch64;
    written out here rather than read from the header, so that a header that
    fell back to the portable loops fails to compile this test */
 #if (defined(__AVX2__) || (defined(__ARM_NEON) && defined(__aarch64__))) && !defined(RTRI_NO_SIMD)
@@ -609,13 +609,13 @@ static void test_wt_filter(void)
         ray.tmin = -ray.tmax; /* the filter ignores t: look at the edges only */
         hit_s = R(_wt_test)(&r, &ray, v0, v1, R(vec3)(xyz[6], xyz[7], xyz[8]), 0, &h);
         {
-            size_t w = sizeof(real) == 4 ? RTRI__W_f : RTRI__W_d; /* lanes per block */
+            size_t w = 64 / sizeof(real); /* lanes per block: one 64-byte line per coordinate */
             size_t ox = (size_t)r.kx * w, oy = (size_t)r.ky * w, oz = (size_t)r.kz * w;
-            mp = R(_pmask_wt)(set.blocks, &r, ox, oy, oz);
+            mp = R(_portable_mask_wt)(set.blocks, &r, ox, oy, oz);
 #if HAVE_VMASK
             /* both filters are conservative; they need not agree elsewhere */
             if (hit_s)
-                CHECK(R(_vmask_wt)(set.blocks, &r, ox, oy, oz) & 1u,
+                CHECK(R(_simd_mask_wt)(set.blocks, &r, ox, oy, oz) & 1u,
                       "the %s watertight filter dropped a scalar hit (ray %ld)", RTRI_BATCH_PATH, i);
 #endif
         }
@@ -645,7 +645,7 @@ static void test_wt_filter(void)
 }
 
 /* ---- the explicit path's lane masks against the portable ones ----
-   Moller and plane: rtri__vmask_* and rtri__pmask_* evaluate the scalar
+   Moller and plane: rtri__simd_mask_* and rtri__portable_mask_* evaluate the scalar
    routine's combined test with the same operations in the same order, so
    without contraction the two masks agree on every lane, whatever the data:
    NaN, infinities, products that overflow or underflow into subnormals, flat
@@ -660,7 +660,7 @@ static void test_wt_filter(void)
 static void test_lane_masks(void)
 {
     enum { WMAX = 16 };
-    const size_t w = sizeof(real) == 4 ? RTRI__W_f : RTRI__W_d; /* lanes per block */
+    const size_t w = 64 / sizeof(real); /* lanes per block: one 64-byte line per coordinate */
     /* scales: ordinary, tiny (products of differences underflow), huge (the
        triple products overflow); far from the origin */
     static const double scales[][2] = {{1, 0}, {1e-3, 0}, {1e4, 3e4}, {1, 100},
@@ -722,8 +722,8 @@ static void test_lane_masks(void)
         }
         for (cull = 0; cull < 4; cull++) {
             int cb = cull & 1, cf = cull >> 1;
-            unsigned vm = R(_vmask_moller)(vs.blocks, &ray, cb, cf), pm = R(_pmask_moller)(vs.blocks, &ray, cb, cf);
-            unsigned vp = R(_vmask_plane)(ps.blocks, &ray, cb, cf), pp = R(_pmask_plane)(ps.blocks, &ray, cb, cf);
+            unsigned vm = R(_simd_mask_moller)(vs.blocks, &ray, cb, cf), pm = R(_portable_mask_moller)(vs.blocks, &ray, cb, cf);
+            unsigned vp = R(_simd_mask_plane)(ps.blocks, &ray, cb, cf), pp = R(_portable_mask_plane)(ps.blocks, &ray, cb, cf);
             for (k = 0; k < w; k++) {
                 kept_moller += (pm >> k) & 1u;
                 kept_plane += (pp >> k) & 1u;
@@ -738,7 +738,7 @@ static void test_lane_masks(void)
         if (R(_wt_setup)(&r, &ray)) {
             ray_t open = ray;
             size_t ox = (size_t)r.kx * w, oy = (size_t)r.ky * w, oz = (size_t)r.kz * w;
-            unsigned vw = R(_vmask_wt)(vs.blocks, &r, ox, oy, oz);
+            unsigned vw = R(_simd_mask_wt)(vs.blocks, &r, ox, oy, oz);
             open.tmin = (real)-INFINITY;
             open.tmax = (real)INFINITY;
             for (k = 0; k < w; k++) {
