@@ -1069,84 +1069,76 @@ RTRI__API RTRI__TYPE(rtri_vec3) RTRI__FN(rtri__lane)(const RTRI__REAL *b, size_t
      vec:  set(x) load(p: 64-byte aligned) add sub mul div max neg abs
            sign (copysign(1, x))
      mask: gt lt ge le (C's comparisons: false on NaN) and or andnot
-           (~a & b) bits (bit k = lane k)
+           (~a & b)
+     a block's mask, type RTRI__ACC: acc_start, acc_put(acc, h, mask of
+           the step at lane h), acc_bits (bit k = lane k)
    An AVX-512 backend would be one more such set: __m512 / __m512d with
    __mmask16 / __mmask8 masks, one register per step. */
 
-/* portable: plain C over the lanes of a step, which gcc and clang vectorize.
-   Mask lanes are int for float and double for double: gcc 12 vectorizes
-   those for plain x86-64 SSE2, which has no 64-bit integer compares (see
-   docs/design.md).  One step is a whole block. */
+/* portable: a step is one lane, in plain C, and the block tests' loop over
+   the steps is the loop gcc and clang vectorize (SSE2 at -O2 on x86-64).
+   The mask of a block is gathered in an array (lanes int for float, double
+   for double: what gcc 12 vectorizes for SSE2, which has no 64-bit integer
+   compares; see docs/design.md), with "any lane alive" folded in the same
+   loop for int and after it for double (the reductions gcc 12 vectorizes);
+   the bits are built only when one is, as most blocks have none. */
 #if RTRI__DOUBLE
 typedef double RTRI__TYPE(rtri__portable_mask_lane);
 #else
 typedef int RTRI__TYPE(rtri__portable_mask_lane);
 #endif
-#define RTRI__PORTABLE_STEP RTRI__BLOCK_LANES
-typedef struct RTRI__TYPE(rtri__portable_vec) {
-    RTRI__REAL lane[RTRI__PORTABLE_STEP];
-} RTRI__TYPE(rtri__portable_vec);
-typedef struct RTRI__TYPE(rtri__portable_mask) {
-    RTRI__TYPE(rtri__portable_mask_lane) lane[RTRI__PORTABLE_STEP];
-} RTRI__TYPE(rtri__portable_mask);
-#define RTRI__VEC RTRI__TYPE(rtri__portable_vec)
-#define RTRI__VMASK RTRI__TYPE(rtri__portable_mask)
-#define RTRI__STEP RTRI__PORTABLE_STEP
+typedef struct RTRI__TYPE(rtri__portable_acc) {
+    RTRI__TYPE(rtri__portable_mask_lane) lane[RTRI__BLOCK_LANES], any;
+} RTRI__TYPE(rtri__portable_acc);
+#define RTRI__VEC RTRI__REAL
+#define RTRI__VMASK int /* 0 or 1 */
+#define RTRI__ACC RTRI__TYPE(rtri__portable_acc)
+#define RTRI__STEP 1
 #define RTRI__OP(name) RTRI__FN(rtri__portable_##name)
-/* the loop of every operation, o.lane[i] = EXPR */
-#define RTRI__PORTABLE_LANES(type, EXPR)                                      \
-    type o;                                                                   \
-    int i;                                                                    \
-    for (i = 0; i < RTRI__STEP; i++) o.lane[i] = (EXPR);                      \
-    return o
-RTRI__KERNEL RTRI__VEC RTRI__OP(set)(RTRI__REAL x) { RTRI__PORTABLE_LANES(RTRI__VEC, x); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(load)(const RTRI__REAL *p) { RTRI__PORTABLE_LANES(RTRI__VEC, p[i]); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(add)(RTRI__VEC a, RTRI__VEC b) { RTRI__PORTABLE_LANES(RTRI__VEC, a.lane[i] + b.lane[i]); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(sub)(RTRI__VEC a, RTRI__VEC b) { RTRI__PORTABLE_LANES(RTRI__VEC, a.lane[i] - b.lane[i]); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(mul)(RTRI__VEC a, RTRI__VEC b) { RTRI__PORTABLE_LANES(RTRI__VEC, a.lane[i] * b.lane[i]); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(div)(RTRI__VEC a, RTRI__VEC b) { RTRI__PORTABLE_LANES(RTRI__VEC, a.lane[i] / b.lane[i]); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b) { RTRI__PORTABLE_LANES(RTRI__VEC, a.lane[i] > b.lane[i] ? a.lane[i] : b.lane[i]); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a) { RTRI__PORTABLE_LANES(RTRI__VEC, -a.lane[i]); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a) { RTRI__PORTABLE_LANES(RTRI__VEC, RTRI__MATH(fabs)(a.lane[i])); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(sign)(RTRI__VEC a) { RTRI__PORTABLE_LANES(RTRI__VEC, RTRI__FN(rtri__sign)(a.lane[i])); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b) { RTRI__PORTABLE_LANES(RTRI__VMASK, a.lane[i] > b.lane[i]); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(lt)(RTRI__VEC a, RTRI__VEC b) { RTRI__PORTABLE_LANES(RTRI__VMASK, a.lane[i] < b.lane[i]); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(ge)(RTRI__VEC a, RTRI__VEC b) { RTRI__PORTABLE_LANES(RTRI__VMASK, a.lane[i] >= b.lane[i]); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(le)(RTRI__VEC a, RTRI__VEC b) { RTRI__PORTABLE_LANES(RTRI__VMASK, a.lane[i] <= b.lane[i]); }
-#if RTRI__DOUBLE
-/* 0.0 / 1.0 lanes */
-RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b) { RTRI__PORTABLE_LANES(RTRI__VMASK, a.lane[i] * b.lane[i]); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b) { RTRI__PORTABLE_LANES(RTRI__VMASK, a.lane[i] > b.lane[i] ? a.lane[i] : b.lane[i]); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b) { RTRI__PORTABLE_LANES(RTRI__VMASK, (1 - a.lane[i]) * b.lane[i]); }
-#else
-RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b) { RTRI__PORTABLE_LANES(RTRI__VMASK, a.lane[i] & b.lane[i]); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b) { RTRI__PORTABLE_LANES(RTRI__VMASK, a.lane[i] | b.lane[i]); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b) { RTRI__PORTABLE_LANES(RTRI__VMASK, (1 - a.lane[i]) & b.lane[i]); }
-#endif
-/* "any lane alive" first: most blocks have none, and the bit loop below
-   is not vectorized (an OR for int lanes, a max for double lanes: the
-   reductions gcc 12 vectorizes) */
-RTRI__KERNEL unsigned RTRI__OP(bits)(RTRI__VMASK m)
+RTRI__KERNEL RTRI__VEC RTRI__OP(set)(RTRI__REAL x) { return x; }
+RTRI__KERNEL RTRI__VEC RTRI__OP(load)(const RTRI__REAL *p) { return *p; }
+RTRI__KERNEL RTRI__VEC RTRI__OP(add)(RTRI__VEC a, RTRI__VEC b) { return a + b; }
+RTRI__KERNEL RTRI__VEC RTRI__OP(sub)(RTRI__VEC a, RTRI__VEC b) { return a - b; }
+RTRI__KERNEL RTRI__VEC RTRI__OP(mul)(RTRI__VEC a, RTRI__VEC b) { return a * b; }
+RTRI__KERNEL RTRI__VEC RTRI__OP(div)(RTRI__VEC a, RTRI__VEC b) { return a / b; }
+RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b) { return a > b ? a : b; }
+RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a) { return -a; }
+RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a) { return RTRI__MATH(fabs)(a); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(sign)(RTRI__VEC a) { return RTRI__FN(rtri__sign)(a); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b) { return a > b; }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(lt)(RTRI__VEC a, RTRI__VEC b) { return a < b; }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(ge)(RTRI__VEC a, RTRI__VEC b) { return a >= b; }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(le)(RTRI__VEC a, RTRI__VEC b) { return a <= b; }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b) { return a & b; }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b) { return a | b; }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b) { return (1 - a) & b; }
+RTRI__KERNEL void RTRI__OP(acc_start)(RTRI__ACC *acc) { acc->any = 0; }
+RTRI__KERNEL void RTRI__OP(acc_put)(RTRI__ACC *acc, size_t h, RTRI__VMASK ok)
 {
-    RTRI__TYPE(rtri__portable_mask_lane) any = 0;
-    unsigned bits = 0;
-    int i;
 #if RTRI__DOUBLE
-    for (i = 0; i < RTRI__STEP; i++) any = m.lane[i] > any ? m.lane[i] : any;
+    acc->lane[h] = ok ? 1 : 0;
 #else
-    for (i = 0; i < RTRI__STEP; i++) any |= m.lane[i];
+    acc->lane[h] = ok;
+    acc->any |= ok;
 #endif
-    if (any > 0)
-        for (i = 0; i < RTRI__STEP; i++) bits |= RTRI__CAST(unsigned, m.lane[i] != 0) << i;
+}
+RTRI__KERNEL unsigned RTRI__OP(acc_bits)(RTRI__ACC *acc)
+{
+    unsigned bits = 0;
+    int k;
+#if RTRI__DOUBLE
+    for (k = 0; k < RTRI__BLOCK_LANES; k++) acc->any = acc->lane[k] > acc->any ? acc->lane[k] : acc->any;
+#endif
+    if (acc->any > 0)
+        for (k = 0; k < RTRI__BLOCK_LANES; k++) bits |= RTRI__CAST(unsigned, acc->lane[k] != 0) << k;
     return bits;
 }
-#undef RTRI__PORTABLE_LANES
 #include RTRI__SELF
 #undef RTRI__VEC
 #undef RTRI__VMASK
+#undef RTRI__ACC
 #undef RTRI__STEP
 #undef RTRI__OP
-#undef RTRI__PORTABLE_STEP
 
 #if defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_NEON)
 /* simd: a step is two registers, every operation working on both, so their
@@ -1265,17 +1257,24 @@ RTRI__KERNEL RTRI__VEC RTRI__OP(sign)(RTRI__VEC a)
 {
     RTRI__SIMD_REGS_DO(RTRI__SIMD_OR(RTRI__SIMD_AND(a.reg[i], RTRI__SIMD_SET(RTRI__TO_REAL(-0.0))), RTRI__SIMD_SET(1)));
 }
-RTRI__KERNEL unsigned RTRI__OP(bits)(RTRI__VMASK m)
+/* a block's mask, bit k = lane k, gathered step by step */
+typedef struct RTRI__TYPE(rtri__simd_acc) {
+    unsigned bits;
+} RTRI__TYPE(rtri__simd_acc);
+#define RTRI__ACC RTRI__TYPE(rtri__simd_acc)
+RTRI__KERNEL void RTRI__OP(acc_start)(RTRI__ACC *acc) { acc->bits = 0; }
+RTRI__KERNEL void RTRI__OP(acc_put)(RTRI__ACC *acc, size_t h, RTRI__VMASK ok)
 {
-    unsigned bits = 0;
     int i;
-    for (i = 0; i < RTRI__SIMD_REGS; i++) bits |= RTRI__SIMD_BITS(m.reg[i]) << (i * RTRI__SIMD_REG_LANES);
-    return bits;
+    for (i = 0; i < RTRI__SIMD_REGS; i++)
+        acc->bits |= RTRI__SIMD_BITS(ok.reg[i]) << (h + RTRI__CAST(size_t, i * RTRI__SIMD_REG_LANES));
 }
+RTRI__KERNEL unsigned RTRI__OP(acc_bits)(RTRI__ACC *acc) { return acc->bits; }
 #undef RTRI__SIMD_REGS_DO
 #include RTRI__SELF
 #undef RTRI__VEC
 #undef RTRI__VMASK
+#undef RTRI__ACC
 #undef RTRI__STEP
 #undef RTRI__OP
 #undef RTRI__SIMD_REGS
@@ -1501,7 +1500,7 @@ inline RTRI__REAL hit_distance(const RTRI__TYPE(rtri_ray) &ray, const RTRI__TYPE
 
 #else
 /* ====== the block tests of one precision over one lane backend:
-   RTRI__VEC, RTRI__VMASK, RTRI__STEP, RTRI__OP(name) ====== */
+   RTRI__VEC, RTRI__VMASK, RTRI__ACC, RTRI__STEP, RTRI__OP(name) ====== */
 
 /* (ax*bx + ay*by) + az*bz, as rtri__dot */
 RTRI__KERNEL RTRI__VEC RTRI__OP(dot)(RTRI__VEC ax, RTRI__VEC ay, RTRI__VEC az, RTRI__VEC bx,
@@ -1530,8 +1529,9 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
     const RTRI__VEC dy = RTRI__OP(set)(ray->dir.y), dz = RTRI__OP(set)(ray->dir.z);
     const RTRI__VEC zero = RTRI__OP(set)(0), big = RTRI__OP(set)(RTRI__REAL_MAX);
     const RTRI__VEC tmin = RTRI__OP(set)(ray->tmin), tmax = RTRI__OP(set)(ray->tmax);
-    unsigned mask = 0;
+    RTRI__ACC acc;
     size_t h;
+    RTRI__OP(acc_start)(&acc);
     for (h = 0; h < w; h += RTRI__STEP) {
         const RTRI__REAL *c = b + h;
         RTRI__VEC v0x = RTRI__OP(load)(c), v0y = RTRI__OP(load)(c + w);
@@ -1563,9 +1563,9 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
         ok = RTRI__OP(and)(ok, RTRI__OP(gt)(tn, RTRI__OP(mul)(tmin, adet)));
         ok = RTRI__OP(and)(ok, RTRI__OP(lt)(tn, RTRI__OP(mul)(tmax, adet)));
         ok = RTRI__OP(cull)(ok, RTRI__OP(gt)(det, zero), cb, cf);
-        mask |= RTRI__OP(bits)(ok) << h;
+        RTRI__OP(acc_put)(&acc, h, ok);
     }
-    return mask;
+    return RTRI__OP(acc_bits)(&acc);
 }
 
 /* rtri_plane's arithmetic, operation for operation, on a PLANE block */
@@ -1578,8 +1578,9 @@ RTRI__KERNEL unsigned RTRI__OP(mask_plane)(const RTRI__REAL *b, const RTRI__TYPE
     const RTRI__VEC dy = RTRI__OP(set)(ray->dir.y), dz = RTRI__OP(set)(ray->dir.z);
     const RTRI__VEC zero = RTRI__OP(set)(0), one = RTRI__OP(set)(1);
     const RTRI__VEC tmin = RTRI__OP(set)(ray->tmin), tmax = RTRI__OP(set)(ray->tmax);
-    unsigned mask = 0;
+    RTRI__ACC acc;
     size_t h;
+    RTRI__OP(acc_start)(&acc);
     for (h = 0; h < w; h += RTRI__STEP) {
         const RTRI__REAL *c = b + h;
         RTRI__VEC nx = RTRI__OP(load)(c), ny = RTRI__OP(load)(c + w);
@@ -1602,9 +1603,9 @@ RTRI__KERNEL unsigned RTRI__OP(mask_plane)(const RTRI__REAL *b, const RTRI__TYPE
         ok = RTRI__OP(and)(ok, RTRI__OP(ge)(v, zero));
         ok = RTRI__OP(and)(ok, RTRI__OP(le)(RTRI__OP(add)(u, v), one));
         ok = RTRI__OP(cull)(ok, RTRI__OP(lt)(det, zero), cb, cf);
-        mask |= RTRI__OP(bits)(ok) << h;
+        RTRI__OP(acc_put)(&acc, h, ok);
     }
-    return mask;
+    return RTRI__OP(acc_bits)(&acc);
 }
 
 /* the ray of the watertight filter, broadcast */
@@ -1651,9 +1652,11 @@ RTRI__KERNEL unsigned RTRI__OP(mask_wt)(const RTRI__REAL *b, const RTRI__TYPE(rt
     const size_t w = RTRI__BLOCK_LANES;
     const RTRI__VEC gam = RTRI__OP(set)(RTRI__TO_REAL(80.0 * RTRI__UNIT_ROUNDOFF));
     const RTRI__VEC tiny = RTRI__OP(set)(16 * RTRI__REAL_TINY);
+    const RTRI__VMASK all = RTRI__OP(le)(gam, gam);
     RTRI__OP(wt_lanes_ray) r;
-    unsigned mask = 0;
+    RTRI__ACC acc;
     size_t h;
+    RTRI__OP(acc_start)(&acc);
     r.ox = RTRI__OP(set)(wr->ox);
     r.oy = RTRI__OP(set)(wr->oy);
     r.oz = RTRI__OP(set)(wr->oz);
@@ -1676,9 +1679,9 @@ RTRI__KERNEL unsigned RTRI__OP(mask_wt)(const RTRI__REAL *b, const RTRI__TYPE(rt
         neg = RTRI__OP(or)(RTRI__OP(or)(RTRI__OP(lt)(e0, nbound), RTRI__OP(lt)(e1, nbound)),
                            RTRI__OP(lt)(e2, nbound));
         /* keep unless an edge is surely positive and another surely negative */
-        mask |= (~RTRI__OP(bits)(RTRI__OP(and)(pos, neg)) & ((1u << RTRI__STEP) - 1u)) << h;
+        RTRI__OP(acc_put)(&acc, h, RTRI__OP(andnot)(RTRI__OP(and)(pos, neg), all));
     }
-    return mask;
+    return RTRI__OP(acc_bits)(&acc);
 }
 #endif /* the passes */
 
