@@ -244,17 +244,18 @@
 #define RTRI_VERSION_PATCH 0
 
 #include <float.h>
-#include <math.h>
-
 /* x87 excess precision (FLT_EVAL_METHOD 1 or 2, or TS 18661-3's 64, 128:
    float evaluated wider) rounds twice, which the float error bounds do not
    cover.  Allowed: 0; 16 and 32 (only _Float16 is widened: gcc with an
    AVX512-FP16 target); -1 (indeterminate, clang under some fast-math
-   modes: left to the -ffast-math warning). */
+   modes: left to the -ffast-math warning).  Before <math.h>, so that it is
+   the first error where a 32-bit libc is missing. */
 #if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0 && FLT_EVAL_METHOD != -1 && \
     FLT_EVAL_METHOD != 16 && FLT_EVAL_METHOD != 32
 #error "rtri.h needs FLT_EVAL_METHOD 0 (on 32-bit x86: -msse2 -mfpmath=sse)"
 #endif
+#include <math.h>
+
 
 /* see NUMERICAL CONTRACT: clang honours this under -ffp-contract=on */
 #if defined(__clang__)

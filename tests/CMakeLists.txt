@@ -98,6 +98,16 @@ if(_rtri_compilers)
            -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/compile_check.cmake)
 endif()
 
+# gdb, gcov and ctags see the header's function bodies line by line
+# (tests/compile/tools_check.sh; skipped where the tool is missing).
+if(NOT CMAKE_CROSSCOMPILING AND CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  foreach(tool gdb gcov ctags)
+    add_test(NAME header_${tool} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/compile/tools_check.sh ${tool}
+             ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/header_${tool})
+    set_tests_properties(header_${tool} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "CFLAGS=;LDFLAGS=")
+  endforeach()
+endif()
+
 # The three ways to consume rtri: copy the header, add_subdirectory, find_package.
 # (Host builds only: the consumers are built and run with the host's tools.)
 if(CMAKE_CROSSCOMPILING)

@@ -328,10 +328,9 @@ static void test_degenerate_nonfinite(void)
             if (fn(&r, A, B, C, 0, &h))
                 CHECK(hit_is_sane(&h), "%s: scale %g gives t=%g u=%g v=%g", nm, (double)s, (double)h.t, (double)h.u, (double)h.v);
             r = R(ray)(R(vec3)(-REAL_MAX, 0, 0), R(vec3)(REAL_MAX, 0, REAL_MAX));
+            /* a miss is fine; a hit must be sane */
             if (fn(&r, A, B, C, 0, &h))
                 CHECK(hit_is_sane(&h), "%s: huge ray gives t=%g", nm, (double)h.t);
-            else
-                CHECK(1, "no hit is fine");
         }
     }
     /* prepare reports degenerate and non-finite triangles */
