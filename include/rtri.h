@@ -1176,12 +1176,6 @@ typedef struct RTRI__TYPE(rtri__simd_vec) {
 #define RTRI__VMASK RTRI__TYPE(rtri__simd_vec) /* lanes of all ones or zeros */
 #define RTRI__STEP (RTRI__SIMD_REGS * RTRI__SIMD_REG_LANES)
 #define RTRI__OP(name) RTRI__FN(rtri__simd_##name)
-/* the loop of every operation, o.reg[i] = EXPR */
-#define RTRI__SIMD_REGS_DO(EXPR)                                              \
-    RTRI__VEC o;                                                              \
-    int i;                                                                    \
-    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = (EXPR);                  \
-    return o
 #if defined(RTRI__SIMD_AVX2)
 #define RTRI__SIMD_SET(x) RTRI__AVX(set1)(x)
 #define RTRI__SIMD_LOAD(p) RTRI__AVX(load)(p)
@@ -1237,26 +1231,126 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__neon_bits)(RTRI__TYPE(rtri__simd_reg) m)
 }
 #define RTRI__SIMD_BITS(a) RTRI__FN(rtri__neon_bits)(a)
 #endif
-RTRI__KERNEL RTRI__VEC RTRI__OP(set)(RTRI__REAL x) { RTRI__SIMD_REGS_DO(RTRI__SIMD_SET(x)); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(load)(const RTRI__REAL *p) { RTRI__SIMD_REGS_DO(RTRI__SIMD_LOAD(p + i * RTRI__SIMD_REG_LANES)); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(add)(RTRI__VEC a, RTRI__VEC b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_ADD(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(sub)(RTRI__VEC a, RTRI__VEC b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_SUB(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(mul)(RTRI__VEC a, RTRI__VEC b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_MUL(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(div)(RTRI__VEC a, RTRI__VEC b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_DIV(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_MAX(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_GT(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(lt)(RTRI__VEC a, RTRI__VEC b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_LT(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(ge)(RTRI__VEC a, RTRI__VEC b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_GE(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(le)(RTRI__VEC a, RTRI__VEC b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_LE(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_AND(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_OR(a.reg[i], b.reg[i])); }
-RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b) { RTRI__SIMD_REGS_DO(RTRI__SIMD_ANDNOT(a.reg[i], b.reg[i])); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(set)(RTRI__REAL x)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_SET(x);
+    return o;
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(load)(const RTRI__REAL *p)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_LOAD(p + i * RTRI__SIMD_REG_LANES);
+    return o;
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(add)(RTRI__VEC a, RTRI__VEC b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_ADD(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(sub)(RTRI__VEC a, RTRI__VEC b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_SUB(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(mul)(RTRI__VEC a, RTRI__VEC b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_MUL(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(div)(RTRI__VEC a, RTRI__VEC b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_DIV(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_MAX(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_GT(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VMASK RTRI__OP(lt)(RTRI__VEC a, RTRI__VEC b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_LT(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VMASK RTRI__OP(ge)(RTRI__VEC a, RTRI__VEC b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_GE(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VMASK RTRI__OP(le)(RTRI__VEC a, RTRI__VEC b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_LE(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_AND(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_OR(a.reg[i], b.reg[i]);
+    return o;
+}
+RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_ANDNOT(a.reg[i], b.reg[i]);
+    return o;
+}
 /* the sign bit: -x, |x| and copysign(1, x) as bit operations */
-RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a) { RTRI__SIMD_REGS_DO(RTRI__SIMD_XOR(a.reg[i], RTRI__SIMD_SET(RTRI__TO_REAL(-0.0)))); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a) { RTRI__SIMD_REGS_DO(RTRI__SIMD_ANDNOT(RTRI__SIMD_SET(RTRI__TO_REAL(-0.0)), a.reg[i])); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_XOR(a.reg[i], RTRI__SIMD_SET(RTRI__TO_REAL(-0.0)));
+    return o;
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_ANDNOT(RTRI__SIMD_SET(RTRI__TO_REAL(-0.0)), a.reg[i]);
+    return o;
+}
 RTRI__KERNEL RTRI__VEC RTRI__OP(sign)(RTRI__VEC a)
 {
-    RTRI__SIMD_REGS_DO(RTRI__SIMD_OR(RTRI__SIMD_AND(a.reg[i], RTRI__SIMD_SET(RTRI__TO_REAL(-0.0))), RTRI__SIMD_SET(1)));
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++)
+        o.reg[i] = RTRI__SIMD_OR(RTRI__SIMD_AND(a.reg[i], RTRI__SIMD_SET(RTRI__TO_REAL(-0.0))), RTRI__SIMD_SET(1));
+    return o;
 }
 /* a block's mask, bit k = lane k, gathered step by step */
 typedef struct RTRI__TYPE(rtri__simd_acc) {
@@ -1271,7 +1365,6 @@ RTRI__KERNEL void RTRI__OP(acc_put)(RTRI__ACC *acc, size_t h, RTRI__VMASK ok)
         acc->bits |= RTRI__SIMD_BITS(ok.reg[i]) << (h + RTRI__CAST(size_t, i * RTRI__SIMD_REG_LANES));
 }
 RTRI__KERNEL unsigned RTRI__OP(acc_bits)(RTRI__ACC *acc) { return acc->bits; }
-#undef RTRI__SIMD_REGS_DO
 #include RTRI__SELF
 #undef RTRI__VEC
 #undef RTRI__VMASK
