@@ -151,8 +151,9 @@
      rtri_vec3f rtri_vec3_f(float x, float y, float z);
      rtri_rayf rtri_ray_f(rtri_vec3f org, rtri_vec3f dir);   tmin 0, tmax inf
 
-     Every name above exists with _d (types: d) for double.  All functions
-     allocate nothing and touch no global state: thread-safe.
+     Every name above exists with _d (types: d) for double.  These
+     allocate nothing; no function of rtri.h touches global state, so all
+     are thread-safe.
 
      C++ and GLM: in C++ the same header also offers overloads in namespace
      rtri taking glm::vec3 or glm::dvec3 when GLM is visible (see
@@ -1226,7 +1227,7 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__neon_bits)(RTRI__TYPE(rtri__simd_reg) m)
     return RTRI__CAST(unsigned, vaddvq_u64(vandq_u64(RTRI__NEON_AS_BITS(m), vld1q_u64(bit))));
 #else
     static const uint32_t bit[4] = {1, 2, 4, 8};
-    return RTRI__CAST(unsigned, vaddvq_u32(vandq_u32(RTRI__NEON_AS_BITS(m), vld1q_u32(bit))));
+    return vaddvq_u32(vandq_u32(RTRI__NEON_AS_BITS(m), vld1q_u32(bit))); /* uint32_t: no cast (-Wuseless-cast) */
 #endif
 }
 #define RTRI__SIMD_BITS(a) RTRI__FN(rtri__neon_bits)(a)
