@@ -42,7 +42,7 @@ foreach(p f d)
 endforeach()
 
 # Further suites (accuracy, fuzz, batch, loaders, consume) live in their own folders.
-foreach(sub accuracy fuzz batch loaders consume)
+foreach(sub accuracy fuzz batch loaders consume bvh)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
@@ -96,4 +96,14 @@ if(_rtri_compilers)
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compile_check "-DCOMPILERS=${_rtri_compilers_arg}"
            -DGLM_OK=${_glm_ok} ${_rtri_cc_cross}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/compile_check.cmake)
+endif()
+
+# gdb, gcov and ctags see the header's function bodies line by line
+# (tests/compile/tools_check.sh; skipped where the tool is missing).
+if(NOT CMAKE_CROSSCOMPILING AND CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  foreach(tool gdb gcov ctags)
+    add_test(NAME header_${tool} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/compile/tools_check.sh ${tool}
+             ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/header_${tool})
+    set_tests_properties(header_${tool} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "CFLAGS=;LDFLAGS=")
+  endforeach()
 endif()

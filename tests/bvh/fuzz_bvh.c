@@ -30,9 +30,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include "rtri.h"
-#if defined(RTRI_TEST_BVH_DRAFT)
-#include "rtri_bvh_draft.h"
-#endif
 
 typedef struct fz_reader {
     const uint8_t *data;

@@ -13,9 +13,6 @@
 #include <string.h>
 #include "rtri.h"
 #include "rtri_test.h"
-#if defined(RTRI_TEST_BVH_DRAFT)
-#include "rtri_bvh_draft.h"
-#endif
 #include "../../tools/mesh.h"
 #include "../../tools/gen_mesh.h"
 #if defined(RTRI_TEST_THREADS)
