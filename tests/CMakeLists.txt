@@ -47,6 +47,9 @@ foreach(sub accuracy fuzz batch loaders)
     add_subdirectory(${sub})
   endif()
 endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exact/CMakeLists.txt) # issue 11
+  add_subdirectory(exact)
+endif()
 
 # The GLM overloads, against the C routines.
 if(glm_FOUND)

@@ -373,7 +373,7 @@ static void zdot(mpz_t r, mpz_t *a, mpz_t *b)
 
 static void load_tri(const ref *R, size_t t)
 {
-    int k;
+    size_t k;
     for (k = 0; k < 3; k++) {
         mpz_set(A[k], R->V[3 * R->m->t[3 * t] + k]);
         mpz_set(B[k], R->V[3 * R->m->t[3 * t + 1] + k]);
@@ -472,8 +472,7 @@ static int zray_meets_segment(mpz_t *x, mpz_t *y)
 
 static int ref_on_surface(const ref *R, const double *p)
 {
-    size_t t;
-    int k;
+    size_t t, k;
     for (t = 0; t < R->m->nt; t++) {
         int in = 1;
         for (k = 0; k < 3; k++)
@@ -691,7 +690,9 @@ static void run_mesh(const mesh *m, size_t per_family)
     int f, S = -100000;
     ref R;
     rtri_mesh_report rep;
-    int rc = rtri_mesh_check(m->t, 0, m->nt, m->nv, NULL, 0, &rep);
+    int rc;
+    memset(&rep, 0, sizeof rep);
+    rc = rtri_mesh_check(m->t, 0, m->nt, m->nv, NULL, 0, &rep);
     printf("%s: %zu vertices, %zu triangles; mesh check: %s, %zu edges, %zu degenerate\n", m->name,
            m->nv, m->nt, rc == 0 && rep.closed ? "closed" : "NOT closed", rep.edges,
            rep.degenerate_tris);

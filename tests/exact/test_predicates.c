@@ -12,7 +12,7 @@
    the subnormal range and to 2^900).
 
    Usage: test_predicates [scale]   (cases per family = 20000 * scale; the
-   default suite runs scale 5, RTRI_LONG_TESTS 100) */
+   default suite runs scale 2, RTRI_LONG_TESTS 100) */
 #include <rtri.h>
 #include "../../include/rtri_exact_draft.h"
 

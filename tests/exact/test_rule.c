@@ -1,0 +1,299 @@
+/* test_rule.c - unit tests of the tie-break rule and of rtri_mesh_check
+   (no GMP needed).  Every expected value follows from the construction:
+   a ray through an edge shared by two consistently oriented triangles
+   crosses exactly one; through a vertex, exactly one triangle of the fan;
+   through a fold seen edge-on, both or neither (winding 0); the same with
+   -0.0 in place of 0.0; mesh check counts on closed meshes, a removed
+   triangle, a flipped one, a non-manifold fin and a repeated-index
+   triangle. */
+#include <rtri.h>
+#include "../../include/rtri_exact_draft.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int failures = 0;
+#define CHECK(cond, ...)                                                      \
+    do {                                                                      \
+        if (!(cond)) {                                                        \
+            printf("FAIL line %d: ", __LINE__);                               \
+            printf(__VA_ARGS__);                                              \
+            printf("\n");                                                     \
+            failures++;                                                       \
+        }                                                                     \
+    } while (0)
+
+/* sum over the triangles of rtri__cross_axis_d: crossings and winding */
+static void cross_all(const double *v, const unsigned *t, int nt, const double *p, int axis,
+                      int *count, int *wind, int *on)
+{
+    int i;
+    *count = *wind = *on = 0;
+    for (i = 0; i < nt; i++) {
+        int r = rtri__cross_axis_d(p, axis, v + 3 * t[3 * i], v + 3 * t[3 * i + 1],
+                                   v + 3 * t[3 * i + 2]);
+        if (r == RTRI_ON_SURFACE) (*on)++;
+        else if (r) {
+            (*count)++;
+            *wind += r;
+        }
+    }
+}
+
+/* permutes coordinates so that the plane-z construction faces `axis` */
+static void place(double *dst, const double *src, int n, int axis)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        double x = src[3 * i], y = src[3 * i + 1], z = src[3 * i + 2];
+        dst[3 * i + axis] = z;
+        dst[3 * i + (axis + 1) % 3] = x;
+        dst[3 * i + (axis + 2) % 3] = y;
+    }
+}
+
+static void test_shared_edge(double zero)
+{
+    /* unit square in the plane "z" = 0, split along its diagonal (0,0)-(1,1) */
+    double sq[12] = {zero, zero, zero, 1, zero, zero, 1, 1, zero, zero, 1, zero};
+    unsigned t[6] = {0, 1, 2, 0, 2, 3}, tf[6] = {0, 2, 1, 0, 3, 2};
+    double pts[5][2] = {{0.5, 0.5}, {0.25, 0.25}, {0.75, 0.75}, {0.5, zero}, {1, 0.5}};
+    int axis, k, flip;
+    for (axis = 0; axis < 3; axis++)
+        for (flip = 0; flip < 2; flip++)
+            for (k = 0; k < 5; k++) {
+                double v[12], p[3], q[3] = {pts[k][0], pts[k][1], -2.0};
+                int c, w, on;
+                place(v, sq, 4, axis);
+                place(p, q, 1, axis);
+                cross_all(v, flip ? tf : t, 2, p, axis, &c, &w, &on);
+                /* the interior diagonal: exactly one; an outer edge point:
+                   one or none would both be fine for an open square, but a
+                   lone square's boundary point (0.5, 0) and (1, 0.5) must
+                   give the same answer as the perturbed point: either way
+                   at most one, and the winding matches the facing */
+                if (k < 3) CHECK(c == 1 && on == 0, "shared edge axis %d flip %d point %d: %d crossings", axis, flip, k, c);
+                else CHECK(c <= 1 && on == 0, "outer edge axis %d point %d: %d crossings", axis, k, c);
+                if (c == 1) CHECK(w == (flip ? -1 : 1), "winding %d", w);
+                /* behind the square: nothing; on it: on-surface */
+                q[2] = 2.0;
+                place(p, q, 1, axis);
+                cross_all(v, flip ? tf : t, 2, p, axis, &c, &w, &on);
+                CHECK(c == 0 && on == 0, "behind: %d crossings", c);
+                q[2] = zero;
+                place(p, q, 1, axis);
+                cross_all(v, flip ? tf : t, 2, p, axis, &c, &w, &on);
+                CHECK(on >= 1, "on the square: on = %d", on);
+            }
+}
+
+static void test_fan(void)
+{
+    /* a cone of 7 triangles around the apex (0, 0, 1), base ring in z = 0,
+       and a flat fan of 5 around (0, 0, 0); the ray along z through the
+       centre meets exactly one triangle of each */
+    double v[3 * 8];
+    unsigned t[3 * 7];
+    int n, i, axis, c, w, on, sheet;
+    for (sheet = 0; sheet < 2; sheet++) {
+        double src[3 * 8];
+        n = sheet ? 5 : 7;
+        src[0] = 0;
+        src[1] = 0;
+        src[2] = sheet ? 0 : 1;
+        for (i = 0; i < n; i++) {
+            double a = 6.283185307179586 * i / n + 0.1;
+            src[3 + 3 * i] = (double)(float)cos(a);
+            src[4 + 3 * i] = (double)(float)sin(a);
+            src[5 + 3 * i] = 0;
+            t[3 * i] = 0;
+            t[3 * i + 1] = (unsigned)(1 + i);
+            t[3 * i + 2] = (unsigned)(1 + (i + 1) % n);
+        }
+        for (axis = 0; axis < 3; axis++) {
+            double p[3], q[3] = {0, 0, -3};
+            place(v, src, n + 1, axis);
+            place(p, q, 1, axis);
+            cross_all(v, t, n, p, axis, &c, &w, &on);
+            CHECK(c == 1 && w == 1 && on == 0, "fan %d axis %d: %d crossings, winding %d", sheet, axis, c, w);
+            /* reversed orientation: one front-facing crossing */
+            for (i = 0; i < n; i++) {
+                unsigned s = t[3 * i + 1];
+                t[3 * i + 1] = t[3 * i + 2];
+                t[3 * i + 2] = s;
+            }
+            cross_all(v, t, n, p, axis, &c, &w, &on);
+            CHECK(c == 1 && w == -1, "reversed fan %d axis %d: %d crossings, winding %d", sheet, axis, c, w);
+            for (i = 0; i < n; i++) {
+                unsigned s = t[3 * i + 1];
+                t[3 * i + 1] = t[3 * i + 2];
+                t[3 * i + 2] = s;
+            }
+            /* the apex itself is on the surface */
+            q[2] = src[2];
+            place(p, q, 1, axis);
+            cross_all(v, t, n, p, axis, &c, &w, &on);
+            CHECK(on == n, "apex: on = %d of %d", on, n);
+        }
+    }
+}
+
+static void test_fold(double zero)
+{
+    /* two triangles sharing the edge (0,0,0)-(0,1,0), both on the side
+       x > 0 as seen along z (a ridge, consistently oriented): a ray along z
+       through the edge crosses both or neither, winding 0 */
+    double src[12] = {zero, zero, zero, zero, 1, zero, 1, 0.5, 1, 1, 0.5, -1};
+    unsigned t[6] = {0, 1, 2, 1, 0, 3};
+    double ys[3] = {0.5, 0.25, 0.9};
+    int axis, k, c, w, on, mirror;
+    for (mirror = 0; mirror < 2; mirror++)
+        for (axis = 0; axis < 3; axis++)
+            for (k = 0; k < 3; k++) {
+                double v[12], p[3], q[3] = {zero, ys[k], -5}, s2[12];
+                memcpy(s2, src, sizeof s2);
+                if (mirror) s2[6] = s2[9] = -1; /* ridge on the side x < 0 */
+                place(v, s2, 4, axis);
+                place(p, q, 1, axis);
+                cross_all(v, t, 2, p, axis, &c, &w, &on);
+                CHECK((c == 0 || c == 2) && w == 0 && on == 0,
+                      "fold mirror %d axis %d y %g: %d crossings, winding %d", mirror, axis, ys[k], c, w);
+            }
+}
+
+static void test_degenerate(void)
+{
+    /* zero-area triangles are never crossed: collinear distinct vertices,
+       a repeated vertex; but a point on them is on the surface */
+    double v[12] = {0, 0, 0, 1, 1, 0, 2, 2, 0, 0, 0, 0};
+    double p[3] = {1, 1, -1}, q[3] = {1, 1, 0}, r[3] = {0.5, 0.5, 0};
+    int axis;
+    for (axis = 0; axis < 3; axis++) {
+        CHECK(rtri__cross_axis_d(p, axis, v, v + 3, v + 6) == 0, "collinear crossed, axis %d", axis);
+        CHECK(rtri__cross_axis_d(q, axis, v, v + 3, v + 6) == RTRI_ON_SURFACE, "on collinear, axis %d", axis);
+        CHECK(rtri__cross_axis_d(r, axis, v, v + 3, v + 9) == RTRI_ON_SURFACE, "on repeated, axis %d", axis);
+        CHECK(rtri__cross_axis_d(p, axis, v, v + 6, v + 9) == 0, "repeated crossed, axis %d", axis);
+    }
+    CHECK(rtri__cross_axis_d(p, 2, v, v + 3, v + 6) == 0, "collinear crossed along z");
+}
+
+static void test_box_inside(void)
+{
+    /* box [0,2]^3: points exactly behind vertices, edges and faces along
+       each axis; inside iff the strict interior */
+    static const double bv[24] = {0, 0, 0, 2, 0, 0, 0, 2, 0, 2, 2, 0, 0, 0, 2, 2, 0, 2, 0, 2, 2, 2, 2, 2};
+    static const unsigned bt[36] = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                                    2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+    float bf[24];
+    int x, y, z, i;
+    for (i = 0; i < 24; i++) bf[i] = (float)bv[i];
+    for (x = -1; x <= 3; x++)
+        for (y = -1; y <= 3; y++)
+            for (z = -1; z <= 3; z++) {
+                double p[3] = {x, y, z};
+                float pf[3] = {(float)x, (float)y, (float)z};
+                int out = x < 0 || x > 2 || y < 0 || y > 2 || z < 0 || z > 2;
+                int on = !out && (x == 0 || x == 2 || y == 0 || y == 2 || z == 0 || z == 2);
+                int want = out ? 0 : on ? RTRI_ON_SURFACE : 1, w = 0, a;
+                CHECK(rtri_inside_brute_d(bv, 8, bt, 12, p) == want, "box (%d,%d,%d)", x, y, z);
+                CHECK(rtri_winding_brute_f(bf, 8, bt, 12, pf, &w) == want && (want == 2 || w == want),
+                      "box f (%d,%d,%d)", x, y, z);
+                for (a = 0; a < 3; a++) {
+                    size_t c;
+                    int ww = 0;
+                    CHECK(rtri__brute(bv, NULL, 8, bt, 12, p, a, &c, &ww) == want,
+                          "box axis %d (%d,%d,%d)", a, x, y, z);
+                }
+            }
+    /* bad input */
+    {
+        double p[3] = {1, 1, 1}, pn[3] = {1, NAN, 1};
+        unsigned bad[3] = {0, 1, 8};
+        CHECK(rtri_inside_brute_d(bv, 8, bad, 1, p) == RTRI_INSIDE_EINPUT, "bad index");
+        CHECK(rtri_inside_brute_d(bv, 8, bt, 12, pn) == RTRI_INSIDE_EINPUT, "NaN point");
+        CHECK(rtri_inside_brute_d(bv, 8, bt, 0, p) == 0, "empty mesh");
+    }
+}
+
+static void test_mesh_check(void)
+{
+    static const unsigned bt[36] = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                                    2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+    unsigned t[3 * 16], strided[4 * 12];
+    rtri_mesh_report r;
+    unsigned char buf[3 * 16 * 12 + 64];
+    int rc, i;
+
+    rc = rtri_mesh_check(bt, 0, 12, 8, NULL, 0, &r);
+    CHECK(rc == RTRI_MESH_OK && r.closed && r.parity_ok && r.winding_ok && r.edges == 18 &&
+              r.boundary_edges == 0 && r.nonmanifold_edges == 0 && r.inconsistent_edges == 0 &&
+              r.degenerate_tris == 0,
+          "closed box: rc %d closed %d edges %zu", rc, r.closed, r.edges);
+    /* caller memory at an odd address, and a stride of 4 indices */
+    for (i = 0; i < 12; i++) {
+        memcpy(strided + 4 * i, bt + 3 * i, 3 * sizeof(unsigned));
+        strided[4 * i + 3] = 12345;
+    }
+    CHECK(rtri_mesh_check_bytes(12) + 1 <= sizeof buf, "buffer size");
+    rc = rtri_mesh_check(strided, 4 * sizeof(unsigned), 12, 8, buf + 1, rtri_mesh_check_bytes(12), &r);
+    CHECK(rc == RTRI_MESH_OK && r.closed && r.edges == 18, "strided, caller memory: rc %d", rc);
+    rc = rtri_mesh_check(bt, 0, 12, 8, buf, rtri_mesh_check_bytes(12) - 1, &r);
+    CHECK(rc == RTRI_MESH_ESPACE, "small memory: rc %d", rc);
+    rc = rtri_mesh_check(bt, 0, 12, 7, NULL, 0, &r);
+    CHECK(rc == RTRI_MESH_EINDEX, "index range: rc %d", rc);
+    rc = rtri_mesh_check(bt, 2, 12, 8, NULL, 0, &r);
+    CHECK(rc == RTRI_MESH_EARG, "stride: rc %d", rc);
+    CHECK(rtri_mesh_check(NULL, 0, 12, 8, NULL, 0, &r) == RTRI_MESH_EARG, "NULL idx");
+
+    /* one triangle removed: its 3 edges become boundary edges */
+    rc = rtri_mesh_check(bt + 3, 0, 11, 8, NULL, 0, &r);
+    CHECK(rc == 0 && !r.closed && !r.parity_ok && !r.winding_ok && r.boundary_edges == 3 &&
+              r.odd_edges == 3 && r.edges == 18,
+          "removed: boundary %zu", r.boundary_edges);
+    /* one flipped: its 3 edges are used twice in the same direction */
+    memcpy(t, bt, sizeof bt);
+    t[1] = 3;
+    t[2] = 2;
+    rc = rtri_mesh_check(t, 0, 12, 8, NULL, 0, &r);
+    CHECK(rc == 0 && !r.closed && r.parity_ok && !r.winding_ok && r.inconsistent_edges == 3 &&
+              r.boundary_edges == 0 && r.unbalanced_edges == 3,
+          "flipped: inconsistent %zu", r.inconsistent_edges);
+    /* a fin on edge 0-3: (0, 3, 8) adds one use to 0-3 and two boundary edges */
+    memcpy(t, bt, sizeof bt);
+    t[36] = 0;
+    t[37] = 3;
+    t[38] = 8;
+    rc = rtri_mesh_check(t, 0, 13, 9, NULL, 0, &r);
+    CHECK(rc == 0 && !r.closed && r.nonmanifold_edges == 1 && r.boundary_edges == 2 &&
+              r.odd_edges == 3,
+          "fin: nonmanifold %zu boundary %zu", r.nonmanifold_edges, r.boundary_edges);
+    /* two fins on it, opposite ways, closed up: used 4 times, balanced */
+    memcpy(t, bt, sizeof bt);
+    t[36] = 0; t[37] = 3; t[38] = 8;
+    t[39] = 3; t[40] = 0; t[41] = 8;
+    rc = rtri_mesh_check(t, 0, 14, 9, NULL, 0, &r);
+    CHECK(rc == 0 && !r.closed && r.nonmanifold_edges == 1 && r.parity_ok && r.winding_ok,
+          "double fin: nonmanifold %zu parity %d winding %d", r.nonmanifold_edges, r.parity_ok, r.winding_ok);
+    /* repeated index: skipped, reported */
+    memcpy(t, bt, sizeof bt);
+    t[36] = 5; t[37] = 5; t[38] = 1;
+    rc = rtri_mesh_check(t, 0, 13, 8, NULL, 0, &r);
+    CHECK(rc == 0 && r.closed && r.degenerate_tris == 1, "repeated index: degenerate %zu", r.degenerate_tris);
+    rc = rtri_mesh_check(t, 0, 0, 8, NULL, 0, &r);
+    CHECK(rc == 0 && r.closed && r.edges == 0, "empty mesh: rc %d", rc);
+}
+
+int main(void)
+{
+    test_shared_edge(0.0);
+    test_shared_edge(-0.0);
+    test_fan();
+    test_fold(0.0);
+    test_fold(-0.0);
+    test_degenerate();
+    test_box_inside();
+    test_mesh_check();
+    printf("%s: %d failures\n", failures ? "FAIL" : "ok", failures);
+    return failures ? 1 : 0;
+}
