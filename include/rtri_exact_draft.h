@@ -364,6 +364,19 @@ RTRI_DEF int rtri__exp_range(const double *v, int n, int *lo, int *hi)
     return any;
 }
 
+/* 1 when every value is 0 or lo <= |v| < hi: then the expansions need no
+   scaling (comparisons only: frexp and ldexp are library calls that would
+   cost more than the exact sum itself) */
+RTRI_DEF int rtri__in_range(const double *v, int n, double lo, double hi)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        double a = fabs(v[i]);
+        if (a != 0.0 && !(a >= lo && a < hi)) return 0;
+    }
+    return 1;
+}
+
 /* ---- orient2d ---- */
 
 /* exact sign of (a - c) x (b - c), without the fast path */
@@ -376,22 +389,25 @@ RTRI_DEF int rtri__orient2d_exact(double ax, double ay, double bx, double by,
     int lo = 0, hi = 0, i, n = 0;
     double dx1, dx2, dy1, dy2, t1, t2, t3, t4;
     v[0] = ax; v[1] = ay; v[2] = bx; v[3] = by; v[4] = cx; v[5] = cy;
-    if (!rtri__exp_range(v, 6, &lo, &hi)) return 0;
-    if (hi - lo > 984) {
-        /* products of two could not all be exact in double: wide sum of
-           the six monomials a x b + b x c + c x a */
-        n = rtri__wide_grow_prod(w, n, 1.0, ax, by, NULL);
-        n = rtri__wide_grow_prod(w, n, -1.0, ay, bx, NULL);
-        n = rtri__wide_grow_prod(w, n, 1.0, bx, cy, NULL);
-        n = rtri__wide_grow_prod(w, n, -1.0, by, cx, NULL);
-        n = rtri__wide_grow_prod(w, n, 1.0, cx, ay, NULL);
-        n = rtri__wide_grow_prod(w, n, -1.0, cy, ax, NULL);
-        return rtri__wide_sign(w, n);
+    /* 1e-145 > 2^-484 and 1e150 < 2^500: the conditions below hold as is */
+    if (!rtri__in_range(v, 6, 1e-145, 1e150)) {
+        if (!rtri__exp_range(v, 6, &lo, &hi)) return 0;
+        if (hi - lo > 984) {
+            /* products of two could not all be exact in double: wide sum of
+               the six monomials a x b + b x c + c x a */
+            n = rtri__wide_grow_prod(w, n, 1.0, ax, by, NULL);
+            n = rtri__wide_grow_prod(w, n, -1.0, ay, bx, NULL);
+            n = rtri__wide_grow_prod(w, n, 1.0, bx, cy, NULL);
+            n = rtri__wide_grow_prod(w, n, -1.0, by, cx, NULL);
+            n = rtri__wide_grow_prod(w, n, 1.0, cx, ay, NULL);
+            n = rtri__wide_grow_prod(w, n, -1.0, cy, ax, NULL);
+            return rtri__wide_sign(w, n);
+        }
+        /* scale so |v| < 2^500: products < 2^1000, and every value's lowest bit
+           (>= 2^(lo - 53) before scaling) is >= 2^-537, so products' bits are
+           >= 2^-1074: two-products and sums are exact */
+        for (i = 0; i < 6; i++) v[i] = ldexp(v[i], 500 - hi);
     }
-    /* scale so |v| < 2^500: products < 2^1000, and every value's lowest bit
-       (>= 2^(lo - 53) before scaling) is >= 2^-537, so products' bits are
-       >= 2^-1074: two-products and sums are exact */
-    for (i = 0; i < 6; i++) v[i] = ldexp(v[i], 500 - hi);
     /* differences first: when they are exact (common), two products */
     rtri__two_sum(v[0], -v[4], &dx1, &t1);
     rtri__two_sum(v[1], -v[5], &dy1, &t2);
@@ -423,9 +439,11 @@ RTRI_DEF int rtri__orient2d_exact(double ax, double ay, double bx, double by,
    the computed one (5 roundings) by at most (1-u)^-8: (8 + 256u)u. */
 #define RTRI__O3_BOUND ((8.0 + 256.0 * (DBL_EPSILON * 0.5)) * (DBL_EPSILON * 0.5))
 /* an underflowing product errs by up to 2^-1075 absolute, not relative;
-   2^-1060 per unit of the factors it is multiplied by afterwards covers the
-   few such errors (differences and sums of subnormals are exact) */
-#define RTRI__TINY (DBL_MIN / 274877906944.0) /* 2^-1060 */
+   DBL_MIN = 2^-1022 per unit of the factors it is multiplied by afterwards
+   covers the few such errors (differences and sums of subnormals are
+   exact).  A normal number: a subnormal operand would cost a microcode
+   assist (about 100 cycles on Intel) on every call. */
+#define RTRI__TINY DBL_MIN
 
 RTRI_DEF int rtri__orient2d(double ax, double ay, double bx, double by,
                             double cx, double cy)
@@ -452,21 +470,24 @@ RTRI_DEF int rtri__orient3d_exact(const double *a, const double *b,
         v[6 + i] = c[i];
         v[9 + i] = d[i];
     }
-    if (!rtri__exp_range(v, 12, &lo, &hi)) return 0;
-    if (hi - lo > 640) {
-        /* the 24 monomials of det[a 1; b 1; c 1; d 1] with an unbounded
-           exponent: 96 components at most */
-        rtri__wide w[100];
-        n = rtri__wide_det3(w, n, -1.0, b, c, d);
-        n = rtri__wide_det3(w, n, 1.0, a, c, d);
-        n = rtri__wide_det3(w, n, -1.0, a, b, d);
-        n = rtri__wide_det3(w, n, 1.0, a, b, c);
-        return rtri__wide_sign(w, n);
+    /* 1e-91 > 2^-305 and 1e100 < 2^335: the conditions below hold as is */
+    if (!rtri__in_range(v, 12, 1e-91, 1e100)) {
+        if (!rtri__exp_range(v, 12, &lo, &hi)) return 0;
+        if (hi - lo > 640) {
+            /* the 24 monomials of det[a 1; b 1; c 1; d 1] with an unbounded
+               exponent: 96 components at most */
+            rtri__wide w[100];
+            n = rtri__wide_det3(w, n, -1.0, b, c, d);
+            n = rtri__wide_det3(w, n, 1.0, a, c, d);
+            n = rtri__wide_det3(w, n, -1.0, a, b, d);
+            n = rtri__wide_det3(w, n, 1.0, a, b, c);
+            return rtri__wide_sign(w, n);
+        }
+        /* scale so |v| < 2^335: triple products < 2^1005, 96 of them sum below
+           2^1012; lowest bits >= 2^(lo - 53 + 335 - hi) >= 2^-358, so triple
+           products have no bits below 2^-1074 */
+        for (i = 0; i < 12; i++) v[i] = ldexp(v[i], 335 - hi);
     }
-    /* scale so |v| < 2^335: triple products < 2^1005, 96 of them sum below
-       2^1012; lowest bits >= 2^(lo - 53 + 335 - hi) >= 2^-358, so triple
-       products have no bits below 2^-1074 */
-    for (i = 0; i < 12; i++) v[i] = ldexp(v[i], 335 - hi);
     for (i = 0; i < 3; i++) {
         double t;
         rtri__two_sum(v[i], -v[9 + i], &ad[i], &t);
