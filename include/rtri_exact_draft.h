@@ -660,26 +660,30 @@ RTRI_DEF void rtri__to_d3(const float *f, double *d)
     d[2] = RTRI__XCAST(double, f[2]);
 }
 
+/* the four points of an _f call in double (exact) */
+RTRI_DEF void rtri__to_d4(const float *p, const float *a, const float *b,
+                          const float *c, double d[4][3])
+{
+    rtri__to_d3(p, d[0]);
+    rtri__to_d3(a, d[1]);
+    rtri__to_d3(b, d[2]);
+    rtri__to_d3(c, d[3]);
+}
+
 RTRI_DEF int rtri__cross_axis_f(const float p[3], int axis, const float a[3],
                                 const float b[3], const float c[3])
 {
-    double pd[3], ad[3], bd[3], cd[3];
-    rtri__to_d3(p, pd);
-    rtri__to_d3(a, ad);
-    rtri__to_d3(b, bd);
-    rtri__to_d3(c, cd);
-    return rtri__cross_axis_d(pd, axis, ad, bd, cd);
+    double d[4][3];
+    rtri__to_d4(p, a, b, c, d);
+    return rtri__cross_axis_d(d[0], axis, d[1], d[2], d[3]);
 }
 
 RTRI_DEF int rtri__cross_bbox_f(const float p[3], int axis, const float a[3],
                                 const float b[3], const float c[3])
 {
-    double pd[3], ad[3], bd[3], cd[3];
-    rtri__to_d3(p, pd);
-    rtri__to_d3(a, ad);
-    rtri__to_d3(b, bd);
-    rtri__to_d3(c, cd);
-    return rtri__cross_bbox_d(pd, axis, ad, bd, cd);
+    double d[4][3];
+    rtri__to_d4(p, a, b, c, d);
+    return rtri__cross_bbox_d(d[0], axis, d[1], d[2], d[3]);
 }
 
 /* ---- brute-force point in mesh ---- */

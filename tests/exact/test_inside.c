@@ -43,17 +43,7 @@
 
 #include "../../tools/mesh.h"
 
-static uint64_t rng_state = 0x853c49e6748fea9bull;
-static uint64_t rnd(void)
-{
-    uint64_t x = rng_state;
-    x ^= x >> 12;
-    x ^= x << 25;
-    x ^= x >> 27;
-    rng_state = x;
-    return x * 0x2545f4914f6cdd1dull;
-}
-static double unif(void) { return (double)(rnd() >> 11) / 9007199254740992.0; }
+#include "exact_rng.h"
 static long rint_in(long lo, long hi) { return lo + (long)(rnd() % (uint64_t)(hi - lo + 1)); }
 
 /* ---- meshes ---- */
@@ -783,6 +773,7 @@ int main(int argc, char **argv)
     size_t per = 0;
     int k;
     mesh m;
+    rng_state = 0x853c49e6748fea9bull;
     if (env) scale = atol(env);
     per = (size_t)(150 * scale);
     for (k = 0; k < 3; k++) {

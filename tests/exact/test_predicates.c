@@ -23,17 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
-static uint64_t rnd(void)
-{
-    uint64_t x = rng_state;
-    x ^= x >> 12;
-    x ^= x << 25;
-    x ^= x >> 27;
-    rng_state = x;
-    return x * 0x2545f4914f6cdd1dull;
-}
-static double unif(void) { return (double)(rnd() >> 11) / 9007199254740992.0; } /* [0,1) */
+#include "exact_rng.h"
 static double sym(void) { return 2.0 * unif() - 1.0; }
 static int rint_in(int lo, int hi) { return lo + (int)(rnd() % (uint64_t)(hi - lo + 1)); }
 
