@@ -6,6 +6,12 @@
 
 #include <cstdio>
 
+// no private macro of the draft is left defined
+#if defined(RTRI__XCAST) || defined(RTRI__XPCAST) || defined(RTRI__EXACT_FMA) || \
+    defined(RTRI__O2_BOUND) || defined(RTRI__O3_BOUND) || defined(RTRI__TINY)
+#error "rtri_exact_draft.h leaves a private macro defined"
+#endif
+
 int main()
 {
     const double v[12] = {0, 0, 0, 4, 0, 0, 0, 4, 0, 0, 0, 4};

@@ -208,7 +208,7 @@ static void test_box_inside(void)
             }
     /* bad input */
     {
-        double p[3] = {1, 1, 1}, pn[3] = {1, NAN, 1};
+        double p[3] = {1, 1, 1}, pn[3] = {1, (double)NAN, 1};
         unsigned bad[3] = {0, 1, 8};
         CHECK(rtri_inside_brute_d(bv, 8, bad, 1, p) == RTRI_INSIDE_EINPUT, "bad index");
         CHECK(rtri_inside_brute_d(bv, 8, bt, 12, pn) == RTRI_INSIDE_EINPUT, "NaN point");
