@@ -156,12 +156,14 @@ RTRI_DEF void rtri__two_sum(double a, double b, double *x, double *y)
 
 /* x + y = a * b exactly, x = fl(a * b), when the product neither overflows
    nor has bits below 2^-1074 (the callers guarantee it).  With a hardware
-   FMA (FP_FAST_FMA: fma costs about a multiply) the error is one fma; else
-   Dekker's split, because a software fma() is a slow library call.  Under
-   gcc's contraction only the FMA branch is compiled where contraction can
-   happen (it needs the FMA instruction), and Dekker's products of halves
-   are exact, so fusing them changes nothing. */
-#if defined(FP_FAST_FMA) || defined(__FP_FAST_FMA)
+   FMA the error is one fma; else Dekker's split, because a software fma()
+   is a slow library call.  Contraction into FMA needs the instruction, so
+   where Dekker's split is compiled no compiler can fuse split * a - a
+   (which would break the split); its other products are exact, so fusing
+   them would change nothing anyway.  (clang defines __FMA__ but not
+   __FP_FAST_FMA.) */
+#if defined(FP_FAST_FMA) || defined(__FP_FAST_FMA) || defined(__FMA__) || \
+    defined(__ARM_FEATURE_FMA)
 #define RTRI__EXACT_FMA 1
 #else
 #define RTRI__EXACT_FMA 0

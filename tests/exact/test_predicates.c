@@ -187,7 +187,7 @@ int main(int argc, char **argv)
     for (j = 0; j < 12; j++) mpz_init(R[j]);
     mpz_init(T1); mpz_init(T2); mpz_init(T3); mpz_init(T4);
     printf("rtri exact predicates against GMP, %ld cases per family (two-product: %s)\n", n,
-#if defined(FP_FAST_FMA) || defined(__FP_FAST_FMA)
+#if defined(FP_FAST_FMA) || defined(__FP_FAST_FMA) || defined(__FMA__) || defined(__ARM_FEATURE_FMA)
            "fma"
 #else
            "Dekker split"
