@@ -25,21 +25,21 @@
        surface around p (when the return value is 0 or 1).
 
      The rule.  Both count the crossings of the ray p + t*(1,0,0), t > 0,
-     with the triangles.  A crossing is back-facing when the ray leaves
-     through the back of the triangle (dot(dir, (v1-v0) x (v2-v0)) > 0) and
-     front-facing otherwise; winding = back-facing minus front-facing
+     with the triangles.  A crossing is back-facing when the ray passes
+     from the triangle's back side to its front side (it sees the back
+     face: dot(dir, (v1-v0) x (v2-v0)) > 0), front-facing otherwise; winding = back-facing minus front-facing
      crossings (+1 inside a closed mesh whose normals point outwards, -1
      inside one whose normals point inwards), inside = the crossing count is
      odd.  A ray through an edge or a vertex is decided by symbolic
      perturbation: p is moved by (0, e, e^2) for an infinitely small e > 0,
      so the ray meets no edge and no vertex.  In practice an edge function
-     that is exactly zero takes the sign fixed by the edge's two endpoints
-     alone (the sign of y(start) - y(end) along the ray's y axis, else of
-     z(end) - z(start)), opposite for the two directions of the edge.  So a
-     point on an edge shared by two consistently oriented triangles belongs
-     to exactly one of them, a vertex to exactly one triangle of each sheet
-     of its fan, and a triangle parallel to the ray or of zero area is
-     never crossed.  Every sign (the three edge functions and the side of
+     (v - u) x (p - u) in the (y, z) plane that is exactly zero takes the
+     sign fixed by the edge's two endpoints alone: that of z(u) - z(v), or
+     when it is 0 of y(v) - y(u) (0 only for an edge parallel to the ray),
+     opposite for the two directions of the edge.  So a point on an edge
+     shared by two consistently oriented triangles belongs to exactly one of
+     them, a vertex to exactly one triangle of each sheet of its fan, and a
+     triangle parallel to the ray or of zero area is never crossed.  Every sign (the three edge functions and the side of
      the plane) comes from an exact orientation predicate.
      What it means:
        - closed mesh (every edge used by an even number of triangles, see
