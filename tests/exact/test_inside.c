@@ -570,6 +570,39 @@ static int ref_query(const ref *R, const double *p, long *winding)
     return (int)(c[0] & 1);
 }
 
+/* the reference must reject a direction whose ray hits a vertex or an
+   edge point: p = target - d, so the ray meets the target at t = 1 */
+static long ref_selftest(const ref *R)
+{
+    long bad = 0, c, w, tested = 0;
+    size_t t, k;
+    for (t = 0; t < R->m->nt && t < 40; t++) {
+        const double *a = R->m->v + 3 * R->m->t[3 * t], *b = R->m->v + 3 * R->m->t[3 * t + 1];
+        double p[3], d[3];
+        int e;
+        for (e = 0; e < 2; e++) {
+            if (e == 1 && !R->m->integer) break;
+            int exact = 1;
+            for (k = 0; k < 3; k++) {
+                double err;
+                d[k] = (double)rint_in(1, 1 << 10) * ((rnd() & 1) ? 1 : -1);
+                rtri__two_sum(e == 0 ? a[k] : (a[k] + b[k]) / 2, -d[k], &p[k], &err);
+                if (err != 0.0) exact = 0;
+                mpz_set_d(D[k], d[k]);
+            }
+            if (!exact) continue; /* p + d is not the target exactly */
+            for (k = 0; k < 3; k++) to_z(P[k], p[k], R->S);
+            if (ref_on_surface(R, p)) continue; /* p itself on the surface: no claim */
+            tested++;
+            if (ref_dir(R, p, d, &c, &w) != -1) bad++;
+        }
+    }
+    if (bad || !tested)
+        printf("  FAIL: the reference accepted %ld of %ld rays through a vertex or an edge\n", bad, tested);
+    if (!tested) bad++;
+    return bad;
+}
+
 /* ---- families ---- */
 
 enum { F_RANDOM, F_VERTEX, F_EDGE, F_NEAR6, F_NEAR8, F_ON, F_GRID, F_COUNT };
@@ -704,6 +737,7 @@ static void run_mesh(const mesh *m, size_t per_family)
     for (i = 0; i < 3 * m->nv; i++)
         if (shift_of(m->v[i]) > S) S = shift_of(m->v[i]);
     ref_init(&R, m, S);
+    total_errors += ref_selftest(&R);
     for (f = 0; f < F_COUNT; f++) {
         long cnt[3] = {0, 0, 0}, err_d = 0, err_f = 0, err_axis = 0, nf = 0;
         if (nq[f] == 0) {
