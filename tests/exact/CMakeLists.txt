@@ -1,5 +1,5 @@
 # Exact predicates, point in mesh and mesh check (issue 11):
-# include/rtri_exact_draft.h.  test_rule needs nothing; test_predicates and
+# now in include/rtri.h.  test_rule needs nothing; test_predicates and
 # test_inside need GMP (Debian: libgmp-dev) for their exact references.
 # RTRI_LONG_TESTS runs 20x more cases.  test_inside also checks spot from
 # ../shared/meshes when that folder exists, and reports SKIPPED otherwise.

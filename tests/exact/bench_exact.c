@@ -7,7 +7,6 @@
    differences exact), nearly degenerate rounded points off a lattice
    (exact, the full monomial expansion), 1e-300 beside 1e300 (wide). */
 #include <rtri.h>
-#include "../../include/rtri_exact_draft.h"
 
 #include <stdint.h>
 #include <stdio.h>

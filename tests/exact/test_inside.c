@@ -32,7 +32,6 @@
    Usage: test_inside [meshdir] [scale]  (scale multiplies the query counts;
    RTRI_EXACT_SCALE overrides) */
 #include <rtri.h>
-#include "../../include/rtri_exact_draft.h"
 
 #include <gmp.h>
 #include <math.h>
@@ -760,7 +759,7 @@ static void run_mesh(const mesh *m, size_t per_family)
                            fam_name[f], p[0], p[1], p[2], got, w, want, wref);
                 err_d++;
             }
-            got = rtri__brute(m->v, NULL, m->nv, m->t, m->nt, p, ax, &c, &w);
+            got = rtri__brute_d(m->v, m->nv, m->t, m->nt, p, ax, &c, &w);
             if (got != want || (want != 2 && w != wref)) {
                 if (err_axis < 3)
                     printf("  d axis %d %s: (%.17g, %.17g, %.17g): got %d (w %d), want %d (w %ld)\n",

@@ -14,7 +14,6 @@
    Usage: test_predicates [scale]   (cases per family = 20000 * scale; the
    default suite runs scale 2, RTRI_LONG_TESTS 100) */
 #include <rtri.h>
-#include "../../include/rtri_exact_draft.h"
 
 #include <gmp.h>
 #include <math.h>

@@ -7,7 +7,6 @@
    triangle, a flipped one, a non-manifold fin and a repeated-index
    triangle. */
 #include <rtri.h>
-#include "../../include/rtri_exact_draft.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -202,7 +201,7 @@ static void test_box_inside(void)
                 for (a = 0; a < 3; a++) {
                     size_t c;
                     int ww = 0;
-                    CHECK(rtri__brute(bv, NULL, 8, bt, 12, p, a, &c, &ww) == want,
+                    CHECK(rtri__brute_d(bv, 8, bt, 12, p, a, &c, &ww) == want,
                           "box axis %d (%d,%d,%d)", a, x, y, z);
                 }
             }
