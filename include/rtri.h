@@ -1694,6 +1694,38 @@ RTRI__API int RTRI__FN(rtri__wt_finish)(const RTRI__TYPE(rtri__wtray) *r,
     return 1;
 }
 
+/* RTRI_TIE_BREAK: some edge function is exactly zero and none has the
+   other sign.  The origin moves to (e, e^2) in the sheared (x, y) plane, e
+   infinitely small: E(a, b) = x_a y_b - y_a x_b (e0 = E(2, 1), e1 = E(0, 2),
+   e2 = E(1, 0)) becomes E + e (y_a - y_b) + e^2 (x_b - x_a), so a zero E
+   takes the sign of y_a - y_b, or when that is 0 of x_b - x_a: fixed by the
+   edge's two sheared endpoints, opposite for its two directions.  Compared,
+   not subtracted (no rounding; -0 equals +0).  The perturbed functions sum
+   to det (the e terms cancel), so a hit keeps det's sign.  Returns 1 when
+   the perturbed origin is inside. */
+RTRI__API int RTRI__FN(rtri__wt_tie)(RTRI__REAL x0, RTRI__REAL y0, RTRI__REAL x1,
+                                     RTRI__REAL y1, RTRI__REAL x2, RTRI__REAL y2, double e0,
+                                     double e1, double e2)
+{
+    RTRI__REAL xa[3], ya[3], xb[3], yb[3];
+    double e[3];
+    int s[3], k;
+    e[0] = e0; xa[0] = x2; ya[0] = y2; xb[0] = x1; yb[0] = y1;
+    e[1] = e1; xa[1] = x0; ya[1] = y0; xb[1] = x2; yb[1] = y2;
+    e[2] = e2; xa[2] = x1; ya[2] = y1; xb[2] = x0; yb[2] = y0;
+    for (k = 0; k < 3; k++) {
+        if (e[k] != 0)
+            s[k] = e[k] > 0 ? 1 : -1;
+        else if (ya[k] != yb[k])
+            s[k] = ya[k] > yb[k] ? 1 : -1;
+        else if (xb[k] != xa[k])
+            s[k] = xb[k] > xa[k] ? 1 : -1;
+        else
+            return 0; /* the edge is a point in 2D: no area (det is 0 anyway) */
+    }
+    return s[0] == s[1] && s[1] == s[2];
+}
+
 /* per-triangle part, on the vertices' (kx, ky, kz) components */
 RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
                                          const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
@@ -1738,6 +1770,9 @@ RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
        NaN, which fails; so do a zero (degenerate or parallel) and an
        infinite det.  The interval is tested on the hit path. */
     ok = ((lo >= 0) | (hi <= 0)) + (fabs(det) > 0) + (fabs(det) <= DBL_MAX) == 3;
+    /* RTRI_TIE_BREAK, on the rare hit with an exactly zero edge function */
+    if ((flags & RTRI_TIE_BREAK) && ok && ((lo == 0) | (hi == 0)))
+        ok = RTRI__FN(rtri__wt_tie)(x0, y0, x1, y1, x2, y2, e0, e1, e2);
     if (flags & RTRI_CULL_BACK) ok &= front;
     if (flags & RTRI_CULL_FRONT) ok &= !front;
     if (!ok) return 0;
@@ -2359,7 +2394,9 @@ RTRI__KERNEL int RTRI__FN(rtri__batch_scan)(const RTRI__TYPE(rtri_batch) *set,
                                             RTRI__TYPE(rtri_hit) *hit, size_t *index,
                                             int method, int cb, int cf)
 {
-    const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT);
+    /* the scalar confirmation's flags (the tie rule only narrows the hits,
+       so the watertight filter stays conservative) */
+    const unsigned cull = flags & (RTRI_CULL_BACK | RTRI_CULL_FRONT | RTRI_TIE_BREAK);
     const unsigned kind = method == 1 ? RTRI_BATCH_PLANE : RTRI_BATCH_VERTS;
     const size_t bsize = RTRI__FN(rtri__batch_bsize)(kind);
     RTRI__TYPE(rtri_ray) ray;
@@ -2551,6 +2588,7 @@ typedef struct RTRI__TYPE(rtri_bvh) {
     size_t nleaves;
     size_t *index;     /* input index of lane k of leaf j at j * RTRI__BVH_LANES + k */
     size_t ntris;      /* triangles kept (finite, nonzero area) */
+    size_t nonfinite;  /* triangles left out for a non-finite coordinate */
     size_t ninput;     /* triangles given */
     size_t bytes;      /* memory held, from RTRI_MALLOC */
     size_t bad;        /* after RTRI_BVH_EINDEX: the first bad triangle */
@@ -2622,10 +2660,13 @@ RTRI__API void RTRI__FN(rtri__bvh_box_grow)(RTRI__REAL *lo, RTRI__REAL *hi,
     }
 }
 
-/* A triangle the BVH keeps: finite vertices and a cross product of its edges
-   that is not zero (in double: for float input the edges and products are
-   exact, so this is exactly "nonzero area"; the watertight test misses the
-   rest anyway or hits them only within rounding of a segment). */
+/* A triangle the BVH keeps (1): finite vertices and a cross product of its
+   edges that is not exactly zero: in double for float input, where the edges
+   and products are exact; a double cross product that rounds to zero is
+   confirmed by the exact orientation of the three projections, so no
+   triangle of nonzero area is left out (the inside queries' parity needs
+   every one).  The watertight test misses the rest anyway or hits them only
+   within rounding of a segment.  -1: a non-finite coordinate, 0: zero area. */
 RTRI__API int RTRI__FN(rtri__bvh_keep)(const RTRI__REAL *a, const RTRI__REAL *b,
                                    const RTRI__REAL *c)
 {
@@ -2633,14 +2674,22 @@ RTRI__API int RTRI__FN(rtri__bvh_keep)(const RTRI__REAL *a, const RTRI__REAL *b,
     int k;
     for (k = 0; k < 3; k++)
         if (!(RTRI__FN(rtri__finite)(a[k]) && RTRI__FN(rtri__finite)(b[k]) && RTRI__FN(rtri__finite)(c[k])))
-            return 0;
+            return -1;
     e1x = RTRI__TO_DOUBLE(b[0]) - RTRI__TO_DOUBLE(a[0]); e1y = RTRI__TO_DOUBLE(b[1]) - RTRI__TO_DOUBLE(a[1]);
     e1z = RTRI__TO_DOUBLE(b[2]) - RTRI__TO_DOUBLE(a[2]); e2x = RTRI__TO_DOUBLE(c[0]) - RTRI__TO_DOUBLE(a[0]);
     e2y = RTRI__TO_DOUBLE(c[1]) - RTRI__TO_DOUBLE(a[1]); e2z = RTRI__TO_DOUBLE(c[2]) - RTRI__TO_DOUBLE(a[2]);
     nx = e1y * e2z - e1z * e2y;
     ny = e1z * e2x - e1x * e2z;
     nz = e1x * e2y - e1y * e2x;
-    return nx != 0 || ny != 0 || nz != 0;
+    if (nx != 0 || ny != 0 || nz != 0) return 1;
+    {
+        const double p[3] = {RTRI__TO_DOUBLE(a[0]), RTRI__TO_DOUBLE(a[1]), RTRI__TO_DOUBLE(a[2])};
+        const double q[3] = {RTRI__TO_DOUBLE(b[0]), RTRI__TO_DOUBLE(b[1]), RTRI__TO_DOUBLE(b[2])};
+        const double r[3] = {RTRI__TO_DOUBLE(c[0]), RTRI__TO_DOUBLE(c[1]), RTRI__TO_DOUBLE(c[2])};
+        return rtri__orient2d(p[0], p[1], q[0], q[1], r[0], r[1]) != 0 ||
+               rtri__orient2d(p[1], p[2], q[1], q[2], r[1], r[2]) != 0 ||
+               rtri__orient2d(p[2], p[0], q[2], q[0], r[2], r[0]) != 0;
+    }
 }
 
 /* The SAH split of prims [first, first + count): the axis and bin boundary
@@ -2870,7 +2919,7 @@ RTRI__API void RTRI__FN(rtri_bvh_free)(RTRI__TYPE(rtri_bvh) *bvh)
     bvh->nodes = 0;
     bvh->leaves = 0;
     bvh->index = 0;
-    bvh->nnodes = bvh->nleaves = bvh->ntris = bvh->bytes = 0;
+    bvh->nnodes = bvh->nleaves = bvh->ntris = bvh->bytes = bvh->nonfinite = 0;
 }
 
 RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL *verts,
@@ -2926,7 +2975,11 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
         int a, k;
         for (k = 0; k < 3; k++)
             v[k] = RTRI__FN(rtri__bvh_vertex)(verts, vs, RTRI__FN(rtri__bvh_corner)(idx, is, i, k));
-        if (!RTRI__FN(rtri__bvh_keep)(v[0], v[1], v[2])) continue;
+        a = RTRI__FN(rtri__bvh_keep)(v[0], v[1], v[2]);
+        if (a <= 0) {
+            if (a < 0) bvh->nonfinite++;
+            continue;
+        }
         for (a = 0; a < 3; a++) {
             RTRI__REAL lo = v[0][a], hi = v[0][a];
             lo = v[1][a] < lo ? v[1][a] : lo; hi = v[1][a] > hi ? v[1][a] : hi;
@@ -3323,6 +3376,166 @@ done:
     }
     if (index) *index = besti;
     return 1;
+}
+
+/* ---- mesh queries on the BVH (issue 11) ---- */
+
+/* Every surface crossing of the ray in (tmin, tmax): the watertight test
+   with RTRI_TIE_BREAK on every triangle the boxes let through, no pruning
+   by t.  Returns the count (winding: back-facing minus front-facing), or
+   RTRI_BVH_EARG for a NULL bvh or ray, a zero, NaN or infinite direction, a
+   non-finite origin or tmin > tmax (NaN too). */
+RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
+                                           const RTRI__TYPE(rtri_ray) *ray, int *winding)
+{
+    RTRI__TYPE(rtri__wtray) wt;
+    RTRI__TYPE(rtri__bvh_ray) br;
+    uint32_t stack[RTRI__BVH_STACK];
+    size_t sp = 0;
+    int count = 0, w = 0;
+    if (winding) *winding = 0;
+    if (!bvh || !ray || !RTRI__FN(rtri__wt_setup)(&wt, ray)) return RTRI_BVH_EARG;
+    if (!(ray->tmin <= ray->tmax) || !RTRI__FN(rtri__finite3)(ray->org)) return RTRI_BVH_EARG;
+    if (!bvh->nodes) return 0;
+    br.org[0] = ray->org.x;
+    br.org[1] = ray->org.y;
+    br.org[2] = ray->org.z;
+    br.org_reach = RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br.org[0]), RTRI__FN(rtri__bvh_abs)(br.org[1])),
+                                 RTRI__FN(rtri__bvh_abs)(br.org[2]));
+    RTRI__FN(rtri__bvh_axis)(&br, 0, ray->dir.x);
+    RTRI__FN(rtri__bvh_axis)(&br, 1, ray->dir.y);
+    RTRI__FN(rtri__bvh_axis)(&br, 2, ray->dir.z);
+    br.tmin = ray->tmin;
+    stack[sp++] = 0;
+    while (sp) {
+        uint32_t ref = stack[--sp];
+        for (;;) {
+            RTRI__REAL tnear[RTRI__BVH_WIDTH];
+            unsigned mask;
+            int k;
+            if (ref & RTRI__BVH_LEAF) {
+                size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
+                const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
+                unsigned lanes = RTRI__FN(rtri__bvh_leaf_filter)(leaf, &wt) & ((1u << count1) - 1u);
+                for (j = 0; lanes; j++, lanes >>= 1) {
+                    RTRI__TYPE(rtri_hit) hh;
+                    RTRI__TYPE(rtri_vec3) a, b, c;
+                    if (!(lanes & 1u)) continue;
+                    a.x = leaf->v[0][j]; a.y = leaf->v[1][j]; a.z = leaf->v[2][j];
+                    b.x = leaf->v[3][j]; b.y = leaf->v[4][j]; b.z = leaf->v[5][j];
+                    c.x = leaf->v[6][j]; c.y = leaf->v[7][j]; c.z = leaf->v[8][j];
+                    if (!RTRI__FN(rtri__wt_test)(&wt, ray, a, b, c, RTRI_TIE_BREAK, &hh)) continue;
+                    count++;
+                    w += hh.front ? -1 : 1;
+                }
+                break;
+            }
+            mask = RTRI__FN(rtri__bvh_boxes)(bvh->nodes + ref, &br, ray->tmax, tnear);
+            if (!mask) break;
+            k = rtri__bvh_lowest_bit(mask);
+            mask &= mask - 1;
+            while (mask) {
+                int j = rtri__bvh_lowest_bit(mask);
+                mask &= mask - 1;
+                stack[sp++] = bvh->nodes[ref].child[j];
+            }
+            ref = bvh->nodes[ref].child[k];
+        }
+    }
+    if (winding) *winding = w;
+    return count;
+}
+
+/* The children of a node whose (exact, unwidened) box the ray p + t e_axis,
+   t >= 0, meets: p inside the box's slab on the two other axes, and not
+   beyond its far end.  Exact comparisons: a box that holds p on its face
+   is kept; an empty slot ([+inf, -inf]) never is. */
+RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
+                                                  const RTRI__REAL *p, int axis)
+{
+    const int i = axis == 2 ? 0 : axis + 1, j = axis == 0 ? 2 : axis - 1;
+    const RTRI__REAL *ilo = node->bounds[2 * i], *ihi = node->bounds[2 * i + 1];
+    const RTRI__REAL *jlo = node->bounds[2 * j], *jhi = node->bounds[2 * j + 1];
+    const RTRI__REAL *ahi = node->bounds[2 * axis + 1];
+    const RTRI__REAL pi = p[i], pj = p[j], pa = p[axis];
+    int in[RTRI__BVH_WIDTH], k;
+    unsigned mask = 0;
+    for (k = 0; k < RTRI__BVH_WIDTH; k++)
+        in[k] = (ilo[k] <= pi) + (pi <= ihi[k]) + (jlo[k] <= pj) + (pj <= jhi[k]) + (pa <= ahi[k]) == 5;
+    for (k = 0; k < RTRI__BVH_WIDTH; k++) mask |= RTRI__CAST(unsigned, in[k]) << k;
+    return mask & node->used;
+}
+
+/* The exact crossings of the ray p + t e_axis, t > 0, through the BVH:
+   rtri__cross_axis_d on every triangle of every leaf the exact box test
+   lets through.  Returns 1/0 (parity), RTRI_ON_SURFACE, RTRI_INSIDE_EINPUT. */
+RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
+                                              const RTRI__REAL p[3], int axis, int *winding)
+{
+    uint32_t stack[RTRI__BVH_STACK];
+    size_t sp = 0;
+    double pd[3];
+    int count = 0, w = 0;
+    if (winding) *winding = 0;
+    if (!bvh || !p) return RTRI_INSIDE_EINPUT;
+    pd[0] = RTRI__TO_DOUBLE(p[0]);
+    pd[1] = RTRI__TO_DOUBLE(p[1]);
+    pd[2] = RTRI__TO_DOUBLE(p[2]);
+    /* a NaN or infinite point, or a mesh with a non-finite vertex (left out
+       of the tree: the answer would not be the mesh's) */
+    if (!rtri__exact_finite3(pd) || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
+    if (!bvh->nodes) return 0;
+    stack[sp++] = 0;
+    while (sp) {
+        uint32_t ref = stack[--sp];
+        for (;;) {
+            unsigned mask;
+            int k;
+            if (ref & RTRI__BVH_LEAF) {
+                size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
+                const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
+                for (j = 0; j < count1; j++) {
+                    double a[3], b[3], c[3];
+                    int r;
+                    a[0] = RTRI__TO_DOUBLE(leaf->v[0][j]); a[1] = RTRI__TO_DOUBLE(leaf->v[1][j]);
+                    a[2] = RTRI__TO_DOUBLE(leaf->v[2][j]); b[0] = RTRI__TO_DOUBLE(leaf->v[3][j]);
+                    b[1] = RTRI__TO_DOUBLE(leaf->v[4][j]); b[2] = RTRI__TO_DOUBLE(leaf->v[5][j]);
+                    c[0] = RTRI__TO_DOUBLE(leaf->v[6][j]); c[1] = RTRI__TO_DOUBLE(leaf->v[7][j]);
+                    c[2] = RTRI__TO_DOUBLE(leaf->v[8][j]);
+                    r = rtri__cross_axis_d(pd, axis, a, b, c);
+                    if (r == RTRI_ON_SURFACE) return RTRI_ON_SURFACE;
+                    if (r) {
+                        count++;
+                        w += r;
+                    }
+                }
+                break;
+            }
+            mask = RTRI__FN(rtri__bvh_axis_boxes)(bvh->nodes + ref, p, axis);
+            if (!mask) break;
+            k = rtri__bvh_lowest_bit(mask);
+            mask &= mask - 1;
+            while (mask) {
+                int j = rtri__bvh_lowest_bit(mask);
+                mask &= mask - 1;
+                stack[sp++] = bvh->nodes[ref].child[j];
+            }
+            ref = bvh->nodes[ref].child[k];
+        }
+    }
+    if (winding) *winding = w;
+    return count & 1;
+}
+
+RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL p[3],
+                                         int *winding)
+{
+    return RTRI__FN(rtri__bvh_inside_axis)(bvh, p, 0, winding);
+}
+
+RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL p[3])
+{
+    return RTRI__FN(rtri__bvh_inside_axis)(bvh, p, 0, RTRI__CAST(int *, NULL));
 }
 
 #if defined(RTRI__SIMD_AVX2)
