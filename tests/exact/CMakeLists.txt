@@ -1,8 +1,8 @@
 # Exact predicates, point in mesh and mesh check (issue 11):
 # now in include/rtri.h.  test_rule needs nothing; test_predicates and
 # test_inside need GMP (Debian: libgmp-dev) for their exact references.
-# RTRI_LONG_TESTS runs 20x more cases.  test_inside also checks spot from
-# ../shared/meshes when that folder exists, and reports SKIPPED otherwise.
+# RTRI_LONG_TESTS runs 20x more cases.  test_inside checks data/meshes/spot.obj
+# and fandisk.obj from RTRI_MESH_DIR when present.
 
 if(RTRI_LONG_TESTS)
   set(_rtri_exact_scale 100)
@@ -65,11 +65,9 @@ foreach(v ${_rtri_exact_variants})
     target_compile_options(test_exact_inside_${v} PRIVATE ${RTRI_NATIVE_FLAGS} -ffp-contract=fast)
   endif()
   add_test(NAME exact_predicates_${v} COMMAND test_exact_predicates_${v} ${_rtri_exact_scale})
-  set(_rtri_meshes ${PROJECT_SOURCE_DIR}/../shared/meshes)
-  if(EXISTS ${_rtri_meshes}/spot.obj)
-    add_test(NAME exact_inside_${v} COMMAND test_exact_inside_${v} ${_rtri_meshes} ${_rtri_inside_scale})
-  else()
-    add_test(NAME exact_inside_${v} COMMAND test_exact_inside_${v} - ${_rtri_inside_scale})
-    set_tests_properties(exact_inside_${v} PROPERTIES SKIP_RETURN_CODE 77)
+  set(_rtri_extra -)
+  if(RTRI_MESH_DIR AND EXISTS ${RTRI_MESH_DIR}/fandisk.obj)
+    set(_rtri_extra ${RTRI_MESH_DIR})
   endif()
+  add_test(NAME exact_inside_${v} COMMAND test_exact_inside_${v} ${RTRI_DATA_MESHES} ${_rtri_extra} ${_rtri_inside_scale})
 endforeach()

@@ -40,7 +40,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../../tools/mesh.h"
+#include "../../tools/gen_mesh.h"
 
 #include "exact_rng.h"
 static long rint_in(long lo, long hi) { return lo + (long)(rnd() % (uint64_t)(hi - lo + 1)); }
@@ -113,117 +113,56 @@ static void mesh_free(mesh *m)
     free(m->t);
 }
 
-/* midpoint of edge (a, b) on the unit sphere, deduplicated by a linear
-   search over the edges made so far (small meshes) */
-static size_t ico_mid(mesh *m, size_t *ek, size_t *nek, size_t a, size_t b)
+/* a tools/gen_mesh.h mesh, scaled, then rounded by mesh_finish */
+static void from_gen(mesh *m, int ok, rtri_mesh *g, double scale, double grid)
 {
-    size_t i, lo = a < b ? a : b, hi = a < b ? b : a, r;
-    double x, y, z, l;
-    for (i = 0; i < *nek; i++)
-        if (ek[3 * i] == lo && ek[3 * i + 1] == hi) return ek[3 * i + 2];
-    x = m->v[3 * a] + m->v[3 * b];
-    y = m->v[3 * a + 1] + m->v[3 * b + 1];
-    z = m->v[3 * a + 2] + m->v[3 * b + 2];
-    l = sqrt(x * x + y * y + z * z);
-    r = add_v(m, x / l, y / l, z / l);
-    ek[3 * *nek] = lo;
-    ek[3 * *nek + 1] = hi;
-    ek[3 * *nek + 2] = r;
-    (*nek)++;
-    return r;
+    size_t i;
+    if (!ok) {
+        printf("FAIL: generator: %s\n", g->error);
+        exit(1);
+    }
+    mesh_alloc(m, g->nverts, g->ntris + 4);
+    for (i = 0; i < g->nverts; i++)
+        add_v(m, g->pos[3 * i] * scale, g->pos[3 * i + 1] * scale, g->pos[3 * i + 2] * scale);
+    for (i = 0; i < g->ntris; i++) add_t(m, g->tri[3 * i], g->tri[3 * i + 1], g->tri[3 * i + 2]);
+    rtri_mesh_free(g);
+    mesh_finish(m, grid);
 }
 
 static void make_icosphere(mesh *m, int subdiv, double grid)
 {
-    static const int f[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-    double t = (1.0 + sqrt(5.0)) / 2.0;
-    double base[12][3] = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    size_t nt = 20, i, s, maxv = 12, maxt = 20;
-    unsigned *tri;
-    for (s = 0; s < (size_t)subdiv; s++) maxt *= 4;
-    maxv = maxt / 2 + 2;
-    mesh_alloc(m, maxv, maxt);
-    for (i = 0; i < 12; i++) {
-        double l = sqrt(base[i][0] * base[i][0] + base[i][1] * base[i][1] + base[i][2] * base[i][2]);
-        add_v(m, base[i][0] / l, base[i][1] / l, base[i][2] / l);
-    }
-    tri = (unsigned *)malloc(3 * maxt * sizeof(unsigned));
-    for (i = 0; i < 20; i++) {
-        tri[3 * i] = (unsigned)f[i][0];
-        tri[3 * i + 1] = (unsigned)f[i][1];
-        tri[3 * i + 2] = (unsigned)f[i][2];
-    }
-    for (s = 0; s < (size_t)subdiv; s++) {
-        size_t *ek = (size_t *)malloc(3 * 3 * nt * sizeof(size_t)), nek = 0, n2 = 0;
-        unsigned *t2 = (unsigned *)malloc(3 * 4 * nt * sizeof(unsigned));
-        for (i = 0; i < nt; i++) {
-            size_t a = tri[3 * i], b = tri[3 * i + 1], c = tri[3 * i + 2];
-            size_t ab = ico_mid(m, ek, &nek, a, b), bc = ico_mid(m, ek, &nek, b, c),
-                   ca = ico_mid(m, ek, &nek, c, a);
-            size_t q[4][3] = {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}};
-            int k, j;
-            for (k = 0; k < 4; k++)
-                for (j = 0; j < 3; j++) t2[3 * n2 + 3 * (size_t)k + (size_t)j] = (unsigned)q[k][j];
-            n2 += 4;
-        }
-        free(ek);
-        memcpy(tri, t2, 3 * n2 * sizeof(unsigned));
-        free(t2);
-        nt = n2;
-    }
-    for (i = 0; i < nt; i++) add_t(m, tri[3 * i], tri[3 * i + 1], tri[3 * i + 2]);
-    free(tri);
-    mesh_finish(m, grid);
+    rtri_mesh g;
+    from_gen(m, rtri_gen_icosphere(&g, subdiv), &g, grid > 0 ? grid : 1.0, grid > 0 ? 1.0 : 0);
 }
 
 static void make_torus(mesh *m, int nu, int nv, double R, double r, double grid)
 {
-    int i, j;
-    mesh_alloc(m, (size_t)(nu * nv), (size_t)(2 * nu * nv));
-    for (i = 0; i < nu; i++)
-        for (j = 0; j < nv; j++) {
-            double u = 2 * 3.14159265358979 * i / nu, w = 2 * 3.14159265358979 * j / nv;
-            add_v(m, (R + r * cos(w)) * cos(u), (R + r * cos(w)) * sin(u), r * sin(w));
-        }
-    for (i = 0; i < nu; i++)
-        for (j = 0; j < nv; j++) {
-            size_t a = (size_t)(i * nv + j), b = (size_t)(((i + 1) % nu) * nv + j),
-                   c = (size_t)(((i + 1) % nu) * nv + (j + 1) % nv),
-                   d = (size_t)(i * nv + (j + 1) % nv);
-            add_t(m, a, b, c);
-            add_t(m, a, c, d);
-        }
-    mesh_finish(m, grid);
+    rtri_mesh g;
+    from_gen(m, rtri_gen_torus(&g, nu, nv, R, r), &g, grid > 0 ? grid : 1.0, grid > 0 ? 1.0 : 0);
 }
 
-/* the axis-aligned box [0, 2s]^3 in 12 triangles (even integers) */
+/* the box [0, 2s]^3 (rtri_gen_box scaled: even integers), 12 triangles; split:
+   the face z = 0's triangle (1, 2, 3) is cut at the midpoint m of its
+   diagonal 1-2 into (1, m, 3) and (m, 2, 3), and the zero-area triangle
+   (2, m, 1) closes the crack (edges 2->m, m->1, 1->2) */
 static void make_box(mesh *m, double s, int split)
 {
-    static const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    int i;
-    mesh_alloc(m, 9, 16);
-    for (i = 0; i < 8; i++) add_v(m, (i & 1) ? 2 * s : 0, (i & 2) ? 2 * s : 0, (i & 4) ? 2 * s : 0);
-    for (i = 0; i < 6; i++) {
-        if (split && i == 0) {
-            /* face 0: (0,2,3) and (0,3,1); edge 0-3 is the face diagonal.
-               Split triangle (0,2,3) at the diagonal's midpoint m and close
-               the crack with the zero-area triangle (0, m, 3) */
-            size_t mid = add_v(m, s, s, 0);
-            add_t(m, 0, 2, mid);
-            add_t(m, mid, 2, 3);
-            add_t(m, 0, 3, 1);
-            add_t(m, 0, mid, 3);
-            continue;
-        }
-        add_t(m, (size_t)q[i][0], (size_t)q[i][1], (size_t)q[i][2]);
-        add_t(m, (size_t)q[i][0], (size_t)q[i][2], (size_t)q[i][3]);
+    rtri_mesh g;
+    size_t i, mid;
+    from_gen(m, rtri_gen_box(&g), &g, 2 * s, 1.0);
+    if (!split) return;
+    for (i = 0; i < m->nt; i++)
+        if (m->t[3 * i] == 1 && m->t[3 * i + 1] == 2 && m->t[3 * i + 2] == 3) break;
+    if (i == m->nt) {
+        printf("FAIL: box face (1, 2, 3) not found\n");
+        exit(1);
     }
-    mesh_finish(m, 1.0);
+    mid = add_v(m, s, s, 0);
+    m->t[3 * i + 1] = (unsigned)mid; /* (1, m, 3) */
+    add_t(m, mid, 2, 3);
+    add_t(m, 2, mid, 1);
+    for (i = 0; i < 3 * m->nv; i++) m->vf[i] = (float)m->v[i];
+    m->vf[3 * mid] = (float)s; m->vf[3 * mid + 1] = (float)s; m->vf[3 * mid + 2] = 0;
 }
 
 /* an icosphere where one edge (u, v) gets a vertex m at u's position: the
@@ -569,6 +508,20 @@ static int ref_query(const ref *R, const double *p, long *winding)
     return (int)(c[0] & 1);
 }
 
+/* exact crossings of p + t d, t > 0 (d any double direction: 2^S d is an
+   integer, d being a difference of values of the mesh's grid): 0, or -1
+   when the ray meets an edge or a vertex */
+static int ref_count(const ref *R, const double *p, const double *d, long *count, long *winding)
+{
+    int k;
+    for (k = 0; k < 3; k++) {
+        to_z(P[k], p[k], R->S);
+        to_z(D[k], d[k], R->S);
+    }
+    if (ref_on_surface(R, p)) return -1;
+    return ref_dir(R, p, d, count, winding);
+}
+
 /* the reference must reject a direction whose ray hits a vertex or an
    edge point: p = target - d, so the ray meets the target at t = 1 */
 static long ref_selftest(const ref *R)
@@ -711,6 +664,9 @@ static void run_mesh(const mesh *m, size_t per_family)
     size_t nq[F_COUNT], i, k;
     int f, S = -100000;
     ref R;
+    rtri_bvhd bvh_d;
+    rtri_bvhf bvh_f;
+    size_t zero_area = 0;
     rtri_mesh_report rep;
     int rc;
     memset(&rep, 0, sizeof rep);
@@ -737,8 +693,23 @@ static void run_mesh(const mesh *m, size_t per_family)
         if (shift_of(m->v[i]) > S) S = shift_of(m->v[i]);
     ref_init(&R, m, S);
     total_errors += ref_selftest(&R);
+    if (rtri_bvh_build_d(&bvh_d, m->v, m->nv, 0, m->t, 0, m->nt, 0) != 0 ||
+        rtri_bvh_build_f(&bvh_f, m->vf, m->nv, 0, m->t, 0, m->nt, 0) != 0) {
+        printf("  FAIL: BVH build\n");
+        total_errors++;
+    }
+    for (i = 0; i < m->nt; i++) {
+        const double *ta = m->v + 3 * m->t[3 * i], *tb = m->v + 3 * m->t[3 * i + 1],
+                     *tc = m->v + 3 * m->t[3 * i + 2];
+        if (rtri__orient2d(ta[0], ta[1], tb[0], tb[1], tc[0], tc[1]) == 0 &&
+            rtri__orient2d(ta[1], ta[2], tb[1], tb[2], tc[1], tc[2]) == 0 &&
+            rtri__orient2d(ta[2], ta[0], tb[2], tb[0], tc[2], tc[0]) == 0)
+            zero_area++;
+    }
     for (f = 0; f < F_COUNT; f++) {
         long cnt[3] = {0, 0, 0}, err_d = 0, err_f = 0, err_axis = 0, nf = 0;
+        long err_bvh_d = 0, err_bvh_f = 0, ncross = 0, nthrough = 0, err_cross = 0;
+        long nvcross = 0, nvcount = 0, nvparity_f = 0, nzero_off = 0;
         if (nq[f] == 0) {
             free(qs[f]);
             continue;
@@ -758,6 +729,91 @@ static void run_mesh(const mesh *m, size_t per_family)
                     printf("  d %s: (%.17g, %.17g, %.17g): got %d (w %d), want %d (w %ld)\n",
                            fam_name[f], p[0], p[1], p[2], got, w, want, wref);
                 err_d++;
+            }
+            got = rtri_bvh_winding_d(&bvh_d, p, &w);
+            if (got != want || (want != 2 && w != wref)) {
+                if (err_bvh_d < 3)
+                    printf("  bvh d %s: (%.17g, %.17g, %.17g): got %d (w %d), want %d (w %ld)\n",
+                           fam_name[f], p[0], p[1], p[2], got, w, want, wref);
+                err_bvh_d++;
+            }
+            if (rtri_bvh_inside_d(&bvh_d, p) != want) err_bvh_d++;
+            /* crossings along rays from p, direction fl(target - p), both
+               precisions, against the exact count along that very ray (rays
+               the reference finds meeting an edge or a vertex are skipped).
+               Target 0: an interior point of a random triangle (barycentrics
+               0.2 ... 0.4: the ray stays far from every edge): the count and
+               winding must be exact.  Target 1: a vertex (the ray passes
+               within rounding of it): parity and winding must be exact when
+               p is off the surface by more than rounding (families random,
+               vertex, edge, grid); the count itself can differ by 2 where the
+               ray grazes the surface at that vertex within rounding (one
+               point of the rounded geometry counted once, not the exact
+               geometry's): counted and printed, not asserted. */
+            {
+                size_t tt = (size_t)rint_in(0, (long)m->nt - 1);
+                size_t tv = m->t[3 * tt + (size_t)rint_in(0, 2)];
+                const double *ta = m->v + 3 * m->t[3 * tt], *tb = m->v + 3 * m->t[3 * tt + 1],
+                             *tc = m->v + 3 * m->t[3 * tt + 2];
+                double bu = 0.2 + 0.2 * unif(), bv = 0.2 + 0.2 * unif();
+                int pr, tg;
+                for (tg = 0; tg < 2; tg++)
+                    for (pr = 0; pr < 2; pr++) {
+                        double o[3], d[3], tgt[3];
+                        long xc, xw;
+                        int gc, gw;
+                        for (k = 0; k < 3; k++) {
+                            tgt[k] = tg ? m->v[3 * tv + k]
+                                        : ta[k] + bu * (tb[k] - ta[k]) + bv * (tc[k] - ta[k]);
+                            o[k] = pr ? (double)(float)p[k] : p[k];
+                            d[k] = pr ? (double)((float)tgt[k] - (float)o[k]) : tgt[k] - o[k];
+                        }
+                        if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
+                        if (ref_count(&R, o, d, &xc, &xw) != 0) {
+                            nthrough++;
+                            continue;
+                        }
+                        if (pr) {
+                            rtri_rayf ray = rtri_ray_f(rtri_vec3_f((float)o[0], (float)o[1], (float)o[2]),
+                                                       rtri_vec3_f((float)d[0], (float)d[1], (float)d[2]));
+                            ray.tmin = 0;
+                            gc = rtri_bvh_crossings_f(&bvh_f, &ray, &gw);
+                        } else {
+                            rtri_rayd ray = rtri_ray_d(rtri_vec3_d(o[0], o[1], o[2]),
+                                                       rtri_vec3_d(d[0], d[1], d[2]));
+                            ray.tmin = 0;
+                            gc = rtri_bvh_crossings_d(&bvh_d, &ray, &gw);
+                        }
+                        if (tg == 0) {
+                            ncross++;
+                            if (gc == xc && gw == xw) continue;
+                            if (zero_area) {
+                                nzero_off++;
+                                continue;
+                            }
+                            err_cross++;
+                        } else {
+                            int far = f == F_RANDOM || f == F_VERTEX || f == F_EDGE || f == F_GRID;
+                            int parity_ok = ((gc ^ xc) & 1) == 0 && gw == xw;
+                            nvcross++;
+                            if (gc != xc) nvcount++;
+                            /* float: grazing rays within rounding of a vertex
+                               can lose a crossing to the watertight test's
+                               near-plane miss (rtri__wt_near): printed only */
+                            if (pr && !parity_ok) nvparity_f++;
+                            /* (not on meshes with zero-area triangles: the
+                               BVH leaves them out, and one closing a
+                               T-junction opens a sliver in the rounded
+                               geometry, see the manual) */
+                            if (pr || !far || parity_ok || zero_area) continue;
+                            err_cross++;
+                        }
+                        if (err_cross <= 3)
+                            printf("  crossings %s to %s, %s: (%.17g, %.17g, %.17g) dir (%.17g, "
+                                   "%.17g, %.17g): got %d (w %d), exact %ld (w %ld)\n",
+                                   pr ? "f" : "d", tg ? "a vertex" : "a face", fam_name[f], o[0],
+                                   o[1], o[2], d[0], d[1], d[2], gc, gw, xc, xw);
+                    }
             }
             got = rtri__brute_d(m->v, m->nv, m->t, m->nt, p, ax, &c, &w);
             if (got != want || (want != 2 && w != wref)) {
@@ -787,21 +843,39 @@ static void run_mesh(const mesh *m, size_t per_family)
                 err_f++;
             }
             if (rtri_inside_brute_f(m->vf, m->nv, m->t, m->nt, pf) != want_f) err_f++;
+            got = rtri_bvh_winding_f(&bvh_f, pf, &w);
+            if (got != want_f || (want_f != 2 && w != wref_f)) {
+                if (err_bvh_f < 3)
+                    printf("  bvh f %s: (%.9g, %.9g, %.9g): got %d (w %d), want %d (w %ld)\n",
+                           fam_name[f], (double)pf[0], (double)pf[1], (double)pf[2], got, w,
+                           want_f, wref_f);
+                err_bvh_f++;
+            }
+            if (rtri_bvh_inside_f(&bvh_f, pf) != want_f) err_bvh_f++;
             if (rtri_inside_brute_d(m->v, m->nv, m->t, m->nt, p) != want) err_d++;
         }
-        printf("  %-28s %5zu queries (in %ld, out %ld, on %ld; float %ld): errors d %ld, "
-               "d along the aimed axis %ld, f %ld\n",
-               fam_name[f], nq[f], cnt[1], cnt[0], cnt[2], nf, err_d, err_axis, err_f);
-        total_errors += err_d + err_f + err_axis;
+        printf("  %-28s %5zu queries (in %ld, out %ld, on %ld; float %ld): errors brute d %ld, "
+               "d along the aimed axis %ld, f %ld; bvh d %ld, f %ld\n"
+               "    crossings: errors %ld (rays to a face: %ld; to a vertex: %ld, count off by 2 "
+               "on %ld, float parity off on %ld, not asserted; %ld rays through an edge skipped)\n"
+               "%s",
+               fam_name[f], nq[f], cnt[1], cnt[0], cnt[2], nf, err_d, err_axis, err_f, err_bvh_d,
+               err_bvh_f, err_cross, ncross, nvcross, nvcount, nvparity_f, nthrough,
+               zero_area ? "    (zero-area triangles, which the BVH leaves out: crossings not asserted)\n" : "");
+        if (nzero_off) printf("    %ld face rays off on this mesh (not asserted)\n", nzero_off);
+        total_errors += err_d + err_f + err_axis + err_bvh_d + err_bvh_f + err_cross;
         free(qs[f]);
     }
     ref_free(&R);
+    rtri_bvh_free_d(&bvh_d);
+    rtri_bvh_free_f(&bvh_f);
 }
 
 int main(int argc, char **argv)
 {
-    const char *dir = argc > 1 && strcmp(argv[1], "-") != 0 ? argv[1] : NULL;
-    long scale = argc > 2 ? atol(argv[2]) : 1;
+    const char *data = argc > 1 && strcmp(argv[1], "-") != 0 ? argv[1] : NULL;
+    const char *extra = argc > 2 && strcmp(argv[2], "-") != 0 ? argv[2] : NULL;
+    long scale = argc > 3 ? atol(argv[3]) : 1;
     const char *env = getenv("RTRI_EXACT_SCALE");
     size_t per = 0;
     int k;
@@ -814,7 +888,8 @@ int main(int argc, char **argv)
         mpz_init(N[k]); mpz_init(X[k]); mpz_init(Y[k]);
     }
     for (k = 0; k < 4; k++) mpz_init(Tm[k]);
-    printf("rtri inside/outside against an exact GMP reference, %zu queries per family\n", per);
+    printf("rtri inside/outside (brute force and BVH) and BVH crossings against an exact GMP "
+           "reference, %zu queries per family\n", per);
 
     make_box(&m, 4, 0); m.name = "box (12 triangles, [0,8]^3)"; run_mesh(&m, per); mesh_free(&m);
     make_box(&m, 4, 1); m.name = "box, split edge + zero-area triangle"; run_mesh(&m, per); mesh_free(&m);
@@ -824,17 +899,20 @@ int main(int argc, char **argv)
     make_ico_coincident(&m, 64); m.name = "icosphere 2 int + zero-area triangle"; run_mesh(&m, per); mesh_free(&m);
     make_torus(&m, 24, 12, 1.0, 0.35, 0); m.name = "torus 24x12 (float)"; run_mesh(&m, per); mesh_free(&m);
     make_torus(&m, 24, 12, 1.0, 0.35, 100); m.name = "torus 24x12 (integer, R 100)"; run_mesh(&m, per); mesh_free(&m);
-    if (dir) {
-        if (load_mesh(&m, dir, "spot.obj")) {
-            m.name = "spot";
-            run_mesh(&m, per / 3 + 1);
-            mesh_free(&m);
-        }
-        if (scale > 1 && load_mesh(&m, dir, "fandisk.obj")) {
-            m.name = "fandisk";
-            run_mesh(&m, per / 3 + 1);
-            mesh_free(&m);
-        }
+    if (data && load_mesh(&m, data, "spot.obj")) {
+        m.name = "spot";
+        run_mesh(&m, per / 3 + 1);
+        mesh_free(&m);
+    } else {
+        printf("FAIL: spot.obj not loaded from %s\n", data ? data : "(no data folder given)");
+        total_errors++;
+    }
+    if (extra && load_mesh(&m, extra, "fandisk.obj")) {
+        m.name = "fandisk";
+        run_mesh(&m, per / 3 + 1);
+        mesh_free(&m);
+    } else {
+        printf("fandisk: not present (no extra mesh folder), not checked\n");
     }
     printf("reference: %ld directions rejected as not generic, %ld disagreements\n", ref_retries,
            ref_disagree);
@@ -845,10 +923,5 @@ int main(int argc, char **argv)
     }
     for (k = 0; k < 4; k++) mpz_clear(Tm[k]);
     printf("%s: %ld errors\n", total_errors ? "FAIL" : "ok", total_errors);
-    if (total_errors) return 1;
-    if (!dir) {
-        printf("SKIPPED part: spot (no mesh folder given)\n");
-        return 77;
-    }
-    return 0;
+    return total_errors ? 1 : 0;
 }
