@@ -28,6 +28,9 @@ endfunction()
 
 rtri_exact_target(test_exact_rule test_rule.c ON)
 add_test(NAME exact_rule COMMAND test_exact_rule)
+# RTRI_TIE_BREAK: watertight scalar, batch, BVH (tools/gen_mesh.h: no strict flags)
+rtri_exact_target(test_exact_tiebreak test_tiebreak.c OFF)
+add_test(NAME exact_tiebreak COMMAND test_exact_tiebreak)
 
 # the draft as C++11 under -Wold-style-cast
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
