@@ -229,3 +229,8 @@ endif()
 if(RTRI_INSTALL)
   install(TARGETS rtri_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+# issue 11's point-in-mesh benchmark (its own binary), when present
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/inside.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/inside.cmake)
+endif()

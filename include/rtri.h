@@ -738,6 +738,24 @@ RTRI__API int rtri__orient2d(double ax, double ay, double bx, double by,
     /* an overflow makes the bound inf or NaN: both comparisons fail */
     if (det > bound) return 1;
     if (-det > bound) return -1;
+    /* an exact zero, common at ties (a ray through a vertex or an edge),
+       without the expansion: the four differences exact (two-sum errors
+       0), the two products exact as head + tail (no overflow, no
+       underflow: each product 0 by a zero factor, or above 1e-270), and
+       equal heads and tails; otherwise the expansion decides */
+    if (l == r && fabs(l) <= DBL_MAX) {
+        double s, e, hl, tl, hr, tr, ok = 0;
+        rtri__two_sum(ax, -cx, &s, &e); ok += fabs(e);
+        rtri__two_sum(bx, -cx, &s, &e); ok += fabs(e);
+        rtri__two_sum(ay, -cy, &s, &e); ok += fabs(e);
+        rtri__two_sum(by, -cy, &s, &e); ok += fabs(e);
+        if (ok == 0 && (acx == 0 || bcy == 0 || fabs(l) >= 1e-270) &&
+            (acy == 0 || bcx == 0 || fabs(r) >= 1e-270)) {
+            rtri__two_prod(acx, bcy, &hl, &tl);
+            rtri__two_prod(acy, bcx, &hr, &tr);
+            if (hl == hr && tl == tr) return 0;
+        }
+    }
     return rtri__orient2d_exact(ax, ay, bx, by, cx, cy);
 }
 
