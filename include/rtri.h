@@ -293,11 +293,105 @@
        record in double: that exact hit path is most of the cost per ray.
        Speed against Embree: docs/bvh.md.
 
+   THE TIE-BREAK RULE (RTRI_TIE_BREAK, flags of rtri_watertight_f/_d, the
+   watertight batch query and rtri_bvh_intersect_*)
+     Without the flag a triangle's edges and vertices hit (a lone triangle is
+     closed).  With it a point exactly on an edge shared by two consistently
+     oriented triangles belongs to exactly one of them, and a vertex to
+     exactly one triangle of each sheet of its fan, as the ray sees them:
+     the test decides in the ray's sheared 2D frame (the ray is the origin),
+     and an edge function that is exactly zero there takes the sign it would
+     have with the origin moved to (e, e^2), e > 0 infinitely small:
+     for the edge from a to b, the sign of y_a - y_b, or when those are
+     equal of x_b - x_a (sheared coordinates, compared, not subtracted; -0
+     equals +0).  It depends only on the edge's two endpoints as the ray
+     sees them and flips with the edge's direction, so the triangles sharing
+     the edge decide alike; it applies equally where the float shear puts a
+     vertex exactly on the ray.  A ray through a fold (a silhouette edge,
+     both triangles on one side of it) hits both or neither.  The flag only
+     removes hits (so no leak appears: the covering stays exact in the
+     sheared frame) and costs one branch, taken only when an edge function
+     is exactly zero.
+
+   POINT IN MESH: INSIDE, OUTSIDE, ON THE SURFACE
+     int rtri_bvh_inside_f(const rtri_bvhf *bvh, const float p[3]);
+     int rtri_bvh_inside_d(const rtri_bvhd *bvh, const double p[3]);
+     int rtri_bvh_winding_f(const rtri_bvhf *bvh, const float p[3], int *winding);
+       1 inside, 0 outside, RTRI_ON_SURFACE (2) when p lies exactly on a
+       triangle (interior, edge or vertex), RTRI_INSIDE_EINPUT (-1) for a
+       NULL argument, a NaN or infinite p, or a tree built from a mesh with a
+       non-finite vertex (bvh->nonfinite > 0).  *winding: the winding number
+       (when the result is 0 or 1).  Exact for every finite input: the ray
+       p + t (1, 0, 0), t > 0, is walked through the tree with exact box
+       comparisons, and each triangle is decided by exact orientation
+       predicates (float vertices convert to double exactly; adaptive
+       filters, then expansion arithmetic) with the symbolic perturbation
+       rule above along that axis (the point moved by (0, e, e^2)).  The
+       BVH leaves out triangles of exactly zero area (checked exactly):
+       such a triangle is never crossed by the perturbed ray, so the parity
+       and winding do not change; only a point on a zero-area triangle that
+       touches no other triangle is then reported inside or outside rather
+       than on the surface.
+     int rtri_inside_brute_f(const float *verts, size_t nverts,
+                             const unsigned *idx, size_t ntris, const float p[3]);
+     int rtri_winding_brute_f(..., const float p[3], int *winding);  (and _d)
+       The same answers by a loop over every triangle (verts packed x, y, z,
+       idx packed or NULL for a soup); also RTRI_INSIDE_EINPUT for an index
+       >= nverts or a non-finite vertex.  The reference for the BVH query.
+     What the answers mean:
+       - closed mesh (every edge used an even number of times: parity_ok of
+         rtri_mesh_check): the parity is the even-odd inside, exact for every
+         p off the surface, whatever zero-area or self-intersecting triangles;
+       - closed and consistently oriented (winding_ok): the winding number is
+         exact too (+1 inside a mesh whose normals (v1-v0)x(v2-v0) point
+         outwards, -1 for inward normals); nonzero winding is the nonzero
+         rule's inside, which also answers for overlapping closed parts;
+       - open mesh (boundary edges): both answers are those of the ray along
+         +x only (even-odd: how many sheets it crosses; winding: their signed
+         count).  Neither is an inside in a geometric sense; repair the mesh
+         or use a generalized winding number.
+     int rtri_bvh_crossings_f(const rtri_bvhf *bvh, const rtri_rayf *ray, int *winding);
+       The number of surface crossings in (tmin, tmax): the watertight test
+       with RTRI_TIE_BREAK on every triangle, all hits; *winding = back-facing
+       (dot(dir, n) > 0) minus front-facing crossings.  RTRI_BVH_EARG for a
+       NULL bvh or ray, a zero, NaN or infinite direction, a non-finite
+       origin, tmin > tmax.  Each point of the rounded (sheared) geometry is
+       counted once: on rays that stay farther than rounding from every edge
+       the count is the exact one (tests/exact); a ray within rounding of a
+       vertex or edge where it grazes the surface can count 2 more or fewer,
+       and (float, rarely) lose a crossing whose plane is too uncertain to
+       place (the watertight test's near-plane miss): for inside/outside use
+       rtri_bvh_inside_*.
+
+   MESH CHECK
+     int rtri_mesh_check(const unsigned *idx, size_t istride, size_t ntris,
+                         size_t nverts, void *mem, size_t mem_bytes,
+                         rtri_mesh_report *rep);
+     size_t rtri_mesh_check_bytes(size_t ntris);
+       Combinatorial (no coordinates): sorts the edges (heapsort, no
+       recursion) and reports edges, boundary_edges (one use),
+       nonmanifold_edges (three or more), inconsistent_edges (two uses in one
+       direction), odd_edges, unbalanced_edges (unequal use in the two
+       directions), degenerate_tris (a repeated index: skipped), and the
+       verdicts closed (every edge used twice, once each way), parity_ok
+       (odd_edges == 0) and winding_ok (unbalanced_edges == 0).  Triangle j's
+       indices at byte offset j*istride (0: packed).  mem NULL: RTRI_MALLOC,
+       freed before returning; else a buffer of rtri_mesh_check_bytes(ntris)
+       (any alignment).  Returns RTRI_MESH_OK (0), RTRI_MESH_EARG,
+       RTRI_MESH_EINDEX, RTRI_MESH_ENOMEM or RTRI_MESH_ESPACE.  Part of the
+       batch section (RTRI_NO_BATCH leaves it out).
+     Private, for other code in the header: rtri__orient2d(ax, ay, bx, by,
+       cx, cy) and rtri__orient3d(a, b, c, d), exact signs for all finite
+       doubles; rtri__cross_axis_d(p, axis, a, b, c): 0, +1 back-facing, -1
+       front-facing, RTRI_ON_SURFACE; rtri__cross_bbox_d (its box rejection).
+
    REVISION HISTORY
      0.1.0  Moller-Trumbore, plane, watertight; float and double; GLM;
             batch queries (portable, AVX2, NEON).
      next   BVH (rtri_bvh_*); the watertight test misses where its plane's
-            t is no point of the triangle (a ray almost in its plane).
+            t is no point of the triangle (a ray almost in its plane);
+            RTRI_TIE_BREAK; exact point in mesh (rtri_bvh_inside_*,
+            rtri_inside_brute_*), rtri_bvh_crossings_*, rtri_mesh_check.
 */
 #if !defined(RTRI__REAL)
 /* ================= the public head, read once ================= */
@@ -351,6 +445,13 @@
 #define RTRI__KERNEL static inline
 #endif
 /* a cast C++ -Wold-style-cast accepts */
+/* rare paths kept out of the inlined kernels (the tie-break) */
+#if defined(__GNUC__)
+#define RTRI__COLD static __attribute__((noinline, cold, unused))
+#else
+#define RTRI__COLD static
+#endif
+
 #if defined(__cplusplus)
 #define RTRI__CAST(T, x) static_cast<T>(x)
 #else
@@ -1310,6 +1411,7 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 /* no private macro outlives the header (tests/compile checks the list) */
 #undef RTRI__API
 #undef RTRI__KERNEL
+#undef RTRI__COLD
 #undef RTRI__CAST
 #undef RTRI__BYTES
 #undef RTRI__AT
@@ -1721,7 +1823,7 @@ RTRI__API int RTRI__FN(rtri__wt_finish)(const RTRI__TYPE(rtri__wtray) *r,
    not subtracted (no rounding; -0 equals +0).  The perturbed functions sum
    to det (the e terms cancel), so a hit keeps det's sign.  Returns 1 when
    the perturbed origin is inside. */
-RTRI__API int RTRI__FN(rtri__wt_tie)(RTRI__REAL x0, RTRI__REAL y0, RTRI__REAL x1,
+RTRI__COLD int RTRI__FN(rtri__wt_tie)(RTRI__REAL x0, RTRI__REAL y0, RTRI__REAL x1,
                                      RTRI__REAL y1, RTRI__REAL x2, RTRI__REAL y2, double e0,
                                      double e1, double e2)
 {
