@@ -323,7 +323,9 @@
        non-finite vertex (bvh->nonfinite > 0).  *winding: the winding number
        (when the result is 0 or 1).  Exact for every finite input: the ray
        p + t (1, 0, 0), t > 0, is walked through the tree with exact box
-       comparisons, and each triangle is decided by exact orientation
+       comparisons (when it meets an edge or a vertex exactly, the query
+       starts again along +y, then +z, whose ties the rule decides: exact
+       zeros are the predicates' slow path), and each triangle is decided by exact orientation
        predicates (float vertices convert to double exactly; adaptive
        filters, then expansion arithmetic) with the symbolic perturbation
        rule above along that axis (the point moved by (0, e, e^2)).  The
@@ -1023,8 +1025,10 @@ RTRI__API int rtri__on_triangle_d(const double p[3], const double a[3],
    oriented cycle, i.e. the winding number.  The tie rule depends only on
    an edge's endpoints, so the triangles sharing an edge or a vertex decide
    it alike. */
-RTRI__API int rtri__cross_axis_d(const double p[3], int axis, const double a[3],
-                                const double b[3], const double c[3])
+/* *tie is set when the ray meets the triangle's closed projection on an edge
+   or a vertex (the perturbation decided; p not on the triangle) */
+RTRI__API int rtri__cross_axis_tie_d(const double p[3], int axis, const double a[3],
+                                     const double b[3], const double c[3], int *tie)
 {
     int i = (axis + 1) % 3, j = (axis + 2) % 3;
     int e0, e1, e2, s0, s1, s2, o;
@@ -1049,11 +1053,19 @@ RTRI__API int rtri__cross_axis_d(const double p[3], int axis, const double a[3],
         if (e0 != 0 || e1 != 0 || e2 != 0) return RTRI_ON_SURFACE;
         return rtri__on_triangle_d(p, a, b, c) ? RTRI_ON_SURFACE : 0;
     }
+    *tie = 1;
     s0 = e0 != 0 ? e0 : rtri__tie_sign(b[i], b[j], c[i], c[j]);
     s1 = e1 != 0 ? e1 : rtri__tie_sign(c[i], c[j], a[i], a[j]);
     s2 = e2 != 0 ? e2 : rtri__tie_sign(a[i], a[j], b[i], b[j]);
     if (s0 == 0 || s0 != s1 || s1 != s2) return 0;
     return o == s0 ? s0 : 0;
+}
+
+RTRI__API int rtri__cross_axis_d(const double p[3], int axis, const double a[3],
+                                const double b[3], const double c[3])
+{
+    int tie = 0;
+    return rtri__cross_axis_tie_d(p, axis, a, b, c, &tie);
 }
 
 RTRI__API void rtri__to_d3(const float *f, double *d)
@@ -3588,14 +3600,16 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_nod
 
 /* The exact crossings of the ray p + t e_axis, t > 0, through the BVH:
    rtri__cross_axis_d on every triangle of every leaf the exact box test
-   lets through.  Returns 1/0 (parity), RTRI_ON_SURFACE, RTRI_INSIDE_EINPUT. */
+   lets through.  Returns 1/0 (parity), RTRI_ON_SURFACE, RTRI_INSIDE_EINPUT,
+   or with retry -2 at the first tie (the caller tries the next axis). */
 RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
-                                              const RTRI__REAL p[3], int axis, int *winding)
+                                              const RTRI__REAL p[3], int axis, int retry,
+                                              int *winding)
 {
     uint32_t stack[RTRI__BVH_STACK];
     size_t sp = 0;
     double pd[3];
-    int count = 0, w = 0;
+    int count = 0, w = 0, tie = 0;
     if (winding) *winding = 0;
     if (!bvh || !p) return RTRI_INSIDE_EINPUT;
     pd[0] = RTRI__TO_DOUBLE(p[0]);
@@ -3622,8 +3636,13 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
                     b[1] = RTRI__TO_DOUBLE(leaf->v[4][j]); b[2] = RTRI__TO_DOUBLE(leaf->v[5][j]);
                     c[0] = RTRI__TO_DOUBLE(leaf->v[6][j]); c[1] = RTRI__TO_DOUBLE(leaf->v[7][j]);
                     c[2] = RTRI__TO_DOUBLE(leaf->v[8][j]);
-                    r = rtri__cross_axis_d(pd, axis, a, b, c);
+                    r = rtri__cross_axis_tie_d(pd, axis, a, b, c, &tie);
                     if (r == RTRI_ON_SURFACE) return RTRI_ON_SURFACE;
+                    /* the ray meets an edge or a vertex: correct by the tie
+                       rule, but exact zeros are the slow path of the
+                       predicates, and rays through vertices tend to meet
+                       many (a fan, collinear features): another axis */
+                    if (tie && retry) return -2;
                     if (r) {
                         count++;
                         w += r;
@@ -3647,15 +3666,22 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
     return count & 1;
 }
 
+/* +x, then +y, then +z (the last decides its ties by the rule): every
+   axis gives the exact answer, the first without a tie is the fastest */
 RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL p[3],
                                          int *winding)
 {
-    return RTRI__FN(rtri__bvh_inside_axis)(bvh, p, 0, winding);
+    int axis, r = 0;
+    for (axis = 0; axis < 3; axis++) {
+        r = RTRI__FN(rtri__bvh_inside_axis)(bvh, p, axis, axis < 2, winding);
+        if (r != -2) break;
+    }
+    return r;
 }
 
 RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL p[3])
 {
-    return RTRI__FN(rtri__bvh_inside_axis)(bvh, p, 0, RTRI__CAST(int *, NULL));
+    return RTRI__FN(rtri_bvh_winding)(bvh, p, RTRI__CAST(int *, NULL));
 }
 
 #if defined(RTRI__SIMD_AVX2)

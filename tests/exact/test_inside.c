@@ -656,6 +656,25 @@ static size_t gen_queries(const mesh *m, int fam, size_t n, query *q)
     return nq;
 }
 
+/* pf = p rounded to float, pfd = pf in double.  Out of line and opaque to
+   the optimizer: gcc 12 -O2 (Debian 12.2.0), with these conversions inline,
+   forwarded p itself where later code read (double)pf[k] (seen: pf's bits
+   0x41000000 = 8 in memory, (double)pf[0] printing p[0] = 8.0000001), so
+   the float reference was computed on p */
+#if defined(__GNUC__) && !defined(__clang__)
+__attribute__((noipa))
+#endif
+static void round_to_float(const double *p, float *pf, double *pfd)
+{
+    volatile float v[3];
+    int k;
+    for (k = 0; k < 3; k++) {
+        v[k] = (float)p[k];
+        pf[k] = v[k];
+        pfd[k] = (double)v[k];
+    }
+}
+
 static long total_errors = 0;
 
 static void run_mesh(const mesh *m, size_t per_family)
@@ -709,7 +728,7 @@ static void run_mesh(const mesh *m, size_t per_family)
     for (f = 0; f < F_COUNT; f++) {
         long cnt[3] = {0, 0, 0}, err_d = 0, err_f = 0, err_axis = 0, nf = 0;
         long err_bvh_d = 0, err_bvh_f = 0, ncross = 0, nthrough = 0, err_cross = 0;
-        long nvcross = 0, nvcount = 0, nvparity_f = 0, nzero_off = 0;
+        long nvcross = 0, nvcount = 0, nvparity_f = 0, nzero_off = 0, nnear = 0;
         if (nq[f] == 0) {
             free(qs[f]);
             continue;
@@ -784,6 +803,31 @@ static void run_mesh(const mesh *m, size_t per_family)
                             ray.tmin = 0;
                             gc = rtri_bvh_crossings_d(&bvh_d, &ray, &gw);
                         }
+                        {
+                            /* a crossing within 1e-9 (in t) of the origin: p is within
+                               rounding of the surface there, where the test keeps only
+                               crossings surely after tmin: not asserted */
+                            int lo_c, hi_c, ww;
+                            if (pr) {
+                                rtri_rayf ray = rtri_ray_f(rtri_vec3_f((float)o[0], (float)o[1], (float)o[2]),
+                                                           rtri_vec3_f((float)d[0], (float)d[1], (float)d[2]));
+                                ray.tmin = -1e-9f;
+                                lo_c = rtri_bvh_crossings_f(&bvh_f, &ray, &ww);
+                                ray.tmin = 1e-9f;
+                                hi_c = rtri_bvh_crossings_f(&bvh_f, &ray, &ww);
+                            } else {
+                                rtri_rayd ray = rtri_ray_d(rtri_vec3_d(o[0], o[1], o[2]),
+                                                           rtri_vec3_d(d[0], d[1], d[2]));
+                                ray.tmin = -1e-9;
+                                lo_c = rtri_bvh_crossings_d(&bvh_d, &ray, &ww);
+                                ray.tmin = 1e-9;
+                                hi_c = rtri_bvh_crossings_d(&bvh_d, &ray, &ww);
+                            }
+                            if (lo_c != hi_c) {
+                                nnear++;
+                                continue;
+                            }
+                        }
                         if (tg == 0) {
                             ncross++;
                             if (gc == xc && gw == xw) continue;
@@ -822,10 +866,7 @@ static void run_mesh(const mesh *m, size_t per_family)
                            ax, fam_name[f], p[0], p[1], p[2], got, w, want, wref);
                 err_axis++;
             }
-            for (k = 0; k < 3; k++) {
-                pf[k] = (float)p[k];
-                pfd[k] = (double)pf[k];
-            }
+            round_to_float(p, pf, pfd);
             if (pfd[0] == p[0] && pfd[1] == p[1] && pfd[2] == p[2]) {
                 want_f = want;
                 wref_f = wref;
@@ -857,10 +898,11 @@ static void run_mesh(const mesh *m, size_t per_family)
         printf("  %-28s %5zu queries (in %ld, out %ld, on %ld; float %ld): errors brute d %ld, "
                "d along the aimed axis %ld, f %ld; bvh d %ld, f %ld\n"
                "    crossings: errors %ld (rays to a face: %ld; to a vertex: %ld, count off by 2 "
-               "on %ld, float parity off on %ld, not asserted; %ld rays through an edge skipped)\n"
+               "on %ld, float parity off on %ld, not asserted; skipped: %ld rays through an edge, "
+               "%ld with a crossing within 1e-9 of the origin)\n"
                "%s",
                fam_name[f], nq[f], cnt[1], cnt[0], cnt[2], nf, err_d, err_axis, err_f, err_bvh_d,
-               err_bvh_f, err_cross, ncross, nvcross, nvcount, nvparity_f, nthrough,
+               err_bvh_f, err_cross, ncross, nvcross, nvcount, nvparity_f, nthrough, nnear,
                zero_area ? "    (zero-area triangles, which the BVH leaves out: crossings not asserted)\n" : "");
         if (nzero_off) printf("    %ld face rays off on this mesh (not asserted)\n", nzero_off);
         total_errors += err_d + err_f + err_axis + err_bvh_d + err_bvh_f + err_cross;
