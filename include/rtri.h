@@ -462,7 +462,11 @@ RTRI__API const char *rtri_batch_error(int code)
    "portable" (plain C the compiler vectorizes) always, as the reference the
    tests compare the explicit one with.  32-bit Arm NEON has no vdivq or
    float64x2_t: portable there. */
-#if !defined(RTRI_NO_SIMD) && defined(__AVX2__)
+#if !defined(RTRI_NO_SIMD) && defined(__AVX512F__)
+#include <immintrin.h>
+#define RTRI_BATCH_PATH "avx512"
+#define RTRI__SIMD_AVX512
+#elif !defined(RTRI_NO_SIMD) && defined(__AVX2__)
 #include <immintrin.h>
 #define RTRI_BATCH_PATH "avx2"
 #define RTRI__SIMD_AVX2
@@ -601,6 +605,7 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__PREFETCH_AHEAD
 #undef RTRI__PREFETCH
 #undef RTRI__SIMD_AVX2
+#undef RTRI__SIMD_AVX512
 #undef RTRI__BVH_WIDTH
 #undef RTRI__BVH_LANES
 #undef RTRI__BVH_LEAF
@@ -1298,7 +1303,85 @@ RTRI__KERNEL unsigned RTRI__OP(acc_bits)(RTRI__ACC *acc)
 #undef RTRI__STEP
 #undef RTRI__OP
 
-#if defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_NEON)
+#if defined(RTRI__SIMD_AVX512)
+/* simd, AVX-512 (AVX-512F only): a step is one register, a whole block (16
+   floats, 8 doubles); comparisons give mask registers (__mmask16,
+   __mmask8), combined with C's bit operators, and a block's mask is the
+   last one itself.  Bit operations on reals through the integer forms
+   (_mm512_and_ps needs AVX-512DQ). */
+#if RTRI__DOUBLE
+#define RTRI__VEC __m512d
+#define RTRI__VMASK __mmask8
+#define RTRI__Z(op) _mm512_##op##_pd
+#define RTRI__ZBITS(a) _mm512_castpd_si512(a)
+#define RTRI__ZREAL(a) _mm512_castsi512_pd(a)
+#define RTRI__ZCMP(a, b, c) _mm512_cmp_pd_mask(a, b, c)
+#else
+#define RTRI__VEC __m512
+#define RTRI__VMASK __mmask16
+#define RTRI__Z(op) _mm512_##op##_ps
+#define RTRI__ZBITS(a) _mm512_castps_si512(a)
+#define RTRI__ZREAL(a) _mm512_castsi512_ps(a)
+#define RTRI__ZCMP(a, b, c) _mm512_cmp_ps_mask(a, b, c)
+#endif
+#define RTRI__STEP RTRI__BLOCK_LANES
+#define RTRI__OP(name) RTRI__FN(rtri__simd_##name)
+/* the sign bit of every lane, as integer bits */
+#define RTRI__ZSIGN RTRI__ZBITS(RTRI__Z(set1)(RTRI__TO_REAL(-0.0)))
+RTRI__KERNEL RTRI__VEC RTRI__OP(set)(RTRI__REAL x) { return RTRI__Z(set1)(x); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(load)(const RTRI__REAL *p) { return RTRI__Z(load)(p); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(add)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(add)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(sub)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(sub)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(mul)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(mul)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(div)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(div)(a, b); }
+/* VMAXPS/VMAXPD: a > b ? a : b, b when either is NaN (as AVX2) */
+RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(max)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a)
+{
+    return RTRI__ZREAL(_mm512_xor_si512(RTRI__ZBITS(a), RTRI__ZSIGN));
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a)
+{
+    return RTRI__ZREAL(_mm512_andnot_si512(RTRI__ZSIGN, RTRI__ZBITS(a)));
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(sign)(RTRI__VEC a)
+{
+    return RTRI__ZREAL(_mm512_or_si512(_mm512_and_si512(RTRI__ZBITS(a), RTRI__ZSIGN),
+                                       RTRI__ZBITS(RTRI__Z(set1)(1))));
+}
+/* ordered, quiet: false when either side is NaN, as C's comparisons are */
+RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_GT_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(lt)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_LT_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(ge)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_GE_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(le)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_LE_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, a & b); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, a | b); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, ~a & b); }
+/* a block's mask: the one step's mask register */
+typedef struct RTRI__TYPE(rtri__simd_acc) {
+    unsigned bits;
+} RTRI__TYPE(rtri__simd_acc);
+#define RTRI__ACC RTRI__TYPE(rtri__simd_acc)
+RTRI__KERNEL void RTRI__OP(acc_start)(RTRI__ACC *acc) { acc->bits = 0; }
+RTRI__KERNEL void RTRI__OP(acc_put)(RTRI__ACC *acc, size_t h, RTRI__VMASK ok)
+{
+    (void)h; /* always 0: one step per block */
+    acc->bits = ok;
+}
+RTRI__KERNEL unsigned RTRI__OP(acc_bits)(RTRI__ACC *acc) { return acc->bits; }
+#include RTRI__SELF
+#undef RTRI__VEC
+#undef RTRI__VMASK
+#undef RTRI__ACC
+#undef RTRI__STEP
+#undef RTRI__OP
+#undef RTRI__Z
+#undef RTRI__ZBITS
+#undef RTRI__ZREAL
+#undef RTRI__ZSIGN
+#undef RTRI__ZCMP
+#define RTRI__BLOCK_MASK(name) RTRI__FN(rtri__simd_mask_##name)
+#elif defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_NEON)
 /* simd: a step is two registers, every operation working on both, so their
    independent work interleaves instruction by instruction (measured faster
    than one register's whole test after the other's: docs/design.md) */

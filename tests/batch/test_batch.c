@@ -41,7 +41,7 @@ typedef double real;
 /* rtri.h's explicit paths (rtri__simd_mask_*): AVX2 on x86-64, NEON on aarch64;
    written out here rather than read from the header, so that a header that
    fell back to the portable loops fails to compile this test */
-#if (defined(__AVX2__) || (defined(__ARM_NEON) && defined(__aarch64__))) && !defined(RTRI_NO_SIMD)
+#if (defined(__AVX512F__) || defined(__AVX2__) || (defined(__ARM_NEON) && defined(__aarch64__))) && !defined(RTRI_NO_SIMD)
 #define HAVE_VMASK 1
 #else
 #define HAVE_VMASK 0
