@@ -1773,11 +1773,36 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 
 /* ---------------- BVH: one ray against a whole mesh ---------------- */
 #ifndef RTRI_NO_BVH
-/* The box and leaf tests' AVX2 operations: V, eight floats or four
-   doubles (a node's eight boxes in one or two steps); L, a leaf's four
-   lanes (SSE for float, AVX for double). */
-#if defined(RTRI__SIMD_AVX2)
-#if RTRI__DOUBLE
+/* The box and leaf tests' vector operations: V, a node's eight boxes in one
+   or two steps; L, a leaf's four lanes; M, the type of their comparisons.
+   AVX2: V eight floats or four doubles, L SSE (float) or AVX (double),
+   comparisons as all-ones lanes read by movemask.  AVX-512 (RTRI__BVH_512):
+   V one __m512d for the double node (AVX-512F), and with AVX-512VL the
+   float node's __m256 and every leaf compare into mask registers
+   (RTRI__BVH_VL); without VL those keep their AVX2 forms.  Every form runs
+   the same operations in the same order, so the box masks and entry
+   parameters are the same bits (tests/bvh). */
+#if defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_AVX512)
+#define RTRI__BVH_SIMD
+#if defined(RTRI__SIMD_AVX512) && defined(__AVX512VL__)
+#define RTRI__BVH_VL
+#endif
+#if RTRI__DOUBLE && defined(RTRI__SIMD_AVX512)
+#define RTRI__BVH_V __m512d
+#define RTRI__BVH_VLANES 8
+#define RTRI__BVH_VLOAD _mm512_loadu_pd
+#define RTRI__BVH_VSTORE _mm512_storeu_pd
+#define RTRI__BVH_VSET _mm512_set1_pd
+#define RTRI__BVH_VSUB _mm512_sub_pd
+#define RTRI__BVH_VMUL _mm512_mul_pd
+#define RTRI__BVH_VADD _mm512_add_pd
+#define RTRI__BVH_VMAX _mm512_max_pd
+#define RTRI__BVH_VMIN _mm512_min_pd
+#define RTRI__BVH_VLE(a, b) _mm512_cmp_pd_mask(a, b, _CMP_LE_OQ)
+#define RTRI__BVH_VMASK(m) (m)
+#define RTRI__BVH_VABS(a)                                                     \
+    _mm512_castsi512_pd(_mm512_andnot_si512(_mm512_castpd_si512(_mm512_set1_pd(-0.0)), _mm512_castpd_si512(a)))
+#elif RTRI__DOUBLE
 #define RTRI__BVH_V __m256d
 #define RTRI__BVH_VLANES 4
 #define RTRI__BVH_VLOAD _mm256_loadu_pd
@@ -1791,20 +1816,6 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_VLE(a, b) _mm256_cmp_pd(a, b, _CMP_LE_OQ)
 #define RTRI__BVH_VMASK _mm256_movemask_pd
 #define RTRI__BVH_VABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
-#define RTRI__BVH_L __m256d
-#define RTRI__BVH_LLOAD _mm256_loadu_pd
-#define RTRI__BVH_LSET _mm256_set1_pd
-#define RTRI__BVH_LSUB _mm256_sub_pd
-#define RTRI__BVH_LMUL _mm256_mul_pd
-#define RTRI__BVH_LADD _mm256_add_pd
-#define RTRI__BVH_LMAX _mm256_max_pd
-#define RTRI__BVH_LOR _mm256_or_pd
-#define RTRI__BVH_LAND _mm256_and_pd
-#define RTRI__BVH_LGT(a, b) _mm256_cmp_pd(a, b, _CMP_GT_OQ)
-#define RTRI__BVH_LLT(a, b) _mm256_cmp_pd(a, b, _CMP_LT_OQ)
-#define RTRI__BVH_LMASK _mm256_movemask_pd
-#define RTRI__BVH_LABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
-#define RTRI__BVH_LNEG(a) _mm256_xor_pd(_mm256_set1_pd(-0.0), a)
 #else
 #define RTRI__BVH_V __m256
 #define RTRI__BVH_VLANES 8
@@ -1816,9 +1827,37 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_VADD _mm256_add_ps
 #define RTRI__BVH_VMAX _mm256_max_ps
 #define RTRI__BVH_VMIN _mm256_min_ps
+#if defined(RTRI__BVH_VL)
+#define RTRI__BVH_VLE(a, b) _mm256_cmp_ps_mask(a, b, _CMP_LE_OQ)
+#define RTRI__BVH_VMASK(m) (m)
+#else
 #define RTRI__BVH_VLE(a, b) _mm256_cmp_ps(a, b, _CMP_LE_OQ)
 #define RTRI__BVH_VMASK _mm256_movemask_ps
+#endif
 #define RTRI__BVH_VABS(a) _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a)
+#endif
+#if RTRI__DOUBLE
+#define RTRI__BVH_L __m256d
+#define RTRI__BVH_LLOAD _mm256_loadu_pd
+#define RTRI__BVH_LSET _mm256_set1_pd
+#define RTRI__BVH_LSUB _mm256_sub_pd
+#define RTRI__BVH_LMUL _mm256_mul_pd
+#define RTRI__BVH_LADD _mm256_add_pd
+#define RTRI__BVH_LMAX _mm256_max_pd
+#define RTRI__BVH_LABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
+#define RTRI__BVH_LNEG(a) _mm256_xor_pd(_mm256_set1_pd(-0.0), a)
+#if defined(RTRI__BVH_VL)
+#define RTRI__BVH_LGT(a, b) _mm256_cmp_pd_mask(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm256_cmp_pd_mask(a, b, _CMP_LT_OQ)
+#else
+#define RTRI__BVH_M __m256d
+#define RTRI__BVH_LOR _mm256_or_pd
+#define RTRI__BVH_LAND _mm256_and_pd
+#define RTRI__BVH_LGT(a, b) _mm256_cmp_pd(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm256_cmp_pd(a, b, _CMP_LT_OQ)
+#define RTRI__BVH_LMASK _mm256_movemask_pd
+#endif
+#else
 #define RTRI__BVH_L __m128
 #define RTRI__BVH_LLOAD _mm_loadu_ps
 #define RTRI__BVH_LSET _mm_set1_ps
@@ -1826,13 +1865,26 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMUL _mm_mul_ps
 #define RTRI__BVH_LADD _mm_add_ps
 #define RTRI__BVH_LMAX _mm_max_ps
+#define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
+#define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
+#if defined(RTRI__BVH_VL)
+#define RTRI__BVH_LGT(a, b) _mm_cmp_ps_mask(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm_cmp_ps_mask(a, b, _CMP_LT_OQ)
+#else
+#define RTRI__BVH_M __m128
 #define RTRI__BVH_LOR _mm_or_ps
 #define RTRI__BVH_LAND _mm_and_ps
 #define RTRI__BVH_LGT(a, b) _mm_cmp_ps(a, b, _CMP_GT_OQ)
 #define RTRI__BVH_LLT(a, b) _mm_cmp_ps(a, b, _CMP_LT_OQ)
 #define RTRI__BVH_LMASK _mm_movemask_ps
-#define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
-#define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
+#endif
+#endif
+#if defined(RTRI__BVH_VL)
+/* the leaf's comparisons: four bits of a mask register */
+#define RTRI__BVH_M __mmask8
+#define RTRI__BVH_LOR(a, b) RTRI__CAST(__mmask8, (a) | (b))
+#define RTRI__BVH_LAND(a, b) RTRI__CAST(__mmask8, (a) & (b))
+#define RTRI__BVH_LMASK(m) (m)
 #endif
 #endif
 /* max and |x| of numbers (no NaN rule needed where these are used) */
@@ -2372,9 +2424,9 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *n
     const RTRI__REAL onz = r->org[2] + delta * r->step[2], ofz = r->org[2] - delta * r->step[2];
     unsigned mask = 0;
     int k;
-#if defined(RTRI__SIMD_AVX2)
-    /* the loop below, eight lanes (float) or four (double) per instruction,
-       the mask by movemask */
+#if defined(RTRI__BVH_SIMD)
+    /* the loop below, eight lanes (float) or four (double; AVX-512: eight)
+       per instruction, the mask by movemask or a mask compare */
     for (k = 0; k < RTRI__BVH_WIDTH; k += RTRI__BVH_VLANES) {
         RTRI__BVH_V a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(onx)), RTRI__BVH_VSET(ix));
         RTRI__BVH_V b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(ony)), RTRI__BVH_VSET(iy));
@@ -2431,7 +2483,7 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     const RTRI__REAL *X1 = leaf->v[3 + r->kx], *Y1 = leaf->v[3 + r->ky], *Z1 = leaf->v[3 + r->kz];
     const RTRI__REAL *X2 = leaf->v[6 + r->kx], *Y2 = leaf->v[6 + r->ky], *Z2 = leaf->v[6 + r->kz];
     const RTRI__REAL ox = r->ox, oy = r->oy, oz = r->oz, sx = r->sx, sy = r->sy;
-#if defined(RTRI__SIMD_AVX2)
+#if defined(RTRI__BVH_SIMD)
     /* the loop below, all four lanes per instruction */
     RTRI__BVH_L vox = RTRI__BVH_LSET(ox), voy = RTRI__BVH_LSET(oy), voz = RTRI__BVH_LSET(oz);
     RTRI__BVH_L vsx = RTRI__BVH_LSET(sx), vsy = RTRI__BVH_LSET(sy);
@@ -2448,7 +2500,8 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     RTRI__BVH_L e2 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x1, y0), RTRI__BVH_LMUL(y1, x0));
     RTRI__BVH_L m = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(a0), RTRI__BVH_LABS(b0)),
                                    RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(a1)));
-    RTRI__BVH_L bound, nbound, pos, neg;
+    RTRI__BVH_L bound, nbound;
+    RTRI__BVH_M pos, neg;
     m = RTRI__BVH_LMAX(m, RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(b1), RTRI__BVH_LABS(c1)),
                                          RTRI__BVH_LMAX(RTRI__BVH_LABS(a2), RTRI__BVH_LABS(b2))));
     m = RTRI__BVH_LMAX(m, RTRI__BVH_LABS(c2));
@@ -2646,7 +2699,10 @@ done:
     return 1;
 }
 
-#if defined(RTRI__SIMD_AVX2)
+#if defined(RTRI__BVH_SIMD)
+#undef RTRI__BVH_SIMD
+#undef RTRI__BVH_VL
+#undef RTRI__BVH_M
 #undef RTRI__BVH_V
 #undef RTRI__BVH_VLANES
 #undef RTRI__BVH_VLOAD
