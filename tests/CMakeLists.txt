@@ -41,6 +41,27 @@ foreach(p f d)
   endif()
 endforeach()
 
+# Builds for instruction sets this CPU may lack (the batch's and the BVH's
+# AVX2 and AVX-512 paths, whatever -march=native picks): compiled whenever
+# the compiler has the flags, run through cpu_gate, which exits 77 (CTest:
+# skipped, never passed) where the CPU lacks them.  x86 hosts only, not when
+# cross-compiling (the gate reads the CPU it runs on).
+set(RTRI_ISA_TESTS OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT CMAKE_CROSSCOMPILING AND CMAKE_HOST_UNIX
+   AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  set(RTRI_ISA_TESTS ON)
+  add_executable(cpu_gate cpu_gate.c)
+  set(RTRI_AVX2_FLAGS -mavx2 -mfma)
+  set(RTRI_AVX512_FLAGS -mavx512f -mavx512vl) # the batch needs F; the BVH's float node and leaves use VL
+  check_c_compiler_flag("-mavx2 -mfma" RTRI_HAS_AVX2_FLAGS)
+  check_c_compiler_flag("-mavx512f -mavx512vl" RTRI_HAS_AVX512_FLAGS)
+endif()
+# rtri_gated_test(<name> <avx2|avx512f|avx512vl>): add_test for target <name> behind cpu_gate
+function(rtri_gated_test name feature)
+  add_test(NAME ${name} COMMAND cpu_gate ${feature} $<TARGET_FILE:${name}>)
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
 # Further suites (accuracy, fuzz, batch, loaders, consume) live in their own folders.
 foreach(sub accuracy fuzz batch loaders consume bvh)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)

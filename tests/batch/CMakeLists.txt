@@ -7,6 +7,10 @@
 #   test_batch_fma_{f,d}     -march=native -ffp-contract=fast: the watertight batch
 #                            bitwise equal and leak-free; Moller/plane differences printed
 #   test_batch_clang_{f,d}   clang -march=native, clang's default contraction: bitwise equal
+#   test_batch_avx2_{f,d}    -mavx2 -mfma (x86-64 hosts): the AVX2 path whatever native is
+#   test_batch_avx512_{f,d}  -mavx512f -mavx512vl: the AVX-512 path; with _fma_,
+#                            -ffp-contract=fast as test_batch_fma.  Both run through
+#                            cpu_gate: SKIPPED where the CPU lacks the instructions
 # "-march=native" stands for RTRI_NATIVE_FLAGS (tests/CMakeLists.txt): when
 # cross-compiling, RTRI_TARGET_FLAGS, empty by default, and then the native
 # variant is the default one and is left out (aarch64: the default build
@@ -25,7 +29,8 @@ endif()
 
 # The path rtri.h must pick under these flags, decided from the target, not
 # from the header: "neon" on every aarch64 target (NEON is part of its
-# baseline), "avx2" where the flags make the compiler define __AVX2__,
+# baseline), "avx512" where the flags make the compiler define __AVX512F__,
+# else "avx2" where they make it define __AVX2__,
 # otherwise and with RTRI_NO_SIMD (nosimd ON) "portable".
 function(rtri_batch_expected_path out nosimd)
   if(nosimd)
@@ -34,9 +39,13 @@ function(rtri_batch_expected_path out nosimd)
     set(path neon)
   else()
     string(REPLACE ";" " " CMAKE_REQUIRED_FLAGS "${ARGN}")
+    string(MAKE_C_IDENTIFIER "RTRI_BATCH_AVX512 ${CMAKE_REQUIRED_FLAGS}" var512)
+    check_c_source_compiles("#ifndef __AVX512F__\n#error no AVX-512F\n#endif\nint main(void) { return 0; }" ${var512})
     string(MAKE_C_IDENTIFIER "RTRI_BATCH_AVX2 ${CMAKE_REQUIRED_FLAGS}" var)
     check_c_source_compiles("#ifndef __AVX2__\n#error no AVX2\n#endif\nint main(void) { return 0; }" ${var})
-    if(${var})
+    if(${var512})
+      set(path avx512)
+    elseif(${var})
       set(path avx2)
     else()
       set(path portable)
@@ -70,7 +79,11 @@ function(rtri_batch_test name prec nosimd)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE "RTRI_TEST_MESH_DIR=\"${RTRI_BATCH_MESH_DIR}\"")
   endif()
-  add_test(NAME ${name} COMMAND ${name})
+  if(RTRI_BATCH_GATE)
+    rtri_gated_test(${name} ${RTRI_BATCH_GATE})
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
 endfunction()
 
 foreach(p f d)
@@ -114,6 +127,22 @@ foreach(p f d)
                          -P ${CMAKE_CURRENT_SOURCE_DIR}/other_cc.cmake)
       endif()
     endif()
+  endif()
+  # each x86 SIMD path whatever -march=native picks (tests/CMakeLists.txt:
+  # skipped where the CPU lacks it)
+  if(RTRI_ISA_TESTS AND RTRI_BATCH_HAS_FP_CONTRACT)
+    if(RTRI_HAS_AVX2_FLAGS)
+      set(RTRI_BATCH_GATE avx2)
+      rtri_batch_test(test_batch_avx2_${p} ${p} OFF ${RTRI_AVX2_FLAGS} -ffp-contract=off)
+    endif()
+    if(RTRI_HAS_AVX512_FLAGS)
+      set(RTRI_BATCH_GATE avx512vl)
+      rtri_batch_test(test_batch_avx512_${p} ${p} OFF ${RTRI_AVX512_FLAGS} -ffp-contract=off)
+      # the watertight batch under contraction (FMA on 512-bit lanes): bitwise equal, leak-free
+      rtri_batch_test(test_batch_avx512_fma_${p} ${p} OFF ${RTRI_AVX512_FLAGS} -mfma -ffp-contract=fast)
+      target_compile_definitions(test_batch_avx512_fma_${p} PRIVATE RTRI_TEST_CONTRACTED)
+    endif()
+    unset(RTRI_BATCH_GATE)
   endif()
   # RTRI_LONG_TESTS: 20 times the rays, on the best path for this machine
   if(RTRI_LONG_TESTS AND RTRI_BATCH_HAS_NATIVE AND RTRI_BATCH_HAS_FP_CONTRACT)

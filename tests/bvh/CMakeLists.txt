@@ -3,6 +3,11 @@
 #   test_bvh_{f,d}         default flags (x86-64: SSE2, the portable C loops)
 #   test_bvh_native_{f,d}  -march=native (the AVX2 box and leaf tests here)
 #   test_bvh_nosimd_{f,d}  -march=native -DRTRI_NO_SIMD (portable, vectorized by the compiler)
+#   test_bvh_avx2_{f,d}    -mavx2 -mfma (x86-64 hosts): the AVX2 forms whatever native is
+#   test_bvh_avx512_{f,d}  -mavx512f -mavx512vl: the AVX-512 forms (double node in one
+#                          __m512d, mask compares); test_bvh_avx512f_{f,d}: -mavx512f
+#                          alone (float node and leaves in their AVX2 forms).  Through
+#                          cpu_gate: SKIPPED where the CPU lacks the instructions
 # Each also traces one tree from four threads where pthreads exist.
 # fuzz_bvh_replay runs the seed corpus (and saved crash inputs) through the
 # libFuzzer target; tests/bvh/run_fuzz_bvh.sh fuzzes (CI does, bounded).
@@ -23,13 +28,30 @@ function(rtri_bvh_test name precision)
     target_link_libraries(${name} PRIVATE Threads::Threads)
   endif()
   target_compile_options(${name} PRIVATE ${ARGN})
-  add_test(NAME ${name} COMMAND ${name})
+  if(RTRI_BVH_GATE)
+    rtri_gated_test(${name} ${RTRI_BVH_GATE})
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
 endfunction()
 foreach(p f d)
   rtri_bvh_test(test_bvh_${p} ${p})
   if(RTRI_NATIVE_FLAGS)
     rtri_bvh_test(test_bvh_native_${p} ${p} ${RTRI_NATIVE_FLAGS})
     rtri_bvh_test(test_bvh_nosimd_${p} ${p} ${RTRI_NATIVE_FLAGS} -DRTRI_NO_SIMD)
+  endif()
+  if(RTRI_ISA_TESTS)
+    if(RTRI_HAS_AVX2_FLAGS)
+      set(RTRI_BVH_GATE avx2)
+      rtri_bvh_test(test_bvh_avx2_${p} ${p} ${RTRI_AVX2_FLAGS})
+    endif()
+    if(RTRI_HAS_AVX512_FLAGS)
+      set(RTRI_BVH_GATE avx512vl)
+      rtri_bvh_test(test_bvh_avx512_${p} ${p} ${RTRI_AVX512_FLAGS})
+      set(RTRI_BVH_GATE avx512f)
+      rtri_bvh_test(test_bvh_avx512f_${p} ${p} -mavx512f)
+    endif()
+    unset(RTRI_BVH_GATE)
   endif()
 endforeach()
 
