@@ -227,7 +227,9 @@
        barycentrics are computed for the few confirmed triangles only and
        RTRI_NO_UV saves nothing measurable.
      Code paths, chosen at compile time (RTRI_BATCH_PATH names the one
-       compiled): "avx2" with __AVX2__ (-mavx2, -march=native on x86-64),
+       compiled): "avx512" with __AVX512F__ (-mavx512f, -march=native on a
+       CPU with AVX-512; the batch needs AVX-512F only), "avx2" with
+       __AVX2__ (-mavx2, -march=native on x86-64),
        "neon" on aarch64 (every aarch64 target has it), otherwise or with
        RTRI_NO_SIMD "portable": plain C loops over the lanes, which gcc and
        clang vectorize (SSE2 at -O2 on x86-64).  The lane tests are written
@@ -286,9 +288,11 @@
        closed mesh no ray slips through (tests/bvh: 0 leaks on rays aimed
        at vertices and edges).  Queries are const: any number of threads
        may trace one tree.
-     Code paths: the box tests and the leaf filter use AVX2 with __AVX2__,
-       plain C loops otherwise (RTRI_NO_SIMD forces those); every path
-       returns the same hits.  Each leaf lane that passes the filter is
+     Code paths: the box tests and the leaf filter use AVX2 with __AVX2__;
+       with __AVX512F__ the double node's eight boxes take one 512-bit
+       register, and with __AVX512VL__ too the float node and the leaves
+       compare into mask registers; plain C loops otherwise (RTRI_NO_SIMD
+       forces those); every path returns the same hits.  Each leaf lane that passes the filter is
        confirmed by the scalar watertight test, which computes the hit
        record in double: that exact hit path is most of the cost per ray.
        Speed against Embree: docs/bvh.md.
@@ -296,7 +300,7 @@
    REVISION HISTORY
      0.1.0  Moller-Trumbore, plane, watertight; float and double; GLM;
             batch queries (portable, AVX2, NEON).
-     next   BVH (rtri_bvh_*); the watertight test misses where its plane's
+     next   BVH (rtri_bvh_*); AVX-512 batch path and BVH forms; the watertight test misses where its plane's
             t is no point of the triangle (a ray almost in its plane).
 */
 #if !defined(RTRI__REAL)
@@ -1235,8 +1239,7 @@ RTRI__API RTRI__TYPE(rtri_vec3) RTRI__FN(rtri__lane)(const RTRI__REAL *b, size_t
            (~a & b)
      a block's mask, type RTRI__ACC: acc_start, acc_put(acc, h, mask of
            the step at lane h), acc_bits (bit k = lane k)
-   An AVX-512 backend would be one more such set: __m512 / __m512d with
-   __mmask16 / __mmask8 masks, one register per step. */
+   Backends: portable, then simd (AVX-512, or AVX2 / NEON). */
 
 /* portable: a step is one lane, in plain C, and the block tests' loop over
    the steps is the loop gcc and clang vectorize (SSE2 at -O2 on x86-64).
