@@ -5,9 +5,9 @@
 
    Compiled once per instruction set (bench/CMakeLists.txt), each time with
    RB_ISA naming it and that set's flags: portable (RTRI_NO_SIMD), avx2
-   (-mavx2 -mfma), avx512 (-mavx512f ...: rtri.h has no AVX-512 path yet, so
-   that build runs its AVX2 path; the note says which, from RTRI_BATCH_PATH),
-   neon (aarch64).  main.c registers a build only when the CPU has its
+   (-mavx2 -mfma), avx512 (-mavx512f -mavx512vl ...: rtri.h's AVX-512 path;
+   the note says which path each build took, from RTRI_BATCH_PATH), neon
+   (aarch64).  main.c registers a build only when the CPU has its
    instructions (__builtin_cpu_supports), so nothing here runs elsewhere.
    Kernel names: batch_<isa>_<method>_<f|d>. */
 #include <math.h>
