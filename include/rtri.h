@@ -227,7 +227,9 @@
        barycentrics are computed for the few confirmed triangles only and
        RTRI_NO_UV saves nothing measurable.
      Code paths, chosen at compile time (RTRI_BATCH_PATH names the one
-       compiled): "avx2" with __AVX2__ (-mavx2, -march=native on x86-64),
+       compiled): "avx512" with __AVX512F__ (-mavx512f, -march=native on a
+       CPU with AVX-512; the batch needs AVX-512F only), "avx2" with
+       __AVX2__ (-mavx2, -march=native on x86-64),
        "neon" on aarch64 (every aarch64 target has it), otherwise or with
        RTRI_NO_SIMD "portable": plain C loops over the lanes, which gcc and
        clang vectorize (SSE2 at -O2 on x86-64).  The lane tests are written
@@ -286,9 +288,11 @@
        closed mesh no ray slips through (tests/bvh: 0 leaks on rays aimed
        at vertices and edges).  Queries are const: any number of threads
        may trace one tree.
-     Code paths: the box tests and the leaf filter use AVX2 with __AVX2__,
-       plain C loops otherwise (RTRI_NO_SIMD forces those); every path
-       returns the same hits.  Each leaf lane that passes the filter is
+     Code paths: the box tests and the leaf filter use AVX2 with __AVX2__;
+       with __AVX512F__ the double node's eight boxes take one 512-bit
+       register, and with __AVX512VL__ too the float node and the leaves
+       compare into mask registers; plain C loops otherwise (RTRI_NO_SIMD
+       forces those); every path returns the same hits.  Each leaf lane that passes the filter is
        confirmed by the scalar watertight test, which computes the hit
        record in double: that exact hit path is most of the cost per ray.
        Speed against Embree: docs/bvh.md.
@@ -296,7 +300,7 @@
    REVISION HISTORY
      0.1.0  Moller-Trumbore, plane, watertight; float and double; GLM;
             batch queries (portable, AVX2, NEON).
-     next   BVH (rtri_bvh_*); the watertight test misses where its plane's
+     next   BVH (rtri_bvh_*); AVX-512 batch path and BVH forms; the watertight test misses where its plane's
             t is no point of the triangle (a ray almost in its plane).
 */
 #if !defined(RTRI__REAL)
@@ -462,7 +466,11 @@ RTRI__API const char *rtri_batch_error(int code)
    "portable" (plain C the compiler vectorizes) always, as the reference the
    tests compare the explicit one with.  32-bit Arm NEON has no vdivq or
    float64x2_t: portable there. */
-#if !defined(RTRI_NO_SIMD) && defined(__AVX2__)
+#if !defined(RTRI_NO_SIMD) && defined(__AVX512F__)
+#include <immintrin.h>
+#define RTRI_BATCH_PATH "avx512"
+#define RTRI__SIMD_AVX512
+#elif !defined(RTRI_NO_SIMD) && defined(__AVX2__)
 #include <immintrin.h>
 #define RTRI_BATCH_PATH "avx2"
 #define RTRI__SIMD_AVX2
@@ -601,6 +609,7 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__PREFETCH_AHEAD
 #undef RTRI__PREFETCH
 #undef RTRI__SIMD_AVX2
+#undef RTRI__SIMD_AVX512
 #undef RTRI__BVH_WIDTH
 #undef RTRI__BVH_LANES
 #undef RTRI__BVH_LEAF
@@ -1230,8 +1239,7 @@ RTRI__API RTRI__TYPE(rtri_vec3) RTRI__FN(rtri__lane)(const RTRI__REAL *b, size_t
            (~a & b)
      a block's mask, type RTRI__ACC: acc_start, acc_put(acc, h, mask of
            the step at lane h), acc_bits (bit k = lane k)
-   An AVX-512 backend would be one more such set: __m512 / __m512d with
-   __mmask16 / __mmask8 masks, one register per step. */
+   Backends: portable, then simd (AVX-512, or AVX2 / NEON). */
 
 /* portable: a step is one lane, in plain C, and the block tests' loop over
    the steps is the loop gcc and clang vectorize (SSE2 at -O2 on x86-64).
@@ -1298,7 +1306,85 @@ RTRI__KERNEL unsigned RTRI__OP(acc_bits)(RTRI__ACC *acc)
 #undef RTRI__STEP
 #undef RTRI__OP
 
-#if defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_NEON)
+#if defined(RTRI__SIMD_AVX512)
+/* simd, AVX-512 (AVX-512F only): a step is one register, a whole block (16
+   floats, 8 doubles); comparisons give mask registers (__mmask16,
+   __mmask8), combined with C's bit operators, and a block's mask is the
+   last one itself.  Bit operations on reals through the integer forms
+   (_mm512_and_ps needs AVX-512DQ). */
+#if RTRI__DOUBLE
+#define RTRI__VEC __m512d
+#define RTRI__VMASK __mmask8
+#define RTRI__Z(op) _mm512_##op##_pd
+#define RTRI__ZBITS(a) _mm512_castpd_si512(a)
+#define RTRI__ZREAL(a) _mm512_castsi512_pd(a)
+#define RTRI__ZCMP(a, b, c) _mm512_cmp_pd_mask(a, b, c)
+#else
+#define RTRI__VEC __m512
+#define RTRI__VMASK __mmask16
+#define RTRI__Z(op) _mm512_##op##_ps
+#define RTRI__ZBITS(a) _mm512_castps_si512(a)
+#define RTRI__ZREAL(a) _mm512_castsi512_ps(a)
+#define RTRI__ZCMP(a, b, c) _mm512_cmp_ps_mask(a, b, c)
+#endif
+#define RTRI__STEP RTRI__BLOCK_LANES
+#define RTRI__OP(name) RTRI__FN(rtri__simd_##name)
+/* the sign bit of every lane, as integer bits */
+#define RTRI__ZSIGN RTRI__ZBITS(RTRI__Z(set1)(RTRI__TO_REAL(-0.0)))
+RTRI__KERNEL RTRI__VEC RTRI__OP(set)(RTRI__REAL x) { return RTRI__Z(set1)(x); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(load)(const RTRI__REAL *p) { return RTRI__Z(load)(p); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(add)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(add)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(sub)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(sub)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(mul)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(mul)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(div)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(div)(a, b); }
+/* VMAXPS/VMAXPD: a > b ? a : b, b when either is NaN (as AVX2) */
+RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(max)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a)
+{
+    return RTRI__ZREAL(_mm512_xor_si512(RTRI__ZBITS(a), RTRI__ZSIGN));
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a)
+{
+    return RTRI__ZREAL(_mm512_andnot_si512(RTRI__ZSIGN, RTRI__ZBITS(a)));
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(sign)(RTRI__VEC a)
+{
+    return RTRI__ZREAL(_mm512_or_si512(_mm512_and_si512(RTRI__ZBITS(a), RTRI__ZSIGN),
+                                       RTRI__ZBITS(RTRI__Z(set1)(1))));
+}
+/* ordered, quiet: false when either side is NaN, as C's comparisons are */
+RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_GT_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(lt)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_LT_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(ge)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_GE_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(le)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_LE_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, a & b); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, a | b); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, ~a & b); }
+/* a block's mask: the one step's mask register */
+typedef struct RTRI__TYPE(rtri__simd_acc) {
+    unsigned bits;
+} RTRI__TYPE(rtri__simd_acc);
+#define RTRI__ACC RTRI__TYPE(rtri__simd_acc)
+RTRI__KERNEL void RTRI__OP(acc_start)(RTRI__ACC *acc) { acc->bits = 0; }
+RTRI__KERNEL void RTRI__OP(acc_put)(RTRI__ACC *acc, size_t h, RTRI__VMASK ok)
+{
+    (void)h; /* always 0: one step per block */
+    acc->bits = ok;
+}
+RTRI__KERNEL unsigned RTRI__OP(acc_bits)(RTRI__ACC *acc) { return acc->bits; }
+#include RTRI__SELF
+#undef RTRI__VEC
+#undef RTRI__VMASK
+#undef RTRI__ACC
+#undef RTRI__STEP
+#undef RTRI__OP
+#undef RTRI__Z
+#undef RTRI__ZBITS
+#undef RTRI__ZREAL
+#undef RTRI__ZSIGN
+#undef RTRI__ZCMP
+#define RTRI__BLOCK_MASK(name) RTRI__FN(rtri__simd_mask_##name)
+#elif defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_NEON)
 /* simd: a step is two registers, every operation working on both, so their
    independent work interleaves instruction by instruction (measured faster
    than one register's whole test after the other's: docs/design.md) */
@@ -1690,11 +1776,36 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 
 /* ---------------- BVH: one ray against a whole mesh ---------------- */
 #ifndef RTRI_NO_BVH
-/* The box and leaf tests' AVX2 operations: V, eight floats or four
-   doubles (a node's eight boxes in one or two steps); L, a leaf's four
-   lanes (SSE for float, AVX for double). */
-#if defined(RTRI__SIMD_AVX2)
-#if RTRI__DOUBLE
+/* The box and leaf tests' vector operations: V, a node's eight boxes in one
+   or two steps; L, a leaf's four lanes; M, the type of their comparisons.
+   AVX2: V eight floats or four doubles, L SSE (float) or AVX (double),
+   comparisons as all-ones lanes read by movemask.  AVX-512 (RTRI__BVH_512):
+   V one __m512d for the double node (AVX-512F), and with AVX-512VL the
+   float node's __m256 and every leaf compare into mask registers
+   (RTRI__BVH_VL); without VL those keep their AVX2 forms.  Every form runs
+   the same operations in the same order, so the box masks and entry
+   parameters are the same bits (tests/bvh). */
+#if defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_AVX512)
+#define RTRI__BVH_SIMD
+#if defined(RTRI__SIMD_AVX512) && defined(__AVX512VL__)
+#define RTRI__BVH_VL
+#endif
+#if RTRI__DOUBLE && defined(RTRI__SIMD_AVX512)
+#define RTRI__BVH_V __m512d
+#define RTRI__BVH_VLANES 8
+#define RTRI__BVH_VLOAD _mm512_loadu_pd
+#define RTRI__BVH_VSTORE _mm512_storeu_pd
+#define RTRI__BVH_VSET _mm512_set1_pd
+#define RTRI__BVH_VSUB _mm512_sub_pd
+#define RTRI__BVH_VMUL _mm512_mul_pd
+#define RTRI__BVH_VADD _mm512_add_pd
+#define RTRI__BVH_VMAX _mm512_max_pd
+#define RTRI__BVH_VMIN _mm512_min_pd
+#define RTRI__BVH_VLE(a, b) _mm512_cmp_pd_mask(a, b, _CMP_LE_OQ)
+#define RTRI__BVH_VMASK(m) (m)
+#define RTRI__BVH_VABS(a)                                                     \
+    _mm512_castsi512_pd(_mm512_andnot_si512(_mm512_castpd_si512(_mm512_set1_pd(-0.0)), _mm512_castpd_si512(a)))
+#elif RTRI__DOUBLE
 #define RTRI__BVH_V __m256d
 #define RTRI__BVH_VLANES 4
 #define RTRI__BVH_VLOAD _mm256_loadu_pd
@@ -1708,20 +1819,6 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_VLE(a, b) _mm256_cmp_pd(a, b, _CMP_LE_OQ)
 #define RTRI__BVH_VMASK _mm256_movemask_pd
 #define RTRI__BVH_VABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
-#define RTRI__BVH_L __m256d
-#define RTRI__BVH_LLOAD _mm256_loadu_pd
-#define RTRI__BVH_LSET _mm256_set1_pd
-#define RTRI__BVH_LSUB _mm256_sub_pd
-#define RTRI__BVH_LMUL _mm256_mul_pd
-#define RTRI__BVH_LADD _mm256_add_pd
-#define RTRI__BVH_LMAX _mm256_max_pd
-#define RTRI__BVH_LOR _mm256_or_pd
-#define RTRI__BVH_LAND _mm256_and_pd
-#define RTRI__BVH_LGT(a, b) _mm256_cmp_pd(a, b, _CMP_GT_OQ)
-#define RTRI__BVH_LLT(a, b) _mm256_cmp_pd(a, b, _CMP_LT_OQ)
-#define RTRI__BVH_LMASK _mm256_movemask_pd
-#define RTRI__BVH_LABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
-#define RTRI__BVH_LNEG(a) _mm256_xor_pd(_mm256_set1_pd(-0.0), a)
 #else
 #define RTRI__BVH_V __m256
 #define RTRI__BVH_VLANES 8
@@ -1733,9 +1830,37 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_VADD _mm256_add_ps
 #define RTRI__BVH_VMAX _mm256_max_ps
 #define RTRI__BVH_VMIN _mm256_min_ps
+#if defined(RTRI__BVH_VL)
+#define RTRI__BVH_VLE(a, b) _mm256_cmp_ps_mask(a, b, _CMP_LE_OQ)
+#define RTRI__BVH_VMASK(m) (m)
+#else
 #define RTRI__BVH_VLE(a, b) _mm256_cmp_ps(a, b, _CMP_LE_OQ)
 #define RTRI__BVH_VMASK _mm256_movemask_ps
+#endif
 #define RTRI__BVH_VABS(a) _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a)
+#endif
+#if RTRI__DOUBLE
+#define RTRI__BVH_L __m256d
+#define RTRI__BVH_LLOAD _mm256_loadu_pd
+#define RTRI__BVH_LSET _mm256_set1_pd
+#define RTRI__BVH_LSUB _mm256_sub_pd
+#define RTRI__BVH_LMUL _mm256_mul_pd
+#define RTRI__BVH_LADD _mm256_add_pd
+#define RTRI__BVH_LMAX _mm256_max_pd
+#define RTRI__BVH_LABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
+#define RTRI__BVH_LNEG(a) _mm256_xor_pd(_mm256_set1_pd(-0.0), a)
+#if defined(RTRI__BVH_VL)
+#define RTRI__BVH_LGT(a, b) _mm256_cmp_pd_mask(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm256_cmp_pd_mask(a, b, _CMP_LT_OQ)
+#else
+#define RTRI__BVH_M __m256d
+#define RTRI__BVH_LOR _mm256_or_pd
+#define RTRI__BVH_LAND _mm256_and_pd
+#define RTRI__BVH_LGT(a, b) _mm256_cmp_pd(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm256_cmp_pd(a, b, _CMP_LT_OQ)
+#define RTRI__BVH_LMASK _mm256_movemask_pd
+#endif
+#else
 #define RTRI__BVH_L __m128
 #define RTRI__BVH_LLOAD _mm_loadu_ps
 #define RTRI__BVH_LSET _mm_set1_ps
@@ -1743,13 +1868,26 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMUL _mm_mul_ps
 #define RTRI__BVH_LADD _mm_add_ps
 #define RTRI__BVH_LMAX _mm_max_ps
+#define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
+#define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
+#if defined(RTRI__BVH_VL)
+#define RTRI__BVH_LGT(a, b) _mm_cmp_ps_mask(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm_cmp_ps_mask(a, b, _CMP_LT_OQ)
+#else
+#define RTRI__BVH_M __m128
 #define RTRI__BVH_LOR _mm_or_ps
 #define RTRI__BVH_LAND _mm_and_ps
 #define RTRI__BVH_LGT(a, b) _mm_cmp_ps(a, b, _CMP_GT_OQ)
 #define RTRI__BVH_LLT(a, b) _mm_cmp_ps(a, b, _CMP_LT_OQ)
 #define RTRI__BVH_LMASK _mm_movemask_ps
-#define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
-#define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
+#endif
+#endif
+#if defined(RTRI__BVH_VL)
+/* the leaf's comparisons: four bits of a mask register */
+#define RTRI__BVH_M __mmask8
+#define RTRI__BVH_LOR(a, b) RTRI__CAST(__mmask8, (a) | (b))
+#define RTRI__BVH_LAND(a, b) RTRI__CAST(__mmask8, (a) & (b))
+#define RTRI__BVH_LMASK(m) (m)
 #endif
 #endif
 /* max and |x| of numbers (no NaN rule needed where these are used) */
@@ -2289,9 +2427,9 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *n
     const RTRI__REAL onz = r->org[2] + delta * r->step[2], ofz = r->org[2] - delta * r->step[2];
     unsigned mask = 0;
     int k;
-#if defined(RTRI__SIMD_AVX2)
-    /* the loop below, eight lanes (float) or four (double) per instruction,
-       the mask by movemask */
+#if defined(RTRI__BVH_SIMD)
+    /* the loop below, eight lanes (float) or four (double; AVX-512: eight)
+       per instruction, the mask by movemask or a mask compare */
     for (k = 0; k < RTRI__BVH_WIDTH; k += RTRI__BVH_VLANES) {
         RTRI__BVH_V a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(onx)), RTRI__BVH_VSET(ix));
         RTRI__BVH_V b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(ony)), RTRI__BVH_VSET(iy));
@@ -2348,7 +2486,7 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     const RTRI__REAL *X1 = leaf->v[3 + r->kx], *Y1 = leaf->v[3 + r->ky], *Z1 = leaf->v[3 + r->kz];
     const RTRI__REAL *X2 = leaf->v[6 + r->kx], *Y2 = leaf->v[6 + r->ky], *Z2 = leaf->v[6 + r->kz];
     const RTRI__REAL ox = r->ox, oy = r->oy, oz = r->oz, sx = r->sx, sy = r->sy;
-#if defined(RTRI__SIMD_AVX2)
+#if defined(RTRI__BVH_SIMD)
     /* the loop below, all four lanes per instruction */
     RTRI__BVH_L vox = RTRI__BVH_LSET(ox), voy = RTRI__BVH_LSET(oy), voz = RTRI__BVH_LSET(oz);
     RTRI__BVH_L vsx = RTRI__BVH_LSET(sx), vsy = RTRI__BVH_LSET(sy);
@@ -2365,7 +2503,8 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     RTRI__BVH_L e2 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x1, y0), RTRI__BVH_LMUL(y1, x0));
     RTRI__BVH_L m = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(a0), RTRI__BVH_LABS(b0)),
                                    RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(a1)));
-    RTRI__BVH_L bound, nbound, pos, neg;
+    RTRI__BVH_L bound, nbound;
+    RTRI__BVH_M pos, neg;
     m = RTRI__BVH_LMAX(m, RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(b1), RTRI__BVH_LABS(c1)),
                                          RTRI__BVH_LMAX(RTRI__BVH_LABS(a2), RTRI__BVH_LABS(b2))));
     m = RTRI__BVH_LMAX(m, RTRI__BVH_LABS(c2));
@@ -2563,7 +2702,10 @@ done:
     return 1;
 }
 
-#if defined(RTRI__SIMD_AVX2)
+#if defined(RTRI__BVH_SIMD)
+#undef RTRI__BVH_SIMD
+#undef RTRI__BVH_VL
+#undef RTRI__BVH_M
 #undef RTRI__BVH_V
 #undef RTRI__BVH_VLANES
 #undef RTRI__BVH_VLOAD
