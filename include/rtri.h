@@ -2091,10 +2091,12 @@ RTRI__API void RTRI__FN(rtri__bvh_collapse)(RTRI__TYPE(rtri__bvh_builder) *bld,
         if (c->count) {
             size_t leaf = bvh->nleaves++;
             bld->leaf_of[leaf] = kids[k];
-            node->child[k] = RTRI__BVH_LEAF | RTRI__CAST(uint32_t, leaf << 3) | RTRI__CAST(uint32_t, c->count - 1);
+            /* (masked to 32 bits: the counts fit, see RTRI__BVH_MAX_TRIS; a cast
+               would be "useless" to g++ where size_t is 32 bits) */
+            node->child[k] = RTRI__BVH_LEAF | (((leaf << 3) | (c->count - 1)) & 0xFFFFFFFFu);
         } else {
             size_t child = bvh->nnodes++;
-            node->child[k] = RTRI__CAST(uint32_t, child);
+            node->child[k] = child & 0xFFFFFFFFu;
             RTRI__FN(rtri__bvh_collapse)(bld, bvh, kids[k], child);
         }
     }
