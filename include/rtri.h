@@ -548,6 +548,11 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #define RTRI__TO_REAL(x) RTRI__CAST(float, x)
 #define RTRI__TO_DOUBLE(x) RTRI__CAST(double, x)
 #define RTRI__BLOCK_LANES 16
+#define RTRI__DET_LO 1e-19f /* the scale guards: see "Scale" above rtri_moller */
+#define RTRI__DET_HI 1e19f
+#define RTRI__TN_LO 1e-27f
+#define RTRI__TN_HI 1e27f
+#define RTRI__SCALE_EXP 16
 #include RTRI__SELF
 #undef RTRI__REAL
 #undef RTRI__DOUBLE
@@ -561,6 +566,11 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__TO_REAL
 #undef RTRI__TO_DOUBLE
 #undef RTRI__BLOCK_LANES
+#undef RTRI__DET_LO
+#undef RTRI__DET_HI
+#undef RTRI__TN_LO
+#undef RTRI__TN_HI
+#undef RTRI__SCALE_EXP
 
 #define RTRI__REAL double
 #define RTRI__DOUBLE 1
@@ -574,6 +584,11 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #define RTRI__TO_REAL(x) (x)
 #define RTRI__TO_DOUBLE(x) (x)
 #define RTRI__BLOCK_LANES 8
+#define RTRI__DET_LO 1e-150
+#define RTRI__DET_HI 1e150
+#define RTRI__TN_LO 1e-210
+#define RTRI__TN_HI 1e210
+#define RTRI__SCALE_EXP 128
 #include RTRI__SELF
 #undef RTRI__REAL
 #undef RTRI__DOUBLE
@@ -587,6 +602,11 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__TO_REAL
 #undef RTRI__TO_DOUBLE
 #undef RTRI__BLOCK_LANES
+#undef RTRI__DET_LO
+#undef RTRI__DET_HI
+#undef RTRI__TN_LO
+#undef RTRI__TN_HI
+#undef RTRI__SCALE_EXP
 
 /* no private macro outlives the header (tests/compile checks the list) */
 #undef RTRI__API
@@ -762,13 +782,90 @@ RTRI__API RTRI__REAL RTRI__FN(rtri_hit_distance)(const RTRI__TYPE(rtri_ray) *ray
     return hit->t * RTRI__FN(rtri__norm)(ray->dir);
 }
 
+/* ---------------- scale ---------------- */
+/* Scale.  Scaling the scene (vertices and origin) by 2^-es and dir by
+   2^-ed is exact and changes no rounding, so it changes no verdict, u or v,
+   and t only by 2^(ed-es) -- unless a product overflows or underflows.
+   Moller-Trumbore's det, u, v grow as scene^2 * dir and t*det as scene^3,
+   the double watertight test's edge functions as scene^2 and its t's
+   numerator as scene^3: so each routine checks one quantity it already
+   has (det, and t*det) against RTRI__DET_LO/HI, RTRI__TN_LO/HI, which
+   leave room for every product of the test at any scene of ordinary shape,
+   and only outside them asks rtri__rescale whether the scene's scale is
+   the cause: then it reruns the test on the scene scaled to largest
+   coordinate in [1/2, 1) and dir likewise (exact powers of two). */
+
+/* the largest |component| of v and m (infinity propagates; a NaN may be
+   dropped, harmless: every test rejects NaN input at any scale) */
+RTRI__API RTRI__REAL RTRI__FN(rtri__maxabs)(RTRI__REAL m, RTRI__TYPE(rtri_vec3) v)
+{
+    RTRI__REAL ax = RTRI__MATH(fabs)(v.x), ay = RTRI__MATH(fabs)(v.y);
+    RTRI__REAL az = RTRI__MATH(fabs)(v.z);
+    m = ax <= m ? m : ax;
+    m = ay <= m ? m : ay;
+    return az <= m ? m : az;
+}
+
+RTRI__API RTRI__TYPE(rtri_vec3) RTRI__FN(rtri__ldexp3)(RTRI__TYPE(rtri_vec3) v, int e)
+{
+    return RTRI__FN(rtri_vec3)(RTRI__MATH(ldexp)(v.x, e), RTRI__MATH(ldexp)(v.y, e),
+                               RTRI__MATH(ldexp)(v.z, e));
+}
+
+/* The rescue's question: is the scale the problem?  *es, *ed: the
+   binary exponents (frexp) of the largest |coordinate| of the scene (m)
+   and of dir (md).  Returns 1 when either lies outside
+   [-RTRI__SCALE_EXP, RTRI__SCALE_EXP] (rescale), 0 when both are inside or
+   when m, md is zero or not finite (the test's own verdict stands). */
+RTRI__API int RTRI__FN(rtri__rescale)(RTRI__REAL m, RTRI__REAL md, int *es, int *ed)
+{
+    if (!(m > 0 && m <= RTRI__REAL_MAX && md > 0 && md <= RTRI__REAL_MAX)) return 0;
+    (void)RTRI__MATH(frexp)(m, es);
+    (void)RTRI__MATH(frexp)(md, ed);
+    return (*es < -RTRI__SCALE_EXP) + (*es > RTRI__SCALE_EXP) + (*ed < -RTRI__SCALE_EXP) +
+               (*ed > RTRI__SCALE_EXP) != 0;
+}
+
+/* ray with the scene scaled by 2^-es, dir by 2^-ed: t scales by 2^(ed-es) */
+RTRI__API RTRI__TYPE(rtri_ray) RTRI__FN(rtri__scaled_ray)(const RTRI__TYPE(rtri_ray) *ray, int es,
+                                                          int ed)
+{
+    RTRI__TYPE(rtri_ray) r;
+    r.org = RTRI__FN(rtri__ldexp3)(ray->org, -es);
+    r.dir = RTRI__FN(rtri__ldexp3)(ray->dir, -ed);
+    r.tmin = RTRI__MATH(ldexp)(ray->tmin, ed - es);
+    r.tmax = RTRI__MATH(ldexp)(ray->tmax, ed - es);
+    return r;
+}
+
+/* a hit h of the scaled problem back in the caller's: t by 2^e, checked
+   against the caller's interval (ldexp of tmin, tmax may have rounded) */
+RTRI__API int RTRI__FN(rtri__unscale_hit)(const RTRI__TYPE(rtri_ray) *ray,
+                                          const RTRI__TYPE(rtri_hit) *h, int e,
+                                          RTRI__TYPE(rtri_hit) *hit)
+{
+    RTRI__REAL t = RTRI__MATH(ldexp)(h->t, e);
+    if (!(t > ray->tmin && t < ray->tmax && t <= RTRI__REAL_MAX)) return 0;
+    hit->t = t;
+    hit->u = h->u;
+    hit->v = h->v;
+    hit->front = h->front;
+    return 1;
+}
+
 /* ---------------- Moller-Trumbore ---------------- */
+RTRI__API int RTRI__FN(rtri__moller_wide)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
+                                          RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
+                                          unsigned flags, RTRI__TYPE(rtri_hit) *hit);
+
 /* Branch-light: everything is computed, then one combined test, which a
    closest-hit loop predicts well (most triangles miss); the divisions are
-   done for hits only. */
-RTRI__API int RTRI__FN(rtri_moller)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
-                                    RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
-                                    unsigned flags, RTRI__TYPE(rtri_hit) *hit)
+   done for hits only.  wide: 1 in rtri_moller (the scale guards), 0 in
+   the rescaled rerun. */
+RTRI__KERNEL int RTRI__FN(rtri__moller_core)(const RTRI__TYPE(rtri_ray) *ray,
+                                             RTRI__TYPE(rtri_vec3) v0, RTRI__TYPE(rtri_vec3) v1,
+                                             RTRI__TYPE(rtri_vec3) v2, unsigned flags,
+                                             RTRI__TYPE(rtri_hit) *hit, int wide)
 {
     RTRI__TYPE(rtri_vec3) e1 = RTRI__FN(rtri__sub)(v1, v0), e2 = RTRI__FN(rtri__sub)(v2, v0);
     RTRI__TYPE(rtri_vec3) p = RTRI__FN(rtri__cross)(ray->dir, e2);
@@ -782,8 +879,13 @@ RTRI__API int RTRI__FN(rtri_moller)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(
     double tp, dtp;
     /* one early exit, on u, which most tests against small triangles fail
        (a branch that predicts well; a second one, on v, measured slower);
-       u <= adet follows from the full test, so no verdict changes */
-    if ((u >= 0) + (u <= adet) != 2) return 0;
+       u <= adet follows from the full test, so no verdict changes.  Out of
+       the scale guard on det the rejection may be over- or underflow's:
+       the rescue decides (a branch taken only there). */
+    if ((u >= 0) + (u <= adet) != 2) {
+        if (!wide || (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) == 2) return 0;
+        return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit) > 0;
+    }
     q = RTRI__FN(rtri__cross)(s, e1);
     v = sgn * RTRI__FN(rtri__dot)(ray->dir, q); /* v * adet */
     tn = sgn * RTRI__FN(rtri__dot)(e2, q);      /* t * adet */
@@ -794,6 +896,14 @@ RTRI__API int RTRI__FN(rtri_moller)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(
          (tn > ray->tmin * adet) + (tn < ray->tmax * adet) == 7;
     if (flags & RTRI_CULL_BACK) ok &= front;
     if (flags & RTRI_CULL_FRONT) ok &= !front;
+    /* the scale guards (the batch's lane test lets every lane out of them
+       through: see mask_moller) */
+    if (wide && (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) +
+                        (RTRI__MATH(fabs)(tn) >= RTRI__TN_LO) +
+                        (RTRI__MATH(fabs)(tn) <= RTRI__TN_HI) != 4) {
+        int w = RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit);
+        if (w >= 0) return w;
+    }
     if (!ok) return 0;
     /* hit path: e2.(s x e1)/det cancels on caps and long rays; report t of
        the triangle's plane instead (rtri__plane_t), falling back to it only
@@ -815,6 +925,35 @@ RTRI__API int RTRI__FN(rtri_moller)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(
     return 1;
 }
 
+/* the rescue: -1 when the scale is not the cause (the caller's verdict
+   stands), else the verdict of the test on the rescaled problem */
+RTRI__API int RTRI__FN(rtri__moller_wide)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
+                                          RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
+                                          unsigned flags, RTRI__TYPE(rtri_hit) *hit)
+{
+    RTRI__REAL m = RTRI__FN(rtri__maxabs)(0, v0);
+    RTRI__TYPE(rtri_ray) r;
+    RTRI__TYPE(rtri_hit) h;
+    int es, ed;
+    m = RTRI__FN(rtri__maxabs)(m, v1);
+    m = RTRI__FN(rtri__maxabs)(m, v2);
+    m = RTRI__FN(rtri__maxabs)(m, ray->org);
+    if (!RTRI__FN(rtri__rescale)(m, RTRI__FN(rtri__maxabs)(0, ray->dir), &es, &ed)) return -1;
+    r = RTRI__FN(rtri__scaled_ray)(ray, es, ed);
+    if (!RTRI__FN(rtri__moller_core)(&r, RTRI__FN(rtri__ldexp3)(v0, -es),
+                                     RTRI__FN(rtri__ldexp3)(v1, -es),
+                                     RTRI__FN(rtri__ldexp3)(v2, -es), flags, &h, 0))
+        return 0;
+    return RTRI__FN(rtri__unscale_hit)(ray, &h, es - ed, hit);
+}
+
+RTRI__API int RTRI__FN(rtri_moller)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
+                                    RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
+                                    unsigned flags, RTRI__TYPE(rtri_hit) *hit)
+{
+    return RTRI__FN(rtri__moller_core)(ray, v0, v1, v2, flags, hit, 1);
+}
+
 /* ---------------- plane + in-plane frame ---------------- */
 /* Computed in double for both precisions: the cross product of float edges
    is then exact up to one rounding per component, so zero area is caught
@@ -829,15 +968,34 @@ RTRI__API int RTRI__FN(rtri_plane_prepare)(RTRI__TYPE(rtri_plane) *tri, RTRI__TY
     double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z;
     double nz = e1x * e2y - e1y * e2x;
     double nn = nx * nx + ny * ny + nz * nz, len, inn;
+    int k = 0;
     RTRI__TYPE(rtri_plane) r;
     static const RTRI__TYPE(rtri_plane) zero = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     *tri = zero; /* a zero normal makes every test a miss */
     if (!RTRI__FN(rtri__finite3)(v0) || !RTRI__FN(rtri__finite3)(v1) ||
         !RTRI__FN(rtri__finite3)(v2))
         return 0;
-    if (!(nn > 0 && nn <= DBL_MAX)) return 0;
+    if (!(nn >= 1e-280 && nn <= 1e280)) {
+        /* |N|^2 grows as the fourth power of the scene (double input past
+           about 1e77 or below 1e-77): the edges scaled by 2^-k, the largest
+           component in [1/2, 1), give N 2^-2k and n1, n2 2^k times too long,
+           exactly (scaling only down, no product out of range) */
+        double m = fabs(e1x), a[6];
+        int i;
+        a[0] = e1x; a[1] = e1y; a[2] = e1z; a[3] = e2x; a[4] = e2y; a[5] = e2z;
+        for (i = 1; i < 6; i++) m = fabs(a[i]) > m ? fabs(a[i]) : m;
+        if (!(m > 0 && m <= DBL_MAX)) return 0;
+        (void)frexp(m, &k);
+        for (i = 0; i < 6; i++) a[i] = ldexp(a[i], -k);
+        e1x = a[0]; e1y = a[1]; e1z = a[2]; e2x = a[3]; e2y = a[4]; e2z = a[5];
+        nx = e1y * e2z - e1z * e2y;
+        ny = e1z * e2x - e1x * e2z;
+        nz = e1x * e2y - e1y * e2x;
+        nn = nx * nx + ny * ny + nz * nz;
+        if (!(nn > 0)) return 0;
+    }
     len = sqrt(nn);
-    inn = 1.0 / nn;
+    inn = ldexp(1.0 / nn, -k);
     r.n = RTRI__FN(rtri_vec3)(RTRI__TO_REAL(nx / len), RTRI__TO_REAL(ny / len),
                               RTRI__TO_REAL(nz / len));
     r.a = v0;
@@ -989,13 +1147,23 @@ RTRI__API int RTRI__FN(rtri__wt_finish)(const RTRI__TYPE(rtri__wtray) *r,
     return 1;
 }
 
-/* per-triangle part, on the vertices' (kx, ky, kz) components */
+#if RTRI__DOUBLE
+RTRI__API int RTRI__FN(rtri__wt_wide)(const RTRI__TYPE(rtri__wtray) *r,
+                                      const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
+                                      RTRI__REAL py0, RTRI__REAL pz0, RTRI__REAL px1,
+                                      RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
+                                      RTRI__REAL py2, RTRI__REAL pz2, unsigned flags,
+                                      RTRI__TYPE(rtri_hit) *hit);
+#endif
+
+/* per-triangle part, on the vertices' (kx, ky, kz) components; wide: 1 in
+   the public test (the scale guard), 0 in the rescaled rerun */
 RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
                                          const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
                                          RTRI__REAL py0, RTRI__REAL pz0, RTRI__REAL px1,
                                          RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
                                          RTRI__REAL py2, RTRI__REAL pz2, unsigned flags,
-                                         RTRI__TYPE(rtri_hit) *hit)
+                                         RTRI__TYPE(rtri_hit) *hit, int wide)
 {
     /* vertices relative to the origin, sheared: the ray is the +z axis */
     RTRI__REAL c0 = pz0 - r->oz, c1 = pz1 - r->oz, c2 = pz2 - r->oz;
@@ -1035,10 +1203,58 @@ RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
     ok = ((lo >= 0) | (hi <= 0)) + (fabs(det) > 0) + (fabs(det) <= DBL_MAX) == 3;
     if (flags & RTRI_CULL_BACK) ok &= front;
     if (flags & RTRI_CULL_FRONT) ok &= !front;
+#if RTRI__DOUBLE
+    /* the scale guard (see "Scale"): the edge functions' products, exact
+       in sign only above 2^-969, and t's numerator (scene^3) stay in range
+       while |det| (scene^2) does.  float needs none: products of floats are
+       exact in double, and their triple products stay far inside it.  The
+       batch and BVH filters stay conservative: a rescaled scalar's sheared
+       coordinates are 2^-es times the unscaled ones, exactly, so its exact
+       edge signs are those the filters' bound was proved against. */
+    if (wide && (fabs(det) >= RTRI__DET_LO) + (fabs(det) <= RTRI__DET_HI) != 2) {
+        int w = RTRI__FN(rtri__wt_wide)(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2,
+                                        flags, hit);
+        if (w >= 0) return w;
+    }
+#else
+    (void)wide;
+#endif
     if (!ok) return 0;
     return RTRI__FN(rtri__wt_finish)(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, e1,
                                      e2, det, front, hit);
 }
+
+#if RTRI__DOUBLE
+/* the rescue: -1 when the scale is not the cause, else the verdict on the
+   scene scaled by 2^-es (dir unchanged: the shear is that of dir's ratios) */
+RTRI__API int RTRI__FN(rtri__wt_wide)(const RTRI__TYPE(rtri__wtray) *r,
+                                      const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
+                                      RTRI__REAL py0, RTRI__REAL pz0, RTRI__REAL px1,
+                                      RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
+                                      RTRI__REAL py2, RTRI__REAL pz2, unsigned flags,
+                                      RTRI__TYPE(rtri_hit) *hit)
+{
+    RTRI__TYPE(rtri__wtray) rs = *r;
+    RTRI__TYPE(rtri_ray) ys;
+    RTRI__TYPE(rtri_hit) h;
+    RTRI__REAL m = RTRI__FN(rtri__maxabs)(0, RTRI__FN(rtri_vec3)(px0, py0, pz0));
+    int es, ed;
+    m = RTRI__FN(rtri__maxabs)(m, RTRI__FN(rtri_vec3)(px1, py1, pz1));
+    m = RTRI__FN(rtri__maxabs)(m, RTRI__FN(rtri_vec3)(px2, py2, pz2));
+    m = RTRI__FN(rtri__maxabs)(m, ray->org);
+    if (!RTRI__FN(rtri__rescale)(m, 1, &es, &ed)) return -1;
+    ys = RTRI__FN(rtri__scaled_ray)(ray, es, 0);
+    rs.ox = ldexp(r->ox, -es);
+    rs.oy = ldexp(r->oy, -es);
+    rs.oz = ldexp(r->oz, -es);
+    if (!RTRI__FN(rtri__wt_core)(&rs, &ys, ldexp(px0, -es), ldexp(py0, -es), ldexp(pz0, -es),
+                                 ldexp(px1, -es), ldexp(py1, -es), ldexp(pz1, -es),
+                                 ldexp(px2, -es), ldexp(py2, -es), ldexp(pz2, -es), flags, &h,
+                                 0))
+        return 0;
+    return RTRI__FN(rtri__unscale_hit)(ray, &h, es, hit);
+}
+#endif
 
 /* per-triangle part; tmin and tmax come from ray.  One branch on the
    dominant axis (the same for every triangle a ray meets), three inlined
@@ -1051,13 +1267,13 @@ RTRI__API int RTRI__FN(rtri__wt_test)(const RTRI__TYPE(rtri__wtray) *r,
     switch (r->kz) {
     case 0:
         return RTRI__FN(rtri__wt_core)(r, ray, v0.y, v0.z, v0.x, v1.y, v1.z, v1.x, v2.y, v2.z,
-                                       v2.x, flags, hit);
+                                       v2.x, flags, hit, 1);
     case 1:
         return RTRI__FN(rtri__wt_core)(r, ray, v0.z, v0.x, v0.y, v1.z, v1.x, v1.y, v2.z, v2.x,
-                                       v2.y, flags, hit);
+                                       v2.y, flags, hit, 1);
     default:
         return RTRI__FN(rtri__wt_core)(r, ray, v0.x, v0.y, v0.z, v1.x, v1.y, v1.z, v2.x, v2.y,
-                                       v2.z, flags, hit);
+                                       v2.z, flags, hit, 1);
     }
 }
 
@@ -2694,11 +2910,15 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
     const RTRI__VEC dy = RTRI__OP(set)(ray->dir.y), dz = RTRI__OP(set)(ray->dir.z);
     const RTRI__VEC zero = RTRI__OP(set)(0), big = RTRI__OP(set)(RTRI__REAL_MAX);
     const RTRI__VEC tmin = RTRI__OP(set)(ray->tmin), tmax = RTRI__OP(set)(ray->tmax);
+    const RTRI__VEC dlo = RTRI__OP(set)(RTRI__DET_LO), dhi = RTRI__OP(set)(RTRI__DET_HI);
+    const RTRI__VEC tlo = RTRI__OP(set)(RTRI__TN_LO), thi = RTRI__OP(set)(RTRI__TN_HI);
+    const RTRI__VMASK all = RTRI__OP(le)(zero, zero);
     RTRI__ACC acc;
     size_t h;
     RTRI__OP(acc_start)(&acc);
     for (h = 0; h < w; h += RTRI__STEP) {
         const RTRI__REAL *c = b + h;
+        RTRI__VMASK inr;
         RTRI__VEC v0x = RTRI__OP(load)(c), v0y = RTRI__OP(load)(c + w);
         RTRI__VEC v0z = RTRI__OP(load)(c + 2 * w);
         RTRI__VEC e1x = RTRI__OP(sub)(RTRI__OP(load)(c + 3 * w), v0x);
@@ -2728,7 +2948,12 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
         ok = RTRI__OP(and)(ok, RTRI__OP(gt)(tn, RTRI__OP(mul)(tmin, adet)));
         ok = RTRI__OP(and)(ok, RTRI__OP(lt)(tn, RTRI__OP(mul)(tmax, adet)));
         ok = RTRI__OP(cull)(ok, RTRI__OP(gt)(det, zero), cb, cf);
-        RTRI__OP(acc_put)(&acc, h, ok);
+        /* every lane out of rtri_moller's scale guards passes (the scalar
+           may rescale it): inside them lane and scalar agree to the bit */
+        inr = RTRI__OP(and)(RTRI__OP(ge)(adet, dlo), RTRI__OP(le)(adet, dhi));
+        tn = RTRI__OP(abs)(tn);
+        inr = RTRI__OP(and)(inr, RTRI__OP(and)(RTRI__OP(ge)(tn, tlo), RTRI__OP(le)(tn, thi)));
+        RTRI__OP(acc_put)(&acc, h, RTRI__OP(or)(ok, RTRI__OP(andnot)(inr, all)));
     }
     return RTRI__OP(acc_bits)(&acc);
 }
