@@ -2094,6 +2094,22 @@ RTRI__API int RTRI__FN(rtri__bvh_keep)(const RTRI__REAL *a, const RTRI__REAL *b,
     nx = e1y * e2z - e1z * e2y;
     ny = e1z * e2x - e1x * e2z;
     nz = e1x * e2y - e1y * e2x;
+#if RTRI__DOUBLE
+    if (nx == 0 && ny == 0 && nz == 0) {
+        /* products of tiny double edges underflow (a scene below about
+           1e-154): again with the edges scaled exactly to [1/2, 1) */
+        double m = fabs(e1x), ev[6];
+        int i, ex;
+        ev[0] = e1x; ev[1] = e1y; ev[2] = e1z; ev[3] = e2x; ev[4] = e2y; ev[5] = e2z;
+        for (i = 1; i < 6; i++) m = fabs(ev[i]) > m ? fabs(ev[i]) : m;
+        if (!(m > 0)) return 0;
+        (void)frexp(m, &ex);
+        for (i = 0; i < 6; i++) ev[i] = ldexp(ev[i], -ex);
+        nx = ev[1] * ev[5] - ev[2] * ev[4];
+        ny = ev[2] * ev[3] - ev[0] * ev[5];
+        nz = ev[0] * ev[4] - ev[1] * ev[3];
+    }
+#endif
     return nx != 0 || ny != 0 || nz != 0;
 }
 

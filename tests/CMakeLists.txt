@@ -42,7 +42,7 @@ foreach(p f d)
 endforeach()
 
 # Further suites (accuracy, fuzz, batch, loaders, consume) live in their own folders.
-foreach(sub accuracy fuzz batch loaders consume bvh)
+foreach(sub accuracy fuzz batch loaders consume bvh scale)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
