@@ -70,6 +70,24 @@
        flags: 0, RTRI_CULL_BACK (ignore back faces), RTRI_CULL_FRONT.
      - No absolute epsilon anywhere: only an exactly zero determinant counts
        as parallel, whatever the scale of the scene.
+     - Scale.  Scaling the scene (vertices and origin) by 2^k and dir by 2^j
+       changes no verdict, no bit of u, v or front, and t by exactly
+       2^(k-j), wherever no product of the test over- or underflows; each
+       routine checks one quantity it computes anyway (det, and t*det) and
+       outside a safe range reruns the test on the scene and dir scaled by
+       exact powers of two to largest coordinate in [1/2, 1) (a branch the
+       common case never takes).  Tested (tests/scale: the seed's three
+       examples, every routine, batch and BVH, dir scaled with the scene
+       and not): scaled by 10^k they hit, within 64 eps of the exact
+       answer, for k = -37..37 (float) and -305..305 (double); scaled by
+       2^k they give the unit scale's answer to the bit for k = -120..120
+       (float) and -1015..1016 (double).  Beyond: a coordinate that
+       overflows is non-finite input (a miss); subnormal coordinates lose
+       bits and may miss; no hit ever has a NaN or infinite t, u, v.  The
+       plane test's in-plane vectors n1, n2 (about 1/size) leave the
+       precision's normal range first: its u, v lose last bits past about
+       2^120 (float) or 2^1016 (double), and prepare rejects a triangle
+       whose n1, n2 overflow.
      - NaN or infinity in any input, a zero direction, a zero-area or
        non-finite triangle: a miss.  A reported hit has finite t, u, v with
        u >= 0, v >= 0, u + v <= 1 (to one rounding).  Exactly repeated
@@ -884,7 +902,7 @@ RTRI__KERNEL int RTRI__FN(rtri__moller_core)(const RTRI__TYPE(rtri_ray) *ray,
        the rescue decides (a branch taken only there). */
     if ((u >= 0) + (u <= adet) != 2) {
         if (!wide || (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) == 2) return 0;
-        return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit) > 0;
+        return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit); /* a tail call */
     }
     q = RTRI__FN(rtri__cross)(s, e1);
     v = sgn * RTRI__FN(rtri__dot)(ray->dir, q); /* v * adet */
@@ -900,10 +918,8 @@ RTRI__KERNEL int RTRI__FN(rtri__moller_core)(const RTRI__TYPE(rtri_ray) *ray,
        through: see mask_moller) */
     if (wide && (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) +
                         (RTRI__MATH(fabs)(tn) >= RTRI__TN_LO) +
-                        (RTRI__MATH(fabs)(tn) <= RTRI__TN_HI) != 4) {
-        int w = RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit);
-        if (w >= 0) return w;
-    }
+                        (RTRI__MATH(fabs)(tn) <= RTRI__TN_HI) != 4)
+        return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit);
     if (!ok) return 0;
     /* hit path: e2.(s x e1)/det cancels on caps and long rays; report t of
        the triangle's plane instead (rtri__plane_t), falling back to it only
@@ -925,8 +941,10 @@ RTRI__KERNEL int RTRI__FN(rtri__moller_core)(const RTRI__TYPE(rtri_ray) *ray,
     return 1;
 }
 
-/* the rescue: -1 when the scale is not the cause (the caller's verdict
-   stands), else the verdict of the test on the rescaled problem */
+/* the rescue, the whole answer: when the scale is not the cause, the
+   test itself without the guards (the caller's own verdict, recomputed),
+   else the test on the rescaled problem.  Called in tail position, so the
+   common path keeps no frame for it. */
 RTRI__API int RTRI__FN(rtri__moller_wide)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
                                           RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
                                           unsigned flags, RTRI__TYPE(rtri_hit) *hit)
@@ -938,7 +956,8 @@ RTRI__API int RTRI__FN(rtri__moller_wide)(const RTRI__TYPE(rtri_ray) *ray, RTRI_
     m = RTRI__FN(rtri__maxabs)(m, v1);
     m = RTRI__FN(rtri__maxabs)(m, v2);
     m = RTRI__FN(rtri__maxabs)(m, ray->org);
-    if (!RTRI__FN(rtri__rescale)(m, RTRI__FN(rtri__maxabs)(0, ray->dir), &es, &ed)) return -1;
+    if (!RTRI__FN(rtri__rescale)(m, RTRI__FN(rtri__maxabs)(0, ray->dir), &es, &ed))
+        return RTRI__FN(rtri__moller_core)(ray, v0, v1, v2, flags, hit, 0);
     r = RTRI__FN(rtri__scaled_ray)(ray, es, ed);
     if (!RTRI__FN(rtri__moller_core)(&r, RTRI__FN(rtri__ldexp3)(v0, -es),
                                      RTRI__FN(rtri__ldexp3)(v1, -es),
@@ -1211,11 +1230,9 @@ RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
        batch and BVH filters stay conservative: a rescaled scalar's sheared
        coordinates are 2^-es times the unscaled ones, exactly, so its exact
        edge signs are those the filters' bound was proved against. */
-    if (wide && (fabs(det) >= RTRI__DET_LO) + (fabs(det) <= RTRI__DET_HI) != 2) {
-        int w = RTRI__FN(rtri__wt_wide)(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2,
-                                        flags, hit);
-        if (w >= 0) return w;
-    }
+    if (wide && (fabs(det) >= RTRI__DET_LO) + (fabs(det) <= RTRI__DET_HI) != 2)
+        return RTRI__FN(rtri__wt_wide)(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, flags,
+                                       hit);
 #else
     (void)wide;
 #endif
@@ -1225,8 +1242,9 @@ RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
 }
 
 #if RTRI__DOUBLE
-/* the rescue: -1 when the scale is not the cause, else the verdict on the
-   scene scaled by 2^-es (dir unchanged: the shear is that of dir's ratios) */
+/* the rescue, the whole answer (as rtri__moller_wide): the core without
+   the guard when the scale is not the cause, else on the scene scaled by
+   2^-es (dir unchanged: the shear is that of dir's ratios) */
 RTRI__API int RTRI__FN(rtri__wt_wide)(const RTRI__TYPE(rtri__wtray) *r,
                                       const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
                                       RTRI__REAL py0, RTRI__REAL pz0, RTRI__REAL px1,
@@ -1242,7 +1260,9 @@ RTRI__API int RTRI__FN(rtri__wt_wide)(const RTRI__TYPE(rtri__wtray) *r,
     m = RTRI__FN(rtri__maxabs)(m, RTRI__FN(rtri_vec3)(px1, py1, pz1));
     m = RTRI__FN(rtri__maxabs)(m, RTRI__FN(rtri_vec3)(px2, py2, pz2));
     m = RTRI__FN(rtri__maxabs)(m, ray->org);
-    if (!RTRI__FN(rtri__rescale)(m, 1, &es, &ed)) return -1;
+    if (!RTRI__FN(rtri__rescale)(m, 1, &es, &ed))
+        return RTRI__FN(rtri__wt_core)(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, flags,
+                                       hit, 0);
     ys = RTRI__FN(rtri__scaled_ray)(ray, es, 0);
     rs.ox = ldexp(r->ox, -es);
     rs.oy = ldexp(r->oy, -es);
@@ -1486,6 +1506,9 @@ RTRI__KERNEL RTRI__VMASK RTRI__OP(le)(RTRI__VEC a, RTRI__VEC b) { return a <= b;
 RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b) { return a & b; }
 RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b) { return a | b; }
 RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b) { return (1 - a) & b; }
+/* a | ~b; as or(a, andnot(b, 1)) gcc 12 leaves the double Moller lanes
+   scalar (2.3x slower), as a | (b ^ 1) it vectorizes them */
+RTRI__KERNEL RTRI__VMASK RTRI__OP(orn)(RTRI__VMASK a, RTRI__VMASK b) { return a | (b ^ 1); }
 RTRI__KERNEL void RTRI__OP(acc_start)(RTRI__ACC *acc) { acc->any = 0; }
 RTRI__KERNEL void RTRI__OP(acc_put)(RTRI__ACC *acc, size_t h, RTRI__VMASK ok)
 {
@@ -1701,6 +1724,11 @@ RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b)
     int i;
     for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_ANDNOT(a.reg[i], b.reg[i]);
     return o;
+}
+RTRI__KERNEL RTRI__VMASK RTRI__OP(orn)(RTRI__VMASK a, RTRI__VMASK b)
+{
+    const RTRI__VEC z = RTRI__OP(set)(0);
+    return RTRI__OP(or)(a, RTRI__OP(andnot)(b, RTRI__OP(le)(z, z)));
 }
 /* the sign bit: -x, |x| and copysign(1, x) as bit operations */
 RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a)
@@ -2928,7 +2956,6 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
     const RTRI__VEC tmin = RTRI__OP(set)(ray->tmin), tmax = RTRI__OP(set)(ray->tmax);
     const RTRI__VEC dlo = RTRI__OP(set)(RTRI__DET_LO), dhi = RTRI__OP(set)(RTRI__DET_HI);
     const RTRI__VEC tlo = RTRI__OP(set)(RTRI__TN_LO), thi = RTRI__OP(set)(RTRI__TN_HI);
-    const RTRI__VMASK all = RTRI__OP(le)(zero, zero);
     RTRI__ACC acc;
     size_t h;
     RTRI__OP(acc_start)(&acc);
@@ -2969,7 +2996,7 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
         inr = RTRI__OP(and)(RTRI__OP(ge)(adet, dlo), RTRI__OP(le)(adet, dhi));
         tn = RTRI__OP(abs)(tn);
         inr = RTRI__OP(and)(inr, RTRI__OP(and)(RTRI__OP(ge)(tn, tlo), RTRI__OP(le)(tn, thi)));
-        RTRI__OP(acc_put)(&acc, h, RTRI__OP(or)(ok, RTRI__OP(andnot)(inr, all)));
+        RTRI__OP(acc_put)(&acc, h, RTRI__OP(orn)(ok, inr));
     }
     return RTRI__OP(acc_bits)(&acc);
 }

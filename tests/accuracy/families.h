@@ -26,7 +26,9 @@
                        computed in the working precision, and rays along an
                        axis through a vertex (exactly on it)
      RTRI_FAM_GRAZING  rays at 1e-1 ... 1e-7 radians to the plane
-     RTRI_FAM_SCALE    triangles 1e-6 ... 1e6 across, proportional distances
+     RTRI_FAM_SCALE    triangles 1e-18 ... 1e18 (float), 1e-150 ... 1e150
+                       (double) across, proportional distances; every other
+                       case the direction scaled with them
      RTRI_FAM_FAR      unit triangles offset 1e2 ... 1e6 from the coordinate
                        origin, ray origin at distance 0.5 ... 3
      RTRI_FAM_NEAR     ray origin 1e-6 ... 1e-2 from the plane (unit triangle)
@@ -268,7 +270,11 @@ static inline void rtri_acc_family_case(int family, int is_float, unsigned long 
         break;
     }
     case RTRI_FAM_SCALE: {
-        double s = rtri_acc__logu(&r, -6, 6), off[3], dist = rtri_acc__range(&r, 0.5, 3) * s;
+        /* the whole range of the contract's scale (issue 11): the scene
+           1e-18 ... 1e18 (float), 1e-150 ... 1e150 (double), log-uniform;
+           every other case scales the direction with it */
+        double lim = is_float ? 18 : 150, s = rtri_acc__logu(&r, -lim, lim), off[3];
+        double dist = rtri_acc__range(&r, 0.5, 3) * s, ds = (i & 1) ? s : 1;
         for (k = 0; k < 3; k++) off[k] = s * rtri_acc__range(&r, -1, 1);
         rtri_acc__cube(&r, c->v0, s, off);
         rtri_acc__cube(&r, c->v1, s, off);
@@ -276,6 +282,8 @@ static inline void rtri_acc_family_case(int family, int is_float, unsigned long 
         rtri_acc__round_tri(is_float, c);
         rtri_acc__target_bary(&r, c, p);
         rtri_acc__aim(&r, c, p, u, dist, is_float);
+        for (k = 0; k < 3; k++) c->dir[k] *= ds;
+        rtri_acc__R3(is_float, c->dir);
         break;
     }
     case RTRI_FAM_FAR: {
