@@ -568,8 +568,6 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #define RTRI__BLOCK_LANES 16
 #define RTRI__DET_LO 1e-19f /* the scale guards: see "Scale" above rtri_moller */
 #define RTRI__DET_HI 1e19f
-#define RTRI__TN_LO 1e-27f
-#define RTRI__TN_HI 1e27f
 #define RTRI__SCALE_EXP 16
 #include RTRI__SELF
 #undef RTRI__REAL
@@ -586,8 +584,6 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__BLOCK_LANES
 #undef RTRI__DET_LO
 #undef RTRI__DET_HI
-#undef RTRI__TN_LO
-#undef RTRI__TN_HI
 #undef RTRI__SCALE_EXP
 
 #define RTRI__REAL double
@@ -604,8 +600,6 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #define RTRI__BLOCK_LANES 8
 #define RTRI__DET_LO 1e-150
 #define RTRI__DET_HI 1e150
-#define RTRI__TN_LO 1e-210
-#define RTRI__TN_HI 1e210
 #define RTRI__SCALE_EXP 128
 #include RTRI__SELF
 #undef RTRI__REAL
@@ -622,8 +616,6 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__BLOCK_LANES
 #undef RTRI__DET_LO
 #undef RTRI__DET_HI
-#undef RTRI__TN_LO
-#undef RTRI__TN_HI
 #undef RTRI__SCALE_EXP
 
 /* no private macro outlives the header (tests/compile checks the list) */
@@ -807,11 +799,13 @@ RTRI__API RTRI__REAL RTRI__FN(rtri_hit_distance)(const RTRI__TYPE(rtri_ray) *ray
    Moller-Trumbore's det, u, v grow as scene^2 * dir and t*det as scene^3,
    the double watertight test's edge functions as scene^2 and its t's
    numerator as scene^3: so each routine checks one quantity it already
-   has (det, and t*det) against RTRI__DET_LO/HI, RTRI__TN_LO/HI, which
-   leave room for every product of the test at any scene of ordinary shape,
-   and only outside them asks rtri__rescale whether the scene's scale is
-   the cause: then it reruns the test on the scene scaled to largest
-   coordinate in [1/2, 1) and dir likewise (exact powers of two). */
+   has, det, against RTRI__DET_LO/HI (float 1e-19..1e19, double
+   1e-150..1e150), which leave room for every product of the test, t*det
+   included, at any scene of ordinary shape whose direction scales with it
+   or stays (t*det ~ det^(3/2) or det * scene: float within 1e+-29, double
+   1e+-225), and only outside it asks rtri__rescale whether the scale is the
+   cause: then it reruns the test on the scene scaled to largest coordinate
+   in [1/2, 1) and dir likewise (exact powers of two). */
 
 /* the largest |component| of v and m (infinity propagates; a NaN may be
    dropped, harmless: every test rejects NaN input at any scale) */
@@ -899,10 +893,11 @@ RTRI__KERNEL int RTRI__FN(rtri__moller_core)(const RTRI__TYPE(rtri_ray) *ray,
        (a branch that predicts well; a second one, on v, measured slower);
        u <= adet follows from the full test, so no verdict changes.  Out of
        the scale guard on det the rejection may be over- or underflow's:
-       the rescue decides (a branch taken only there). */
-    if ((u >= 0) + (u <= adet) != 2) {
+       the rescue decides, for every verdict: the one call site, in tail
+       position, so the common path keeps no frame or copies for it. */
+    if ((u >= 0) + (u <= adet) + (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) != 4) {
         if (!wide || (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) == 2) return 0;
-        return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit); /* a tail call */
+        return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit);
     }
     q = RTRI__FN(rtri__cross)(s, e1);
     v = sgn * RTRI__FN(rtri__dot)(ray->dir, q); /* v * adet */
@@ -914,12 +909,6 @@ RTRI__KERNEL int RTRI__FN(rtri__moller_core)(const RTRI__TYPE(rtri_ray) *ray,
          (tn > ray->tmin * adet) + (tn < ray->tmax * adet) == 7;
     if (flags & RTRI_CULL_BACK) ok &= front;
     if (flags & RTRI_CULL_FRONT) ok &= !front;
-    /* the scale guards (the batch's lane test lets every lane out of them
-       through: see mask_moller) */
-    if (wide && (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) +
-                        (RTRI__MATH(fabs)(tn) >= RTRI__TN_LO) +
-                        (RTRI__MATH(fabs)(tn) <= RTRI__TN_HI) != 4)
-        return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit);
     if (!ok) return 0;
     /* hit path: e2.(s x e1)/det cancels on caps and long rays; report t of
        the triangle's plane instead (rtri__plane_t), falling back to it only
@@ -2955,7 +2944,6 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
     const RTRI__VEC zero = RTRI__OP(set)(0), big = RTRI__OP(set)(RTRI__REAL_MAX);
     const RTRI__VEC tmin = RTRI__OP(set)(ray->tmin), tmax = RTRI__OP(set)(ray->tmax);
     const RTRI__VEC dlo = RTRI__OP(set)(RTRI__DET_LO), dhi = RTRI__OP(set)(RTRI__DET_HI);
-    const RTRI__VEC tlo = RTRI__OP(set)(RTRI__TN_LO), thi = RTRI__OP(set)(RTRI__TN_HI);
     RTRI__ACC acc;
     size_t h;
     RTRI__OP(acc_start)(&acc);
@@ -2991,11 +2979,10 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
         ok = RTRI__OP(and)(ok, RTRI__OP(gt)(tn, RTRI__OP(mul)(tmin, adet)));
         ok = RTRI__OP(and)(ok, RTRI__OP(lt)(tn, RTRI__OP(mul)(tmax, adet)));
         ok = RTRI__OP(cull)(ok, RTRI__OP(gt)(det, zero), cb, cf);
-        /* every lane out of rtri_moller's scale guards passes (the scalar
-           may rescale it): inside them lane and scalar agree to the bit */
+        /* every lane out of rtri_moller's scale guard passes (the scalar
+           may rescale it): inside it lane and scalar agree to the bit, so
+           the filter never drops a lane the scalar accepts */
         inr = RTRI__OP(and)(RTRI__OP(ge)(adet, dlo), RTRI__OP(le)(adet, dhi));
-        tn = RTRI__OP(abs)(tn);
-        inr = RTRI__OP(and)(inr, RTRI__OP(and)(RTRI__OP(ge)(tn, tlo), RTRI__OP(le)(tn, thi)));
         RTRI__OP(acc_put)(&acc, h, RTRI__OP(orn)(ok, inr));
     }
     return RTRI__OP(acc_bits)(&acc);
