@@ -367,6 +367,15 @@
 #else
 #define RTRI__KERNEL static inline
 #endif
+/* the scale rescues, off the common path: inlined, their frame and copies
+   would cost every test (measured: rtri_moller_d 21% slower) */
+#if defined(__GNUC__)
+#define RTRI__COLD static __attribute__((unused, noinline, cold))
+#elif defined(_MSC_VER)
+#define RTRI__COLD static __declspec(noinline)
+#else
+#define RTRI__COLD static
+#endif
 /* a cast C++ -Wold-style-cast accepts */
 #if defined(__cplusplus)
 #define RTRI__CAST(T, x) static_cast<T>(x)
@@ -621,6 +630,7 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 /* no private macro outlives the header (tests/compile checks the list) */
 #undef RTRI__API
 #undef RTRI__KERNEL
+#undef RTRI__COLD
 #undef RTRI__CAST
 #undef RTRI__BYTES
 #undef RTRI__AT
@@ -866,7 +876,7 @@ RTRI__API int RTRI__FN(rtri__unscale_hit)(const RTRI__TYPE(rtri_ray) *ray,
 }
 
 /* ---------------- Moller-Trumbore ---------------- */
-RTRI__API int RTRI__FN(rtri__moller_wide)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
+RTRI__COLD int RTRI__FN(rtri__moller_wide)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
                                           RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
                                           unsigned flags, RTRI__TYPE(rtri_hit) *hit);
 
@@ -934,7 +944,7 @@ RTRI__KERNEL int RTRI__FN(rtri__moller_core)(const RTRI__TYPE(rtri_ray) *ray,
    test itself without the guards (the caller's own verdict, recomputed),
    else the test on the rescaled problem.  Called in tail position, so the
    common path keeps no frame for it. */
-RTRI__API int RTRI__FN(rtri__moller_wide)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
+RTRI__COLD int RTRI__FN(rtri__moller_wide)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
                                           RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
                                           unsigned flags, RTRI__TYPE(rtri_hit) *hit)
 {
@@ -1156,7 +1166,7 @@ RTRI__API int RTRI__FN(rtri__wt_finish)(const RTRI__TYPE(rtri__wtray) *r,
 }
 
 #if RTRI__DOUBLE
-RTRI__API int RTRI__FN(rtri__wt_wide)(const RTRI__TYPE(rtri__wtray) *r,
+RTRI__COLD int RTRI__FN(rtri__wt_wide)(const RTRI__TYPE(rtri__wtray) *r,
                                       const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
                                       RTRI__REAL py0, RTRI__REAL pz0, RTRI__REAL px1,
                                       RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
@@ -1234,7 +1244,7 @@ RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
 /* the rescue, the whole answer (as rtri__moller_wide): the core without
    the guard when the scale is not the cause, else on the scene scaled by
    2^-es (dir unchanged: the shear is that of dir's ratios) */
-RTRI__API int RTRI__FN(rtri__wt_wide)(const RTRI__TYPE(rtri__wtray) *r,
+RTRI__COLD int RTRI__FN(rtri__wt_wide)(const RTRI__TYPE(rtri__wtray) *r,
                                       const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
                                       RTRI__REAL py0, RTRI__REAL pz0, RTRI__REAL px1,
                                       RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
