@@ -903,9 +903,9 @@ RTRI__KERNEL int RTRI__FN(rtri__moller_core)(const RTRI__TYPE(rtri_ray) *ray,
        (a branch that predicts well; a second one, on v, measured slower);
        u <= adet follows from the full test, so no verdict changes.  Out of
        the scale guard on det the rejection may be over- or underflow's:
-       the rescue decides, for every verdict: the one call site, in tail
-       position, so the common path keeps no frame or copies for it. */
-    if ((u >= 0) + (u <= adet) + (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) != 4) {
+       the rescue decides (here and below, for every verdict; in tail
+       position, and cold: the common path keeps no frame for it). */
+    if ((u >= 0) + (u <= adet) != 2) {
         if (!wide || (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) == 2) return 0;
         return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit);
     }
@@ -919,6 +919,8 @@ RTRI__KERNEL int RTRI__FN(rtri__moller_core)(const RTRI__TYPE(rtri_ray) *ray,
          (tn > ray->tmin * adet) + (tn < ray->tmax * adet) == 7;
     if (flags & RTRI_CULL_BACK) ok &= front;
     if (flags & RTRI_CULL_FRONT) ok &= !front;
+    if (wide && (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) != 2)
+        return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit);
     if (!ok) return 0;
     /* hit path: e2.(s x e1)/det cancels on caps and long rays; report t of
        the triangle's plane instead (rtri__plane_t), falling back to it only
