@@ -72,11 +72,15 @@
        as parallel, whatever the scale of the scene.
      - Scale.  Scaling the scene (vertices and origin) by 2^k and dir by 2^j
        changes no verdict, no bit of u, v or front, and t by exactly
-       2^(k-j), wherever no product of the test over- or underflows; each
-       routine checks one quantity it computes anyway (det, and t*det) and
-       outside a safe range reruns the test on the scene and dir scaled by
-       exact powers of two to largest coordinate in [1/2, 1) (a branch the
-       common case never takes).  Tested (tests/scale: the seed's three
+       2^(k-j), wherever no product of the test over- or underflows;
+       Moller-Trumbore and the double watertight test check one quantity
+       they compute anyway (det) and outside a safe range rerun the test on
+       the scene and dir scaled by exact powers of two to largest
+       coordinate in [1/2, 1) (a branch the common case never takes); the
+       plane test needs it only in prepare (double).  Not covered: a
+       direction scaled against the scene (dir ~ 1/scene^2) so far that
+       Moller-Trumbore's t*det (~ scene^3) leaves the range while det stays
+       in it (float: scene beyond about 1e+-29).  Tested (tests/scale: the seed's three
        examples, every routine, batch and BVH, dir scaled with the scene
        and not): scaled by 10^k they hit, within 64 eps of the exact
        answer, for k = -37..37 (float) and -305..305 (double); scaled by
