@@ -80,7 +80,8 @@
        plane test needs it only in prepare (double).  Not covered: a
        direction scaled against the scene (dir ~ 1/scene^2) so far that
        Moller-Trumbore's t*det (~ scene^3) leaves the range while det stays
-       in it (float: scene beyond about 1e+-29).  Tested (tests/scale: the seed's three
+       in it (a scene above about 1e13 or below 1e-15 in float, 1e102 and
+       1e-108 in double, with dir near 1/scene^2).  Tested (tests/scale: the seed's three
        examples, every routine, batch and BVH, dir scaled with the scene
        and not): scaled by 10^k they hit, within 64 eps of the exact
        answer, for k = -37..37 (float) and -305..305 (double); scaled by
