@@ -81,9 +81,9 @@
        direction scaled against the scene (dir ~ 1/scene^2) so far that
        Moller-Trumbore's t*det (~ scene^3) leaves the range while det stays
        in it (a scene above about 1e13 or below 1e-15 in float, 1e102 and
-       1e-108 in double, with dir near 1/scene^2).  Tested (tests/scale: the seed's three
-       examples, every routine, batch and BVH, dir scaled with the scene
-       and not): scaled by 10^k they hit, within 64 eps of the exact
+       1e-108 in double, with dir near 1/scene^2).  Tested (tests/scale:
+       the seed's three examples, every routine, batch and BVH, dir
+       scaled with the scene and not): scaled by 10^k they hit, within 64 eps of the exact
        answer, for k = -37..37 (float) and -305..305 (double); scaled by
        2^k they give the unit scale's answer to the bit for k = -120..120
        (float) and -1015..1016 (double).  Beyond: a coordinate that
