@@ -63,7 +63,7 @@ function(rtri_gated_test name feature)
 endfunction()
 
 # Further suites (accuracy, fuzz, batch, loaders, consume) live in their own folders.
-foreach(sub accuracy fuzz batch loaders consume bvh)
+foreach(sub accuracy fuzz batch loaders consume bvh scale)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
