@@ -1605,6 +1605,7 @@ RTRI__KERNEL RTRI__VMASK RTRI__OP(le)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z
 RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, a & b); }
 RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, a | b); }
 RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, ~a & b); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(orn)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, a | ~b); }
 /* a block's mask: the one step's mask register */
 typedef struct RTRI__TYPE(rtri__simd_acc) {
     unsigned bits;
