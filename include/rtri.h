@@ -2849,7 +2849,7 @@ RTRI__API int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint32_t
 /* the box tests' view of one axis of the ray direction d */
 RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis, RTRI__REAL d)
 {
-    int neg = signbit(d) != 0; /* by the sign bit: -0 enters at the high end */
+    int neg = RTRI__MATH(copysign)(1, d) < 0; /* by the sign bit: -0 enters at the high end */
     RTRI__REAL inv = 1 / d;
     /* 1/d overflowed for a nonzero d: NaN skips this slab */
     inv = ((RTRI__FN(rtri__bvh_abs)(inv) <= RTRI__REAL_MAX) | (d == 0)) ? inv : RTRI__MATH(nan)("");
