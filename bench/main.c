@@ -72,7 +72,6 @@ int rb_cpu_has(const char *isa)
 #endif
     return 0;
 }
-int rb_embree_info(const char **what);
 
 /* ------------------------------------------------------------------ */
 /* options                                                            */
@@ -87,12 +86,14 @@ typedef struct rb_opts {
     const char *mesh[16];
     int nmesh, mesh_given;
     const char *csv, *json, *plot;
-    int no_plot, sections; /* sections: 1 speed, 2 accuracy, 4 mesh */
+    int no_plot, sections; /* sections: 1 speed, 2 accuracy, 4 mesh, 8 bvh */
     int selftest;          /* register a deliberately wrong kernel */
     size_t cases;          /* accuracy cases per family and precision */
     int mesh_res;          /* camera rays per side on meshes */
     int raykinds, hitrates; /* speed scenes: bit 1 random / high, bit 2 camera / low */
     size_t mesh_random;    /* random rays on meshes */
+    int bvh_res;           /* BVH section: R x R rays per ray set */
+    size_t bvh_sample;     /* BVH section: rays per set checked against the brute force */
 } rb_opts;
 
 static void rb_help(void)
@@ -122,7 +123,13 @@ static void rb_help(void)
         "                     gen:torus, and the meshes of RTRI_MESH_DIR (\"" RB_MESH_DIR "\")\n"
         "  --mesh-rays R,N    camera rays R x R and N random rays per mesh (default 16,512)\n"
         "  --cases N          accuracy cases per family and precision (default 2000)\n"
-        "  --only LIST        sections to run: speed,accuracy,mesh (default all)\n"
+        "  --bvh-rays R       BVH section: R x R rays per ray set (primary, diffuse,\n"
+        "                     shadow; default 512)\n"
+        "  --bvh-sample N     BVH section: rays per set checked against the brute force\n"
+        "                     (default 2000; fewer on big meshes, printed)\n"
+        "  --only LIST        sections to run: speed,accuracy,mesh,bvh (default all); the\n"
+        "                     bvh section's meshes: the --mesh files, or spot.obj,\n"
+        "                     gen:noisy (1.5 million triangles) and RTRI_MESH_DIR's\n"
         "  --csv FILE         write every result row as CSV\n"
         "  --json FILE        write every result as JSON\n"
         "  --plot FILE.png    run time against error plot (default rtri_bench.png; the\n"
@@ -178,7 +185,9 @@ static int rb_parse_args(int argc, char **argv, rb_opts *o)
     o->nrays = 2000;
     o->seed = 1;
     o->plot = "rtri_bench.png";
-    o->sections = 7;
+    o->sections = 15;
+    o->bvh_res = 512;
+    o->bvh_sample = 2000;
     o->cases = 2000;
     o->mesh_res = 16;
     o->mesh_random = 512;
@@ -286,9 +295,22 @@ static int rb_parse_args(int argc, char **argv, rb_opts *o)
         } else if (strcmp(a, "--only") == 0) {
             NEED_VALUE;
             o->sections = (strstr(v, "speed") ? 1 : 0) | (strstr(v, "accuracy") ? 2 : 0) |
-                          (strstr(v, "mesh") ? 4 : 0);
+                          (strstr(v, "mesh") ? 4 : 0) | (strstr(v, "bvh") ? 8 : 0);
             if (!o->sections) {
-                fprintf(stderr, "rtri_bench: --only takes speed, accuracy, mesh, not \"%s\"\n", v);
+                fprintf(stderr, "rtri_bench: --only takes speed, accuracy, mesh, bvh, not \"%s\"\n", v);
+                return 0;
+            }
+        } else if (strcmp(a, "--bvh-rays") == 0) {
+            NEED_VALUE;
+            if (!rb_parse_count(v, 1, 4096, &x)) {
+                fprintf(stderr, "rtri_bench: --bvh-rays takes R in 1 ... 4096 (R x R rays per set), not \"%s\"\n", v);
+                return 0;
+            }
+            o->bvh_res = (int)x;
+        } else if (strcmp(a, "--bvh-sample") == 0) {
+            NEED_VALUE;
+            if (!rb_parse_count(v, 0, 100000000, &o->bvh_sample)) {
+                fprintf(stderr, "rtri_bench: --bvh-sample takes a count 0 ... 1e8, not \"%s\"\n", v);
                 return 0;
             }
         } else if (strcmp(a, "--csv") == 0) {
@@ -316,7 +338,7 @@ static int rb_parse_args(int argc, char **argv, rb_opts *o)
         }
         if (o->nrays == 2000) o->nrays = 200;
         if (o->cases == 2000) o->cases = 200;
-        if (!o->mesh_given) o->sections &= ~4;
+        if (!o->mesh_given) o->sections &= ~12;
         if (!(o->quick & 4)) o->no_plot = 1;
         if (o->mesh_res == 16 && o->mesh_random == 512) {
             o->mesh_res = 16;
@@ -346,23 +368,13 @@ static int rb_selected(const rb_opts *o, const rb_kernel *k)
 /* ------------------------------------------------------------------ */
 /* small tools                                                        */
 
-static double rb_now(void)
+double rb_now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-typedef struct { unsigned long long s; } rb_rng;
-static unsigned long long rb_next(rb_rng *r) /* splitmix64 */
-{
-    unsigned long long z = (r->s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-static double rb_uni(rb_rng *r) { return (double)(rb_next(r) >> 11) * (1.0 / 9007199254740992.0); }
-static double rb_sym(rb_rng *r) { return 2.0 * rb_uni(r) - 1.0; }
 
 static int rb_cmp_double(const void *a, const void *b)
 {
@@ -379,7 +391,7 @@ static double rb_quantile(double *v, size_t n, double q)
     return v[k ? k - 1 : 0];
 }
 
-static void *rb_alloc(size_t n, size_t size)
+void *rb_alloc(size_t n, size_t size)
 {
     void *p;
     if (n && size > ((size_t)-1) / n) p = NULL;
@@ -393,7 +405,7 @@ static void *rb_alloc(size_t n, size_t size)
 
 static double g_t0, g_tlast;
 static int g_progress_tty;
-static void rb_progress(const char *fmt, ...)
+void rb_progress(const char *fmt, ...)
 {
     char line[200];
     va_list ap;
@@ -409,7 +421,7 @@ static void rb_progress(const char *fmt, ...)
     else fprintf(stderr, "[%6.1f s] %s\n", rb_now() - g_t0, line);
     fflush(stderr);
 }
-static void rb_progress_end(void)
+void rb_progress_end(void)
 {
     if (g_progress_tty && rb_now() - g_t0 >= 2.0) fprintf(stderr, "\r%-82s\r", "");
 }
@@ -580,11 +592,6 @@ static void rb_reference(const rb_scene *s, rb_hit *out)
     }
 }
 
-typedef struct rb_check {
-    size_t n, agree, edge, dup, real, ref_hits, hits;
-    double terr50, terr99, terrmax; /* relative t difference on agreeing hits */
-} rb_check;
-
 static double rb_norm(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 /* |cos| of the angle between d and the normal of triangle v */
@@ -662,7 +669,7 @@ static double rb_projected(const double *o, const double *d, const double *e1, c
    (computed in double from the projection of the triangles along the ray).
    Returns 0 real, 1 edge, 2 duplicate. */
 #define RB_K 128.0
-static int rb_classify(const rb_scene *s, size_t r, rb_hit A, rb_hit B, double u)
+int rb_classify(const rb_scene *s, size_t r, rb_hit A, rb_hit B, double u)
 {
     const double *o = s->rd + 6 * r, *d = o + 3;
     const double *P = A.prim != RB_MISS ? s->td + 9 * (size_t)A.prim : NULL;
@@ -709,8 +716,8 @@ static int rb_classify(const rb_scene *s, size_t r, rb_hit A, rb_hit B, double u
 
 /* compares B with the reference A ray by ray; u: unit roundoff of the less
    precise of the two; prints the first real disagreements when name given */
-static void rb_compare(const rb_scene *s, const rb_hit *A, const rb_hit *B, double u, rb_check *c,
-                       const char *name, int verbose)
+void rb_compare(const rb_scene *s, const rb_hit *A, const rb_hit *B, double u, rb_check *c,
+                const char *name, int verbose)
 {
     size_t r, nt = 0, shown = 0;
     double *terr = (double *)rb_alloc(s->nrays, sizeof(double));
@@ -744,21 +751,9 @@ static void rb_compare(const rb_scene *s, const rb_hit *A, const rb_hit *B, doub
 /* ------------------------------------------------------------------ */
 /* results                                                            */
 
-typedef struct rb_row {
-    char section[12], scene[80], kernel[40], group[12];
-    int precision;
-    size_t ntris, nrays;
-    double hitrate;
-    double ns_med, ns_min, ns_max, mrays, prep_ns, vs_glm;
-    rb_check chk;
-    /* accuracy */
-    size_t cases, false_miss, false_hit, wrong_robust;
-    int exact;
-} rb_row;
-
 static rb_row *g_rows;
 static size_t g_nrows, g_caprows;
-static rb_row *rb_new_row(void)
+rb_row *rb_new_row(void)
 {
     if (g_nrows == g_caprows) {
         size_t nc = g_caprows ? 2 * g_caprows : 64;
@@ -771,10 +766,13 @@ static rb_row *rb_new_row(void)
     g_rows[g_nrows].ns_med = g_rows[g_nrows].ns_min = g_rows[g_nrows].ns_max = NAN;
     g_rows[g_nrows].vs_glm = g_rows[g_nrows].mrays = g_rows[g_nrows].prep_ns = NAN;
     g_rows[g_nrows].chk.terr50 = g_rows[g_nrows].chk.terr99 = g_rows[g_nrows].chk.terrmax = NAN;
+    g_rows[g_nrows].build_ms = g_rows[g_nrows].bytes_per_tri = NAN;
+    g_rows[g_nrows].x_embree = g_rows[g_nrows].x_embree_min = g_rows[g_nrows].x_embree_max = NAN;
     return &g_rows[g_nrows++];
 }
 
 static int g_fail; /* a real disagreement of an rtri routine */
+void rb_set_failed(void) { g_fail = 1; }
 
 static double rb_unit(int precision) { return precision == 32 ? RB_U32 : RB_U64; }
 
@@ -1150,7 +1148,8 @@ static void rb_section_accuracy(const rb_opts *o, const rb_kernel **ks, int nk)
 /* section: meshes                                                    */
 
 /* a mesh file, or a generated mesh "gen:KIND[:ARGS]" (tools/gen_mesh.h) */
-static int rb_mesh_get(rtri_mesh *m, const char *path)
+int rb_mesh_get(rtri_mesh *m, const char *path);
+int rb_mesh_get(rtri_mesh *m, const char *path)
 {
     unsigned a = 0, b = 0;
     char extra;
@@ -1330,15 +1329,16 @@ static int rb_write_csv(const char *path)
     if (!f) { fprintf(stderr, "rtri_bench: cannot write %s: %s\n", path, strerror(errno)); return 0; }
     fprintf(f, "section,scene,kernel,group,precision,ntris,nrays,hitrate,ns_median,ns_min,ns_max,x_glm,mrays_s,"
                "prepare_ns_per_tri,agree,edge,dup,real,t_err_p50,t_err_p99,t_err_max,cases,false_miss,false_hit,"
-               "wrong_robust,exact\n");
+               "wrong_robust,exact,build_ms,bytes_per_tri,x_embree,x_embree_min,x_embree_max,leak_rays,leaks,bits_differ\n");
     for (i = 0; i < g_nrows; i++) {
         const rb_row *r = &g_rows[i];
         fprintf(f, "%s,\"%s\",%s,%s,%d,%zu,%zu,%.4f,%.4f,%.4f,%.4f,%.3f,%.4f,%.2f,%zu,%zu,%zu,%zu,%.3e,%.3e,%.3e,%zu,%zu,"
-                   "%zu,%zu,%d\n",
+                   "%zu,%zu,%d,%.3f,%.2f,%.3f,%.3f,%.3f,%zu,%zu,%d\n",
                 r->section, r->scene, r->kernel, r->group, r->precision, r->ntris, r->nrays, r->hitrate, r->ns_med,
                 r->ns_min, r->ns_max, r->vs_glm, r->mrays, r->prep_ns, r->chk.agree, r->chk.edge, r->chk.dup,
                 r->chk.real, r->chk.terr50, r->chk.terr99, r->chk.terrmax, r->cases, r->false_miss, r->false_hit,
-                r->wrong_robust, r->exact);
+                r->wrong_robust, r->exact, r->build_ms, r->bytes_per_tri, r->x_embree, r->x_embree_min,
+                r->x_embree_max, r->leak_rays, r->leaks, r->bits_differ);
     }
     if (ferror(f) | fclose(f)) { fprintf(stderr, "rtri_bench: error writing %s\n", path); return 0; }
     printf("wrote %s\n", path);
@@ -1382,8 +1382,15 @@ static int rb_write_json(const char *path, const rb_opts *o, const char *machine
         fprintf(f, ", \"t_err_p50\": "); rb_json_num(f, r->chk.terr50);
         fprintf(f, ", \"t_err_p99\": "); rb_json_num(f, r->chk.terr99);
         fprintf(f, ", \"t_err_max\": "); rb_json_num(f, r->chk.terrmax);
-        fprintf(f, ", \"cases\": %zu, \"false_miss\": %zu, \"false_hit\": %zu, \"wrong_robust\": %zu, \"exact\": %d}%s\n",
-                r->cases, r->false_miss, r->false_hit, r->wrong_robust, r->exact, i + 1 < g_nrows ? "," : "");
+        fprintf(f, ", \"cases\": %zu, \"false_miss\": %zu, \"false_hit\": %zu, \"wrong_robust\": %zu, \"exact\": %d",
+                r->cases, r->false_miss, r->false_hit, r->wrong_robust, r->exact);
+        fprintf(f, ", \"build_ms\": "); rb_json_num(f, r->build_ms);
+        fprintf(f, ", \"bytes_per_tri\": "); rb_json_num(f, r->bytes_per_tri);
+        fprintf(f, ", \"x_embree\": "); rb_json_num(f, r->x_embree);
+        fprintf(f, ", \"x_embree_min\": "); rb_json_num(f, r->x_embree_min);
+        fprintf(f, ", \"x_embree_max\": "); rb_json_num(f, r->x_embree_max);
+        fprintf(f, ", \"leak_rays\": %zu, \"leaks\": %zu, \"bits_differ\": %d}%s\n", r->leak_rays, r->leaks,
+                r->bits_differ, i + 1 < g_nrows ? "," : "");
     }
     fprintf(f, "  ]\n}\n");
     if (ferror(f) | fclose(f)) { fprintf(stderr, "rtri_bench: error writing %s\n", path); return 0; }
@@ -1574,6 +1581,35 @@ int main(int argc, char **argv)
 #endif
     }
     if ((o.sections & 4) && o.nmesh) ret = rb_section_mesh(&o, ks, nk, g_kern, g_nkern);
+    if (o.sections & 8) {
+        static char bpaths[6][1024];
+        static const char *extra[5] = {"fandisk.obj", "stanford-bunny.obj", "dragon_vrip_res3.ply", "teapot.obj", NULL};
+        const char *bm[16];
+        rb_bvh_opts bo;
+        int k, nb = 0, r;
+        if (o.mesh_given) {
+            for (k = 0; k < o.nmesh; k++) bm[nb++] = o.mesh[k];
+        } else {
+            snprintf(bpaths[0], sizeof bpaths[0], "%s/spot.obj", RB_DATA_MESHES);
+            bm[nb++] = bpaths[0];
+            bm[nb++] = "gen:noisy";
+            for (k = 0; extra[k] && RB_MESH_DIR[0]; k++) {
+                FILE *f;
+                snprintf(bpaths[k + 1], sizeof bpaths[k + 1], "%s/%s", RB_MESH_DIR, extra[k]);
+                f = fopen(bpaths[k + 1], "rb");
+                if (f) { fclose(f); bm[nb++] = bpaths[k + 1]; }
+            }
+        }
+        bo.mesh = bm;
+        bo.nmesh = nb;
+        bo.res = o.bvh_res;
+        bo.sample = o.bvh_sample;
+        bo.reps = o.reps;
+        bo.seed = o.seed;
+        bo.prec_mask = o.prec_mask;
+        r = rb_section_bvh(&bo);
+        if (r && !ret) ret = r;
+    }
     if (o.csv && !rb_write_csv(o.csv) && !ret) ret = 2;
     if (o.json && !rb_write_json(o.json, &o, machine) && !ret) ret = 2;
     if (!o.no_plot && (o.sections & 1)) rb_plot(&o, ks, nk, machine);
