@@ -98,6 +98,10 @@ set_target_properties(rtri_bench PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                                             CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 set(_rb_flags "-O2")
 target_compile_options(rtri_bench PRIVATE -O2)
+if(RTRI_BENCH_HAS_FP_CONTRACT) # the batch kernels are compared bit for bit with the scalar loops
+  target_compile_options(rtri_bench PRIVATE -ffp-contract=off)
+  string(APPEND _rb_flags " -ffp-contract=off")
+endif()
 if(RTRI_BENCH_MARCH)
   target_compile_options(rtri_bench PRIVATE -march=${RTRI_BENCH_MARCH})
   string(APPEND _rb_flags " -march=${RTRI_BENCH_MARCH}")
@@ -182,6 +186,10 @@ if(RTRI_BUILD_TESTS)
   # spot.obj is in the repository (data/meshes); the generated meshes need no file
   add_test(NAME bench_crosscheck_spot
            COMMAND rtri_bench --only mesh --mesh ${RTRI_DATA_MESHES}/spot.obj --mesh-rays 24,512)
+  # the BVH section on spot, few rays: rtri_bvh against Embree robust (every ray), the brute
+  # force (bit for bit, a sample) and the leak rays; no timing is judged
+  add_test(NAME bench_bvh_spot
+           COMMAND rtri_bench --only bvh --mesh ${RTRI_DATA_MESHES}/spot.obj --bvh-rays 64 --bvh-sample 500 --reps 1)
   add_test(NAME bench_crosscheck_generated
            COMMAND rtri_bench --only mesh --mesh gen:torus --mesh gen:icosphere:4 --mesh-rays 16,256)
   # the checks can fail: a deliberately wrong kernel must be caught (exit 1)
@@ -216,6 +224,9 @@ if(RTRI_BUILD_TESTS)
     "mesh_mixed_degenerate|--only|mesh|--mesh|${_rb_bad}/mixed.obj|--mesh-rays|8,64|0|reference hits"
     "mesh_huge|--only|mesh|--mesh|${_rb_bad}/huge.obj|2|coordinates too large"
     "mesh_ply_first_line|--only|mesh|--mesh|${_rb_bad}/firstline.ply|2|firstline.ply:1: not a PLY file"
+    "bvh_point|--only|bvh|--mesh|${_rb_bad}/point.obj|2|every vertex is at the same point"
+    "bvh_huge|--only|bvh|--mesh|${_rb_bad}/huge.obj|2|too large"
+    "bvh_rays_zero|--only|bvh|--bvh-rays|0|2|--bvh-rays takes R"
     "mesh_unknown_generator|--only|mesh|--mesh|gen:sphere|2|gen:sphere: unknown generated mesh"
     "csv_unwritable|--only|speed|--ntris|100|--nrays|20|--reps|1|--routines|rtri_moller_f|--csv|/nonexistent/x.csv|2|cannot write /nonexistent/x.csv"
     "json_unwritable|--only|speed|--ntris|100|--nrays|20|--reps|1|--routines|rtri_moller_f|--json|/nonexistent/x.json|2|cannot write /nonexistent/x.json")
@@ -240,10 +251,6 @@ if(RTRI_BUILD_TESTS AND RTRI_EMBREE_FOUND)
   set_tests_properties(${_rb_tests} PROPERTIES LABELS embree)
 endif()
 
-# issue 5's batch benchmark (its own binaries), when present
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/batch.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/batch.cmake)
-endif()
 
 # the bench is a program for users too: cmake --install puts it in bin/
 if(RTRI_INSTALL)

@@ -837,6 +837,38 @@ static void rb_time_scene(const rb_opts *o, rb_data *d, const char *label, const
             g_fail = 1;
         }
     }
+    /* the batch kernels answer exactly what the scalar routine of the same
+       method answers in the closest-hit loop: same index, same bits of t
+       (rtri.h's BATCH contract; the bench is built with -ffp-contract=off) */
+    for (i = 0; i < nk; i++) {
+        char want[40];
+        const char *m;
+        int j;
+        size_t r, bad = 0;
+        if (skip[i] || strcmp(ks[i]->group, "batch") != 0) continue;
+        m = strchr(ks[i]->name + 6, '_'); /* batch_<isa>_<method>_<f|d> */
+        if (!m) continue;
+        snprintf(want, sizeof want, "rtri%s", m);
+        for (j = 0; j < nk; j++) {
+            if (skip[j] || strcmp(ks[j]->name, want) != 0) continue;
+            for (r = 0; r < d->s.nrays; r++) {
+                if (out[i][r].prim == out[j][r].prim &&
+                    (out[i][r].prim == RB_MISS || memcmp(&out[i][r].t, &out[j][r].t, sizeof(double)) == 0))
+                    continue;
+                if (bad++ < 3)
+                    fprintf(stderr, "  %s ray %zu: prim %ld t %a, %s prim %ld t %a\n", ks[i]->name, r,
+                            out[i][r].prim == RB_MISS ? -1L : (long)out[i][r].prim, out[i][r].t, want,
+                            out[j][r].prim == RB_MISS ? -1L : (long)out[j][r].prim, out[j][r].t);
+            }
+            g_rows[first_row + (size_t)i].bits_differ = (int)bad;
+            g_rows[first_row + (size_t)i].cases = d->s.nrays; /* compared with the scalar loop */
+            if (bad) {
+                fprintf(stderr, "rtri_bench: %s differs from %s on %zu of %zu rays of %s (index or bits of t)\n",
+                        ks[i]->name, want, bad, d->s.nrays, label);
+                g_fail = 1;
+            }
+        }
+    }
     /* repetitions interleaved across kernels, so drift of the machine hits
        every kernel alike */
     for (rep = 0; rep < reps && timed; rep++) {
@@ -893,8 +925,8 @@ static void rb_print_rows(size_t from, int timed)
 {
     size_t i;
     if (timed)
-        printf("  %-28s %9s %20s %7s %8s %9s | %7s %5s %4s %4s %9s %9s\n", "kernel", "ns/test", "[min .. max]",
-               "x GLM", "Mrays/s", "prep ns", "agree", "edge", "dup", "REAL", "t err p99", "t err max");
+        printf("  %-28s %9s %20s %7s %8s %9s | %7s %5s %4s %4s %9s %9s %7s\n", "kernel", "ns/test", "[min .. max]",
+               "x GLM", "Mrays/s", "prep ns", "agree", "edge", "dup", "REAL", "t err p99", "t err max", "=scalar");
     else
         printf("  %-28s %8s %8s | %7s %5s %4s %4s %9s %9s\n", "kernel", "hits", "Mrays/s", "agree", "edge", "dup",
                "REAL", "t err p99", "t err max");
@@ -913,8 +945,9 @@ static void rb_print_rows(size_t from, int timed)
         if (r->prep_ns == r->prep_ns) snprintf(pr, sizeof pr, "%.1f", r->prep_ns);
         else snprintf(pr, sizeof pr, "-");
         if (timed)
-            printf("  %-28s %9s %20s %7s %8.3g %9s | %7zu %5zu %4zu %4zu %9.2e %9.2e\n", r->kernel, ns, mm, vs,
-                   r->mrays, pr, r->chk.agree, r->chk.edge, r->chk.dup, r->chk.real, r->chk.terr99, r->chk.terrmax);
+            printf("  %-28s %9s %20s %7s %8.3g %9s | %7zu %5zu %4zu %4zu %9.2e %9.2e %7s\n", r->kernel, ns, mm, vs,
+                   r->mrays, pr, r->chk.agree, r->chk.edge, r->chk.dup, r->chk.real, r->chk.terr99, r->chk.terrmax,
+                   strcmp(r->group, "batch") ? "" : !r->cases ? "-" : r->bits_differ ? "NO" : "yes");
         else
             printf("  %-28s %8zu %8.3g | %7zu %5zu %4zu %4zu %9.2e %9.2e\n", r->kernel, r->chk.hits, r->mrays,
                    r->chk.agree, r->chk.edge, r->chk.dup, r->chk.real, r->chk.terr99, r->chk.terrmax);
@@ -938,7 +971,8 @@ static void rb_section_speed(const rb_opts *o, const rb_kernel **ks, int nk)
            "   repetitions of GLM time / this time (same precision, same repetition);\n"
            "   answers checked against rtri_watertight_d on the same data:\n"
            "   agree / edge (within rounding of an edge or vertex) / dup (equal t on a duplicated\n"
-           "   triangle) / REAL; t err = relative t difference on agreeing hits.\n",
+           "   triangle) / REAL; t err = relative t difference on agreeing hits; =scalar: every batch\n"
+           "   answer has the index and bits of t of the scalar routine's loop (rtri_X_f/d, run beside it).\n",
            o->reps);
     if (o->reps < 7) printf("   note: fewer than 7 repetitions (--reps %d)\n", o->reps);
     for (c = 0; c < o->n_ntris; c++) {
