@@ -2,6 +2,13 @@
 add_executable(render ${CMAKE_CURRENT_LIST_DIR}/render.c)
 target_link_libraries(render PRIVATE rtri::rtri rtri_dev_flags)
 set_target_properties(render PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+# -t N (several threads) where the platform has POSIX threads
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads QUIET)
+if(Threads_FOUND AND CMAKE_USE_PTHREADS_INIT)
+  target_link_libraries(render PRIVATE Threads::Threads)
+  target_compile_definitions(render PRIVATE RTRI_RENDER_THREADS)
+endif()
 
 if(RTRI_BUILD_TESTS)
   set(_rtri_spot ${PROJECT_SOURCE_DIR}/data/meshes/spot.obj) # in the repository
