@@ -95,5 +95,6 @@ if(_rtri_compilers)
   add_test(NAME compile_check COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compile_check "-DCOMPILERS=${_rtri_compilers_arg}"
            -DGLM_OK=${_glm_ok} ${_rtri_cc_cross}
+           "-DEXE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}" "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/compile_check.cmake)
 endif()

@@ -45,13 +45,13 @@ function(rtri_batch_expected_path out nosimd)
   set(${out} ${path} PARENT_SCOPE)
 endfunction()
 
-# spot.obj and fandisk.obj (closed): leak test, when the loader and meshes exist
-set(RTRI_BATCH_MESH_DIR ${PROJECT_SOURCE_DIR}/../shared/meshes)
-if(EXISTS ${PROJECT_SOURCE_DIR}/tools/mesh.h AND EXISTS ${RTRI_BATCH_MESH_DIR}/spot.obj)
+# spot.obj (data/meshes, in every clone) and fandisk.obj (RTRI_MESH_DIR, when
+# there), closed: leak test, when the loader exists
+if(EXISTS ${PROJECT_SOURCE_DIR}/tools/mesh.h AND EXISTS ${RTRI_DATA_MESHES}/spot.obj)
   set(RTRI_BATCH_MESHES ON)
 else()
   set(RTRI_BATCH_MESHES OFF)
-  message(STATUS "rtri batch tests: tools/mesh.h or ${RTRI_BATCH_MESH_DIR} missing, real-mesh leak test skipped")
+  message(STATUS "rtri batch tests: tools/mesh.h or ${RTRI_DATA_MESHES}/spot.obj missing, real-mesh leak test skipped")
 endif()
 
 # rtri_batch_test(<name> <f|d> <nosimd ON|OFF> <compile flags...>)
@@ -68,7 +68,8 @@ function(rtri_batch_test name prec nosimd)
   target_compile_options(${name} PRIVATE ${ARGN})
   if(RTRI_BATCH_MESHES)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-    target_compile_definitions(${name} PRIVATE "RTRI_TEST_MESH_DIR=\"${RTRI_BATCH_MESH_DIR}\"")
+    target_compile_definitions(${name} PRIVATE "RTRI_TEST_DATA_MESHES=\"${RTRI_DATA_MESHES}\""
+                                               "RTRI_TEST_MESH_DIR=\"${RTRI_MESH_DIR}\"")
   endif()
   add_test(NAME ${name} COMMAND ${name})
 endfunction()

@@ -22,8 +22,11 @@
 
 #include "rtri.h"
 #include "rtri_test.h"
+#if defined(RTRI_TEST_DATA_MESHES) && !defined(RTRI_TEST_MESH_DIR)
+#define RTRI_TEST_MESH_DIR "" /* data/meshes only */
+#endif
 #ifdef RTRI_TEST_MESH_DIR
-#include "tools/mesh.h" /* the project's OBJ/PLY loader; CMake defines the dir */
+#include "tools/mesh.h" /* the project's OBJ/PLY loader; CMake defines the dirs */
 #endif
 
 #if defined(RTRI_TEST_PRECISION_f)
@@ -760,7 +763,7 @@ static void test_lane_masks(void)
 }
 #endif
 
-/* ---- the closed real meshes of ../shared/meshes (skipped when absent) ---- */
+/* ---- the closed real meshes: data/meshes (spot), then RTRI_MESH_DIR (skipped when absent) ---- */
 #ifdef RTRI_TEST_MESH_DIR
 static void test_real_meshes(void)
 {
@@ -774,8 +777,15 @@ static void test_real_meshes(void)
         FILE *f;
         double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, diag;
         long leaks_wt = 0, leaks_moller = 0, rays = 0;
-        snprintf(path, sizeof path, "%s/%s", RTRI_TEST_MESH_DIR, names[ni]);
+        f = NULL;
+#ifdef RTRI_TEST_DATA_MESHES
+        snprintf(path, sizeof path, "%s/%s", RTRI_TEST_DATA_MESHES, names[ni]);
         f = fopen(path, "rb");
+#endif
+        if (!f && RTRI_TEST_MESH_DIR[0]) {
+            snprintf(path, sizeof path, "%s/%s", RTRI_TEST_MESH_DIR, names[ni]);
+            f = fopen(path, "rb");
+        }
         if (!f) {
             printf("skipped: %s not found\n", path);
             continue;
@@ -895,7 +905,7 @@ int main(void)
 #ifdef RTRI_TEST_MESH_DIR
     test_real_meshes();
 #else
-    printf("skipped: real meshes (tools/mesh.h or ../shared/meshes absent at configure time)\n");
+    printf("skipped: real meshes (tools/mesh.h absent at configure time)\n");
 #endif
     printf("%ld ray/method/flag comparisons with the scalar loop, %ld of them hits\n", n_compared, n_hits);
     {

@@ -5,6 +5,9 @@
 # Cross-compiling: -DNATIVE=<flags of the "native" configuration, |-separated>
 # (default -march=native), -DCLANG_FLAGS=--target=<triple> (clang only) and
 # -DEMULATOR=<command that runs the programs, |-separated>, e.g. qemu-aarch64|-L|<sysroot>.
+# -DEXE_SUFFIX=<the target's executable suffix> (.exe for MinGW: the compiler
+# appends it to -o names, so the program to run is named with it) and
+# -DLINK_FLAGS=<the build's linker flags> (MinGW: -static, so Wine needs no DLLs).
 set(strict -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wstrict-prototypes -Werror)
 set(strict_cxx -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror)
 file(MAKE_DIRECTORY ${OUT})
@@ -15,6 +18,7 @@ endif()
 string(REPLACE "|" ";" NATIVE "${NATIVE}")
 string(REPLACE "|" ";" CLANG_FLAGS "${CLANG_FLAGS}")
 string(REPLACE "|" ";" EMULATOR "${EMULATOR}")
+separate_arguments(LINK_FLAGS UNIX_COMMAND "${LINK_FLAGS}")
 file(WRITE ${OUT}/alone.c "#include \"rtri.h\"\nint rtri_probe(void);\nint rtri_probe(void) { return 0; }\n")
 set(failures 0)
 set(runs 0)
@@ -61,11 +65,11 @@ foreach(cc ${COMPILERS})
     set(tus ${SRC}/tests/compile/tu1.c ${SRC}/tests/compile/tu2.c)
     if(NOT cfg STREQUAL "glm")
       run_job("${cc} ${tflags} C99 alone ${cfg}" NONE ${cc} ${tflags} -std=c99 ${strict} ${extra} ${inc} -c ${OUT}/alone.c -o ${OUT}/a.o)
-      run_job("${cc} ${tflags} C99 two TUs ${cfg}" ${OUT}/two_c ${cc} ${tflags} -std=c99 ${strict} ${extra} ${inc} ${tus} -o ${OUT}/two_c -lm)
+      run_job("${cc} ${tflags} C99 two TUs ${cfg}" ${OUT}/two_c${EXE_SUFFIX} ${cc} ${tflags} -std=c99 ${strict} ${extra} ${inc} ${tus} ${LINK_FLAGS} -o ${OUT}/two_c${EXE_SUFFIX} -lm)
     endif()
     if(NOT cfg STREQUAL "glm" OR GLM_OK)
       run_job("${cxx} ${tflags} C++11 alone ${cfg}" NONE ${cxx} ${tflags} -std=c++11 ${strict_cxx} ${extra} ${inc} -x c++ -c ${OUT}/alone.c -o ${OUT}/b.o)
-      run_job("${cxx} ${tflags} C++11 two TUs ${cfg}" ${OUT}/two_cxx ${cxx} ${tflags} -std=c++11 ${strict_cxx} ${extra} ${inc} -x c++ ${tus} -o ${OUT}/two_cxx)
+      run_job("${cxx} ${tflags} C++11 two TUs ${cfg}" ${OUT}/two_cxx${EXE_SUFFIX} ${cxx} ${tflags} -std=c++11 ${strict_cxx} ${extra} ${inc} -x c++ ${tus} ${LINK_FLAGS} -o ${OUT}/two_cxx${EXE_SUFFIX})
     endif()
   endforeach()
 endforeach()
