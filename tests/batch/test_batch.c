@@ -787,7 +787,7 @@ static void test_real_meshes(void)
             f = fopen(path, "rb");
         }
         if (!f) {
-            printf("skipped: %s not found\n", path);
+            printf("skipped: %s not found in data/meshes or RTRI_MESH_DIR\n", names[ni]);
             continue;
         }
         fclose(f);
