@@ -179,7 +179,7 @@ add_custom_target(run-bench
   DEPENDS rtri_bench
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   USES_TERMINAL
-  COMMENT "Running rtri_bench (about a minute); results in ${CMAKE_CURRENT_BINARY_DIR}")
+  COMMENT "Running rtri_bench (a few minutes); results in ${CMAKE_CURRENT_BINARY_DIR}")
 
 if(RTRI_BUILD_TESTS)
   add_test(NAME bench_quick COMMAND rtri_bench --quick)
