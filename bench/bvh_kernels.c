@@ -9,9 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include "rtri.h"
-#ifndef RTRI_BVH_OK /* until rtri.h has the BVH section */
-#include "rtri_bvh_draft.h"
-#endif
 #include "bench.h"
 
 #ifndef RB_ISA

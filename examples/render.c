@@ -20,9 +20,6 @@
 #include <string.h>
 #include <time.h>
 #include "rtri.h"
-#ifndef RTRI_BVH_OK /* until rtri.h has the BVH section */
-#include "rtri_bvh_draft.h"
-#endif
 #include "../tools/mesh.h"
 #ifdef RTRI_RENDER_THREADS
 #include <pthread.h>

@@ -1,0 +1,43 @@
+# The BVH (issue 10) against the brute-force watertight batch, float and
+# double, in the builds whose box and leaf tests differ:
+#   test_bvh_{f,d}         default flags (x86-64: SSE2, the portable C loops)
+#   test_bvh_native_{f,d}  -march=native (the AVX2 box and leaf tests here)
+#   test_bvh_nosimd_{f,d}  -march=native -DRTRI_NO_SIMD (portable, vectorized by the compiler)
+# Each also traces one tree from four threads where pthreads exist.
+# fuzz_bvh_replay runs the seed corpus (and saved crash inputs) through the
+# libFuzzer target; tests/bvh/run_fuzz_bvh.sh fuzzes (CI does, bounded).
+find_package(Threads)
+check_c_compiler_flag(-ffp-contract=off RTRI_BVH_HAS_FP_CONTRACT)
+function(rtri_bvh_test name precision)
+  add_executable(${name} test_bvh.c)
+  target_link_libraries(${name} PRIVATE rtri::rtri rtri_dev_flags)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE RTRI_TEST_PRECISION_${precision}
+                             "RTRI_TEST_SPOT=\"${RTRI_DATA_MESHES}/spot.obj\"")
+  # bitwise comparison with the batch: no contraction (aarch64 gcc's default)
+  if(RTRI_BVH_HAS_FP_CONTRACT)
+    target_compile_options(${name} PRIVATE -ffp-contract=off)
+  endif()
+  if(CMAKE_USE_PTHREADS_INIT)
+    target_compile_definitions(${name} PRIVATE RTRI_TEST_THREADS)
+    target_link_libraries(${name} PRIVATE Threads::Threads)
+  endif()
+  target_compile_options(${name} PRIVATE ${ARGN})
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+foreach(p f d)
+  rtri_bvh_test(test_bvh_${p} ${p})
+  if(RTRI_NATIVE_FLAGS)
+    rtri_bvh_test(test_bvh_native_${p} ${p} ${RTRI_NATIVE_FLAGS})
+    rtri_bvh_test(test_bvh_nosimd_${p} ${p} ${RTRI_NATIVE_FLAGS} -DRTRI_NO_SIMD)
+  endif()
+endforeach()
+
+file(GLOB RTRI_BVH_CORPUS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*)
+add_executable(fuzz_bvh_replay fuzz_bvh.c)
+target_compile_definitions(fuzz_bvh_replay PRIVATE RTRI_FUZZ_REPLAY)
+target_link_libraries(fuzz_bvh_replay PRIVATE rtri::rtri rtri_dev_flags)
+if(RTRI_BVH_HAS_FP_CONTRACT)
+  target_compile_options(fuzz_bvh_replay PRIVATE -ffp-contract=off)
+endif()
+add_test(NAME fuzz_bvh_replay COMMAND fuzz_bvh_replay ${RTRI_BVH_CORPUS})
