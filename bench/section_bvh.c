@@ -242,6 +242,12 @@ static int rb_same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) ==
 
 /* ---------------- one mesh ---------------- */
 
+static void rb_bmesh_free(rb_bmesh *bm)
+{
+    free(bm->vf); free(bm->vpad); free(bm->vd); free(bm->tri); free(bm->soup);
+    memset(bm, 0, sizeof *bm);
+}
+
 static int rb_bmesh_load(const char *path, rb_bmesh *bm)
 {
     rtri_mesh m;
@@ -269,6 +275,7 @@ static int rb_bmesh_load(const char *path, rb_bmesh *bm)
             fprintf(stderr, "rtri_bench: %s: a vertex coordinate is not finite or too large (%g): the BVH section "
                             "needs coordinates below 1e16\n", path, m.pos[i]);
             rtri_mesh_free(&m);
+            rb_bmesh_free(bm);
             return 2;
         }
         bm->vpad[i] = bm->vf[i];
@@ -285,14 +292,10 @@ static int rb_bmesh_load(const char *path, rb_bmesh *bm)
     rtri_mesh_free(&m);
     if (!rb_rays_view(&bm->view)) {
         fprintf(stderr, "rtri_bench: %s: every vertex is at the same point: no view of it\n", path);
+        rb_bmesh_free(bm);
         return 2;
     }
     return 0;
-}
-static void rb_bmesh_free(rb_bmesh *bm)
-{
-    free(bm->vf); free(bm->vpad); free(bm->vd); free(bm->tri); free(bm->soup);
-    memset(bm, 0, sizeof *bm);
 }
 
 /* the rb_scene that rb_compare / rb_classify read: the soup and the rays */
