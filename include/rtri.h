@@ -70,6 +70,29 @@
        flags: 0, RTRI_CULL_BACK (ignore back faces), RTRI_CULL_FRONT.
      - No absolute epsilon anywhere: only an exactly zero determinant counts
        as parallel, whatever the scale of the scene.
+     - Scale.  Scaling the scene (vertices and origin) by 2^k and dir by 2^j
+       changes no verdict, no bit of u, v or front, and t by exactly
+       2^(k-j), wherever no product of the test over- or underflows;
+       Moller-Trumbore and the double watertight test check one quantity
+       they compute anyway (det) and outside a safe range rerun the test on
+       the scene and dir scaled by exact powers of two to largest
+       coordinate in [1/2, 1) (a branch the common case never takes); the
+       plane test needs it only in prepare (double).  Not covered: a
+       direction scaled against the scene (dir ~ 1/scene^2) so far that
+       Moller-Trumbore's t*det (~ scene^3) leaves the range while det stays
+       in it (a scene above about 1e13 or below 1e-15 in float, 1e102 and
+       1e-108 in double, with dir near 1/scene^2).  Tested (tests/scale:
+       the seed's three examples, every routine, batch and BVH, dir
+       scaled with the scene and not): scaled by 10^k they hit, within 64 eps of the exact
+       answer, for k = -37..37 (float) and -305..305 (double); scaled by
+       2^k they give the unit scale's answer to the bit for k = -120..120
+       (float) and -1015..1016 (double).  Beyond: a coordinate that
+       overflows is non-finite input (a miss); subnormal coordinates lose
+       bits and may miss; no hit ever has a NaN or infinite t, u, v.  The
+       plane test's in-plane vectors n1, n2 (about 1/size) leave the
+       precision's normal range first: its u, v lose last bits past about
+       2^120 (float) or 2^1016 (double), and prepare rejects a triangle
+       whose n1, n2 overflow.
      - NaN or infinity in any input, a zero direction, a zero-area or
        non-finite triangle: a miss.  A reported hit has finite t, u, v with
        u >= 0, v >= 0, u + v <= 1 (to one rounding).  Exactly repeated
@@ -227,7 +250,9 @@
        barycentrics are computed for the few confirmed triangles only and
        RTRI_NO_UV saves nothing measurable.
      Code paths, chosen at compile time (RTRI_BATCH_PATH names the one
-       compiled): "avx2" with __AVX2__ (-mavx2, -march=native on x86-64),
+       compiled): "avx512" with __AVX512F__ (-mavx512f, -march=native on a
+       CPU with AVX-512; the batch needs AVX-512F only), "avx2" with
+       __AVX2__ (-mavx2, -march=native on x86-64),
        "neon" on aarch64 (every aarch64 target has it), otherwise or with
        RTRI_NO_SIMD "portable": plain C loops over the lanes, which gcc and
        clang vectorize (SSE2 at -O2 on x86-64).  The lane tests are written
@@ -286,9 +311,11 @@
        closed mesh no ray slips through (tests/bvh: 0 leaks on rays aimed
        at vertices and edges).  Queries are const: any number of threads
        may trace one tree.
-     Code paths: the box tests and the leaf filter use AVX2 with __AVX2__,
-       plain C loops otherwise (RTRI_NO_SIMD forces those); every path
-       returns the same hits.  Each leaf lane that passes the filter is
+     Code paths: the box tests and the leaf filter use AVX2 with __AVX2__;
+       with __AVX512F__ the double node's eight boxes take one 512-bit
+       register, and with __AVX512VL__ too the float node and the leaves
+       compare into mask registers; plain C loops otherwise (RTRI_NO_SIMD
+       forces those); every path returns the same hits.  Each leaf lane that passes the filter is
        confirmed by the scalar watertight test, which computes the hit
        record in double: that exact hit path is most of the cost per ray.
        Speed against Embree: docs/bvh.md.
@@ -296,7 +323,7 @@
    REVISION HISTORY
      0.1.0  Moller-Trumbore, plane, watertight; float and double; GLM;
             batch queries (portable, AVX2, NEON).
-     next   BVH (rtri_bvh_*); the watertight test misses where its plane's
+     next   BVH (rtri_bvh_*); AVX-512 batch path and BVH forms; the watertight test misses where its plane's
             t is no point of the triangle (a ray almost in its plane).
 */
 #if !defined(RTRI__REAL)
@@ -348,6 +375,15 @@
 #define RTRI__KERNEL static __forceinline
 #else
 #define RTRI__KERNEL static inline
+#endif
+/* the scale rescues, off the common path: inlined, their frame and copies
+   would cost every test (measured: rtri_moller_d 21% slower) */
+#if defined(__GNUC__)
+#define RTRI__COLD static __attribute__((unused, noinline, cold))
+#elif defined(_MSC_VER)
+#define RTRI__COLD static __declspec(noinline)
+#else
+#define RTRI__COLD static
 #endif
 /* a cast C++ -Wold-style-cast accepts */
 #if defined(__cplusplus)
@@ -462,7 +498,11 @@ RTRI__API const char *rtri_batch_error(int code)
    "portable" (plain C the compiler vectorizes) always, as the reference the
    tests compare the explicit one with.  32-bit Arm NEON has no vdivq or
    float64x2_t: portable there. */
-#if !defined(RTRI_NO_SIMD) && defined(__AVX2__)
+#if !defined(RTRI_NO_SIMD) && defined(__AVX512F__)
+#include <immintrin.h>
+#define RTRI_BATCH_PATH "avx512"
+#define RTRI__SIMD_AVX512
+#elif !defined(RTRI_NO_SIMD) && defined(__AVX2__)
 #include <immintrin.h>
 #define RTRI_BATCH_PATH "avx2"
 #define RTRI__SIMD_AVX2
@@ -548,6 +588,9 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #define RTRI__TO_REAL(x) RTRI__CAST(float, x)
 #define RTRI__TO_DOUBLE(x) RTRI__CAST(double, x)
 #define RTRI__BLOCK_LANES 16
+#define RTRI__DET_LO 1e-19f /* the scale guards: see "Scale" above rtri_moller */
+#define RTRI__DET_HI 1e19f
+#define RTRI__SCALE_EXP 16
 #include RTRI__SELF
 #undef RTRI__REAL
 #undef RTRI__DOUBLE
@@ -561,6 +604,9 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__TO_REAL
 #undef RTRI__TO_DOUBLE
 #undef RTRI__BLOCK_LANES
+#undef RTRI__DET_LO
+#undef RTRI__DET_HI
+#undef RTRI__SCALE_EXP
 
 #define RTRI__REAL double
 #define RTRI__DOUBLE 1
@@ -574,6 +620,9 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #define RTRI__TO_REAL(x) (x)
 #define RTRI__TO_DOUBLE(x) (x)
 #define RTRI__BLOCK_LANES 8
+#define RTRI__DET_LO 1e-150
+#define RTRI__DET_HI 1e150
+#define RTRI__SCALE_EXP 128
 #include RTRI__SELF
 #undef RTRI__REAL
 #undef RTRI__DOUBLE
@@ -587,10 +636,14 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__TO_REAL
 #undef RTRI__TO_DOUBLE
 #undef RTRI__BLOCK_LANES
+#undef RTRI__DET_LO
+#undef RTRI__DET_HI
+#undef RTRI__SCALE_EXP
 
 /* no private macro outlives the header (tests/compile checks the list) */
 #undef RTRI__API
 #undef RTRI__KERNEL
+#undef RTRI__COLD
 #undef RTRI__CAST
 #undef RTRI__BYTES
 #undef RTRI__AT
@@ -601,6 +654,7 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__PREFETCH_AHEAD
 #undef RTRI__PREFETCH
 #undef RTRI__SIMD_AVX2
+#undef RTRI__SIMD_AVX512
 #undef RTRI__BVH_WIDTH
 #undef RTRI__BVH_LANES
 #undef RTRI__BVH_LEAF
@@ -762,13 +816,92 @@ RTRI__API RTRI__REAL RTRI__FN(rtri_hit_distance)(const RTRI__TYPE(rtri_ray) *ray
     return hit->t * RTRI__FN(rtri__norm)(ray->dir);
 }
 
+/* ---------------- scale ---------------- */
+/* Scale.  Scaling the scene (vertices and origin) by 2^-es and dir by
+   2^-ed is exact and changes no rounding, so it changes no verdict, u or v,
+   and t only by 2^(ed-es) -- unless a product overflows or underflows.
+   Moller-Trumbore's det, u, v grow as scene^2 * dir and t*det as scene^3,
+   the double watertight test's edge functions as scene^2 and its t's
+   numerator as scene^3: so each routine checks one quantity it already
+   has, det, against RTRI__DET_LO/HI (float 1e-19..1e19, double
+   1e-150..1e150), which leave room for every product of the test, t*det
+   included, at any scene of ordinary shape whose direction scales with it
+   or stays (t*det ~ det^(3/2) or det * scene: float within 1e+-29, double
+   1e+-225), and only outside it asks rtri__rescale whether the scale is the
+   cause: then it reruns the test on the scene scaled to largest coordinate
+   in [1/2, 1) and dir likewise (exact powers of two). */
+
+/* the largest |component| of v and m (infinity propagates; a NaN may be
+   dropped, harmless: every test rejects NaN input at any scale) */
+RTRI__API RTRI__REAL RTRI__FN(rtri__maxabs)(RTRI__REAL m, RTRI__TYPE(rtri_vec3) v)
+{
+    RTRI__REAL ax = RTRI__MATH(fabs)(v.x), ay = RTRI__MATH(fabs)(v.y);
+    RTRI__REAL az = RTRI__MATH(fabs)(v.z);
+    m = ax <= m ? m : ax;
+    m = ay <= m ? m : ay;
+    return az <= m ? m : az;
+}
+
+RTRI__API RTRI__TYPE(rtri_vec3) RTRI__FN(rtri__ldexp3)(RTRI__TYPE(rtri_vec3) v, int e)
+{
+    return RTRI__FN(rtri_vec3)(RTRI__MATH(ldexp)(v.x, e), RTRI__MATH(ldexp)(v.y, e),
+                               RTRI__MATH(ldexp)(v.z, e));
+}
+
+/* The rescue's question: is the scale the problem?  *es, *ed: the
+   binary exponents (frexp) of the largest |coordinate| of the scene (m)
+   and of dir (md).  Returns 1 when either lies outside
+   [-RTRI__SCALE_EXP, RTRI__SCALE_EXP] (rescale), 0 when both are inside or
+   when m, md is zero or not finite (the test's own verdict stands). */
+RTRI__API int RTRI__FN(rtri__rescale)(RTRI__REAL m, RTRI__REAL md, int *es, int *ed)
+{
+    if (!(m > 0 && m <= RTRI__REAL_MAX && md > 0 && md <= RTRI__REAL_MAX)) return 0;
+    (void)RTRI__MATH(frexp)(m, es);
+    (void)RTRI__MATH(frexp)(md, ed);
+    return (*es < -RTRI__SCALE_EXP) + (*es > RTRI__SCALE_EXP) + (*ed < -RTRI__SCALE_EXP) +
+               (*ed > RTRI__SCALE_EXP) != 0;
+}
+
+/* ray with the scene scaled by 2^-es, dir by 2^-ed: t scales by 2^(ed-es) */
+RTRI__API RTRI__TYPE(rtri_ray) RTRI__FN(rtri__scaled_ray)(const RTRI__TYPE(rtri_ray) *ray, int es,
+                                                          int ed)
+{
+    RTRI__TYPE(rtri_ray) r;
+    r.org = RTRI__FN(rtri__ldexp3)(ray->org, -es);
+    r.dir = RTRI__FN(rtri__ldexp3)(ray->dir, -ed);
+    r.tmin = RTRI__MATH(ldexp)(ray->tmin, ed - es);
+    r.tmax = RTRI__MATH(ldexp)(ray->tmax, ed - es);
+    return r;
+}
+
+/* a hit h of the scaled problem back in the caller's: t by 2^e, checked
+   against the caller's interval (ldexp of tmin, tmax may have rounded) */
+RTRI__API int RTRI__FN(rtri__unscale_hit)(const RTRI__TYPE(rtri_ray) *ray,
+                                          const RTRI__TYPE(rtri_hit) *h, int e,
+                                          RTRI__TYPE(rtri_hit) *hit)
+{
+    RTRI__REAL t = RTRI__MATH(ldexp)(h->t, e);
+    if (!(t > ray->tmin && t < ray->tmax && t <= RTRI__REAL_MAX)) return 0;
+    hit->t = t;
+    hit->u = h->u;
+    hit->v = h->v;
+    hit->front = h->front;
+    return 1;
+}
+
 /* ---------------- Moller-Trumbore ---------------- */
+RTRI__COLD int RTRI__FN(rtri__moller_wide)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
+                                          RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
+                                          unsigned flags, RTRI__TYPE(rtri_hit) *hit);
+
 /* Branch-light: everything is computed, then one combined test, which a
    closest-hit loop predicts well (most triangles miss); the divisions are
-   done for hits only. */
-RTRI__API int RTRI__FN(rtri_moller)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
-                                    RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
-                                    unsigned flags, RTRI__TYPE(rtri_hit) *hit)
+   done for hits only.  wide: 1 in rtri_moller (the scale guards), 0 in
+   the rescaled rerun. */
+RTRI__KERNEL int RTRI__FN(rtri__moller_core)(const RTRI__TYPE(rtri_ray) *ray,
+                                             RTRI__TYPE(rtri_vec3) v0, RTRI__TYPE(rtri_vec3) v1,
+                                             RTRI__TYPE(rtri_vec3) v2, unsigned flags,
+                                             RTRI__TYPE(rtri_hit) *hit, int wide)
 {
     RTRI__TYPE(rtri_vec3) e1 = RTRI__FN(rtri__sub)(v1, v0), e2 = RTRI__FN(rtri__sub)(v2, v0);
     RTRI__TYPE(rtri_vec3) p = RTRI__FN(rtri__cross)(ray->dir, e2);
@@ -782,8 +915,14 @@ RTRI__API int RTRI__FN(rtri_moller)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(
     double tp, dtp;
     /* one early exit, on u, which most tests against small triangles fail
        (a branch that predicts well; a second one, on v, measured slower);
-       u <= adet follows from the full test, so no verdict changes */
-    if ((u >= 0) + (u <= adet) != 2) return 0;
+       u <= adet follows from the full test, so no verdict changes.  Out of
+       the scale guard on det the rejection may be over- or underflow's:
+       the rescue decides (here and below, for every verdict; in tail
+       position, and cold: the common path keeps no frame for it). */
+    if ((u >= 0) + (u <= adet) != 2) {
+        if (!wide || (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) == 2) return 0;
+        return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit);
+    }
     q = RTRI__FN(rtri__cross)(s, e1);
     v = sgn * RTRI__FN(rtri__dot)(ray->dir, q); /* v * adet */
     tn = sgn * RTRI__FN(rtri__dot)(e2, q);      /* t * adet */
@@ -794,6 +933,8 @@ RTRI__API int RTRI__FN(rtri_moller)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(
          (tn > ray->tmin * adet) + (tn < ray->tmax * adet) == 7;
     if (flags & RTRI_CULL_BACK) ok &= front;
     if (flags & RTRI_CULL_FRONT) ok &= !front;
+    if (wide && (adet >= RTRI__DET_LO) + (adet <= RTRI__DET_HI) != 2)
+        return RTRI__FN(rtri__moller_wide)(ray, v0, v1, v2, flags, hit);
     if (!ok) return 0;
     /* hit path: e2.(s x e1)/det cancels on caps and long rays; report t of
        the triangle's plane instead (rtri__plane_t), falling back to it only
@@ -815,6 +956,38 @@ RTRI__API int RTRI__FN(rtri_moller)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(
     return 1;
 }
 
+/* the rescue, the whole answer: when the scale is not the cause, the
+   test itself without the guards (the caller's own verdict, recomputed),
+   else the test on the rescaled problem.  Called in tail position, so the
+   common path keeps no frame for it. */
+RTRI__COLD int RTRI__FN(rtri__moller_wide)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
+                                          RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
+                                          unsigned flags, RTRI__TYPE(rtri_hit) *hit)
+{
+    RTRI__REAL m = RTRI__FN(rtri__maxabs)(0, v0);
+    RTRI__TYPE(rtri_ray) r;
+    RTRI__TYPE(rtri_hit) h;
+    int es, ed;
+    m = RTRI__FN(rtri__maxabs)(m, v1);
+    m = RTRI__FN(rtri__maxabs)(m, v2);
+    m = RTRI__FN(rtri__maxabs)(m, ray->org);
+    if (!RTRI__FN(rtri__rescale)(m, RTRI__FN(rtri__maxabs)(0, ray->dir), &es, &ed))
+        return RTRI__FN(rtri__moller_core)(ray, v0, v1, v2, flags, hit, 0);
+    r = RTRI__FN(rtri__scaled_ray)(ray, es, ed);
+    if (!RTRI__FN(rtri__moller_core)(&r, RTRI__FN(rtri__ldexp3)(v0, -es),
+                                     RTRI__FN(rtri__ldexp3)(v1, -es),
+                                     RTRI__FN(rtri__ldexp3)(v2, -es), flags, &h, 0))
+        return 0;
+    return RTRI__FN(rtri__unscale_hit)(ray, &h, es - ed, hit);
+}
+
+RTRI__API int RTRI__FN(rtri_moller)(const RTRI__TYPE(rtri_ray) *ray, RTRI__TYPE(rtri_vec3) v0,
+                                    RTRI__TYPE(rtri_vec3) v1, RTRI__TYPE(rtri_vec3) v2,
+                                    unsigned flags, RTRI__TYPE(rtri_hit) *hit)
+{
+    return RTRI__FN(rtri__moller_core)(ray, v0, v1, v2, flags, hit, 1);
+}
+
 /* ---------------- plane + in-plane frame ---------------- */
 /* Computed in double for both precisions: the cross product of float edges
    is then exact up to one rounding per component, so zero area is caught
@@ -829,15 +1002,34 @@ RTRI__API int RTRI__FN(rtri_plane_prepare)(RTRI__TYPE(rtri_plane) *tri, RTRI__TY
     double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z;
     double nz = e1x * e2y - e1y * e2x;
     double nn = nx * nx + ny * ny + nz * nz, len, inn;
+    int k = 0;
     RTRI__TYPE(rtri_plane) r;
     static const RTRI__TYPE(rtri_plane) zero = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     *tri = zero; /* a zero normal makes every test a miss */
     if (!RTRI__FN(rtri__finite3)(v0) || !RTRI__FN(rtri__finite3)(v1) ||
         !RTRI__FN(rtri__finite3)(v2))
         return 0;
-    if (!(nn > 0 && nn <= DBL_MAX)) return 0;
+    if (!(nn >= 1e-280 && nn <= 1e280)) {
+        /* |N|^2 grows as the fourth power of the scene (double input past
+           about 1e77 or below 1e-77): the edges scaled by 2^-k, the largest
+           component in [1/2, 1), give N 2^-2k and n1, n2 2^k times too long,
+           exactly (scaling only down, no product out of range) */
+        double m = fabs(e1x), a[6];
+        int i;
+        a[0] = e1x; a[1] = e1y; a[2] = e1z; a[3] = e2x; a[4] = e2y; a[5] = e2z;
+        for (i = 1; i < 6; i++) m = fabs(a[i]) > m ? fabs(a[i]) : m;
+        if (!(m > 0 && m <= DBL_MAX)) return 0;
+        (void)frexp(m, &k);
+        for (i = 0; i < 6; i++) a[i] = ldexp(a[i], -k);
+        e1x = a[0]; e1y = a[1]; e1z = a[2]; e2x = a[3]; e2y = a[4]; e2z = a[5];
+        nx = e1y * e2z - e1z * e2y;
+        ny = e1z * e2x - e1x * e2z;
+        nz = e1x * e2y - e1y * e2x;
+        nn = nx * nx + ny * ny + nz * nz;
+        if (!(nn > 0)) return 0;
+    }
     len = sqrt(nn);
-    inn = 1.0 / nn;
+    inn = ldexp(1.0 / nn, -k);
     r.n = RTRI__FN(rtri_vec3)(RTRI__TO_REAL(nx / len), RTRI__TO_REAL(ny / len),
                               RTRI__TO_REAL(nz / len));
     r.a = v0;
@@ -989,13 +1181,23 @@ RTRI__API int RTRI__FN(rtri__wt_finish)(const RTRI__TYPE(rtri__wtray) *r,
     return 1;
 }
 
-/* per-triangle part, on the vertices' (kx, ky, kz) components */
+#if RTRI__DOUBLE
+RTRI__COLD int RTRI__FN(rtri__wt_wide)(const RTRI__TYPE(rtri__wtray) *r,
+                                      const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
+                                      RTRI__REAL py0, RTRI__REAL pz0, RTRI__REAL px1,
+                                      RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
+                                      RTRI__REAL py2, RTRI__REAL pz2, unsigned flags,
+                                      RTRI__TYPE(rtri_hit) *hit);
+#endif
+
+/* per-triangle part, on the vertices' (kx, ky, kz) components; wide: 1 in
+   the public test (the scale guard), 0 in the rescaled rerun */
 RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
                                          const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
                                          RTRI__REAL py0, RTRI__REAL pz0, RTRI__REAL px1,
                                          RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
                                          RTRI__REAL py2, RTRI__REAL pz2, unsigned flags,
-                                         RTRI__TYPE(rtri_hit) *hit)
+                                         RTRI__TYPE(rtri_hit) *hit, int wide)
 {
     /* vertices relative to the origin, sheared: the ray is the +z axis */
     RTRI__REAL c0 = pz0 - r->oz, c1 = pz1 - r->oz, c2 = pz2 - r->oz;
@@ -1035,10 +1237,59 @@ RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
     ok = ((lo >= 0) | (hi <= 0)) + (fabs(det) > 0) + (fabs(det) <= DBL_MAX) == 3;
     if (flags & RTRI_CULL_BACK) ok &= front;
     if (flags & RTRI_CULL_FRONT) ok &= !front;
+#if RTRI__DOUBLE
+    /* the scale guard (see "Scale"): the edge functions' products, exact
+       in sign only above 2^-969, and t's numerator (scene^3) stay in range
+       while |det| (scene^2) does.  float needs none: products of floats are
+       exact in double, and their triple products stay far inside it.  The
+       batch and BVH filters stay conservative: a rescaled scalar's sheared
+       coordinates are 2^-es times the unscaled ones, exactly, so its exact
+       edge signs are those the filters' bound was proved against. */
+    if (wide && (fabs(det) >= RTRI__DET_LO) + (fabs(det) <= RTRI__DET_HI) != 2)
+        return RTRI__FN(rtri__wt_wide)(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, flags,
+                                       hit);
+#else
+    (void)wide;
+#endif
     if (!ok) return 0;
     return RTRI__FN(rtri__wt_finish)(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, e1,
                                      e2, det, front, hit);
 }
+
+#if RTRI__DOUBLE
+/* the rescue, the whole answer (as rtri__moller_wide): the core without
+   the guard when the scale is not the cause, else on the scene scaled by
+   2^-es (dir unchanged: the shear is that of dir's ratios) */
+RTRI__COLD int RTRI__FN(rtri__wt_wide)(const RTRI__TYPE(rtri__wtray) *r,
+                                      const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
+                                      RTRI__REAL py0, RTRI__REAL pz0, RTRI__REAL px1,
+                                      RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
+                                      RTRI__REAL py2, RTRI__REAL pz2, unsigned flags,
+                                      RTRI__TYPE(rtri_hit) *hit)
+{
+    RTRI__TYPE(rtri__wtray) rs = *r;
+    RTRI__TYPE(rtri_ray) ys;
+    RTRI__TYPE(rtri_hit) h;
+    RTRI__REAL m = RTRI__FN(rtri__maxabs)(0, RTRI__FN(rtri_vec3)(px0, py0, pz0));
+    int es, ed;
+    m = RTRI__FN(rtri__maxabs)(m, RTRI__FN(rtri_vec3)(px1, py1, pz1));
+    m = RTRI__FN(rtri__maxabs)(m, RTRI__FN(rtri_vec3)(px2, py2, pz2));
+    m = RTRI__FN(rtri__maxabs)(m, ray->org);
+    if (!RTRI__FN(rtri__rescale)(m, 1, &es, &ed))
+        return RTRI__FN(rtri__wt_core)(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, flags,
+                                       hit, 0);
+    ys = RTRI__FN(rtri__scaled_ray)(ray, es, 0);
+    rs.ox = ldexp(r->ox, -es);
+    rs.oy = ldexp(r->oy, -es);
+    rs.oz = ldexp(r->oz, -es);
+    if (!RTRI__FN(rtri__wt_core)(&rs, &ys, ldexp(px0, -es), ldexp(py0, -es), ldexp(pz0, -es),
+                                 ldexp(px1, -es), ldexp(py1, -es), ldexp(pz1, -es),
+                                 ldexp(px2, -es), ldexp(py2, -es), ldexp(pz2, -es), flags, &h,
+                                 0))
+        return 0;
+    return RTRI__FN(rtri__unscale_hit)(ray, &h, es, hit);
+}
+#endif
 
 /* per-triangle part; tmin and tmax come from ray.  One branch on the
    dominant axis (the same for every triangle a ray meets), three inlined
@@ -1051,13 +1302,13 @@ RTRI__API int RTRI__FN(rtri__wt_test)(const RTRI__TYPE(rtri__wtray) *r,
     switch (r->kz) {
     case 0:
         return RTRI__FN(rtri__wt_core)(r, ray, v0.y, v0.z, v0.x, v1.y, v1.z, v1.x, v2.y, v2.z,
-                                       v2.x, flags, hit);
+                                       v2.x, flags, hit, 1);
     case 1:
         return RTRI__FN(rtri__wt_core)(r, ray, v0.z, v0.x, v0.y, v1.z, v1.x, v1.y, v2.z, v2.x,
-                                       v2.y, flags, hit);
+                                       v2.y, flags, hit, 1);
     default:
         return RTRI__FN(rtri__wt_core)(r, ray, v0.x, v0.y, v0.z, v1.x, v1.y, v1.z, v2.x, v2.y,
-                                       v2.z, flags, hit);
+                                       v2.z, flags, hit, 1);
     }
 }
 
@@ -1230,8 +1481,7 @@ RTRI__API RTRI__TYPE(rtri_vec3) RTRI__FN(rtri__lane)(const RTRI__REAL *b, size_t
            (~a & b)
      a block's mask, type RTRI__ACC: acc_start, acc_put(acc, h, mask of
            the step at lane h), acc_bits (bit k = lane k)
-   An AVX-512 backend would be one more such set: __m512 / __m512d with
-   __mmask16 / __mmask8 masks, one register per step. */
+   Backends: portable, then simd (AVX-512, or AVX2 / NEON). */
 
 /* portable: a step is one lane, in plain C, and the block tests' loop over
    the steps is the loop gcc and clang vectorize (SSE2 at -O2 on x86-64).
@@ -1270,6 +1520,9 @@ RTRI__KERNEL RTRI__VMASK RTRI__OP(le)(RTRI__VEC a, RTRI__VEC b) { return a <= b;
 RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b) { return a & b; }
 RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b) { return a | b; }
 RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b) { return (1 - a) & b; }
+/* a | ~b; as or(a, andnot(b, 1)) gcc 12 leaves the double Moller lanes
+   scalar (2.3x slower), as a | (b ^ 1) it vectorizes them */
+RTRI__KERNEL RTRI__VMASK RTRI__OP(orn)(RTRI__VMASK a, RTRI__VMASK b) { return a | (b ^ 1); }
 RTRI__KERNEL void RTRI__OP(acc_start)(RTRI__ACC *acc) { acc->any = 0; }
 RTRI__KERNEL void RTRI__OP(acc_put)(RTRI__ACC *acc, size_t h, RTRI__VMASK ok)
 {
@@ -1298,7 +1551,85 @@ RTRI__KERNEL unsigned RTRI__OP(acc_bits)(RTRI__ACC *acc)
 #undef RTRI__STEP
 #undef RTRI__OP
 
-#if defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_NEON)
+#if defined(RTRI__SIMD_AVX512)
+/* simd, AVX-512 (AVX-512F only): a step is one register, a whole block (16
+   floats, 8 doubles); comparisons give mask registers (__mmask16,
+   __mmask8), combined with C's bit operators, and a block's mask is the
+   last one itself.  Bit operations on reals through the integer forms
+   (_mm512_and_ps needs AVX-512DQ). */
+#if RTRI__DOUBLE
+#define RTRI__VEC __m512d
+#define RTRI__VMASK __mmask8
+#define RTRI__Z(op) _mm512_##op##_pd
+#define RTRI__ZBITS(a) _mm512_castpd_si512(a)
+#define RTRI__ZREAL(a) _mm512_castsi512_pd(a)
+#define RTRI__ZCMP(a, b, c) _mm512_cmp_pd_mask(a, b, c)
+#else
+#define RTRI__VEC __m512
+#define RTRI__VMASK __mmask16
+#define RTRI__Z(op) _mm512_##op##_ps
+#define RTRI__ZBITS(a) _mm512_castps_si512(a)
+#define RTRI__ZREAL(a) _mm512_castsi512_ps(a)
+#define RTRI__ZCMP(a, b, c) _mm512_cmp_ps_mask(a, b, c)
+#endif
+#define RTRI__STEP RTRI__BLOCK_LANES
+#define RTRI__OP(name) RTRI__FN(rtri__simd_##name)
+/* the sign bit of every lane, as integer bits */
+#define RTRI__ZSIGN RTRI__ZBITS(RTRI__Z(set1)(RTRI__TO_REAL(-0.0)))
+RTRI__KERNEL RTRI__VEC RTRI__OP(set)(RTRI__REAL x) { return RTRI__Z(set1)(x); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(load)(const RTRI__REAL *p) { return RTRI__Z(load)(p); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(add)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(add)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(sub)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(sub)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(mul)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(mul)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(div)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(div)(a, b); }
+/* VMAXPS/VMAXPD: a > b ? a : b, b when either is NaN (as AVX2) */
+RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(max)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a)
+{
+    return RTRI__ZREAL(_mm512_xor_si512(RTRI__ZBITS(a), RTRI__ZSIGN));
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a)
+{
+    return RTRI__ZREAL(_mm512_andnot_si512(RTRI__ZSIGN, RTRI__ZBITS(a)));
+}
+RTRI__KERNEL RTRI__VEC RTRI__OP(sign)(RTRI__VEC a)
+{
+    return RTRI__ZREAL(_mm512_or_si512(_mm512_and_si512(RTRI__ZBITS(a), RTRI__ZSIGN),
+                                       RTRI__ZBITS(RTRI__Z(set1)(1))));
+}
+/* ordered, quiet: false when either side is NaN, as C's comparisons are */
+RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_GT_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(lt)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_LT_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(ge)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_GE_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(le)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_LE_OQ); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(and)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, a & b); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(or)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, a | b); }
+RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b) { return RTRI__CAST(RTRI__VMASK, ~a & b); }
+/* a block's mask: the one step's mask register */
+typedef struct RTRI__TYPE(rtri__simd_acc) {
+    unsigned bits;
+} RTRI__TYPE(rtri__simd_acc);
+#define RTRI__ACC RTRI__TYPE(rtri__simd_acc)
+RTRI__KERNEL void RTRI__OP(acc_start)(RTRI__ACC *acc) { acc->bits = 0; }
+RTRI__KERNEL void RTRI__OP(acc_put)(RTRI__ACC *acc, size_t h, RTRI__VMASK ok)
+{
+    (void)h; /* always 0: one step per block */
+    acc->bits = ok;
+}
+RTRI__KERNEL unsigned RTRI__OP(acc_bits)(RTRI__ACC *acc) { return acc->bits; }
+#include RTRI__SELF
+#undef RTRI__VEC
+#undef RTRI__VMASK
+#undef RTRI__ACC
+#undef RTRI__STEP
+#undef RTRI__OP
+#undef RTRI__Z
+#undef RTRI__ZBITS
+#undef RTRI__ZREAL
+#undef RTRI__ZSIGN
+#undef RTRI__ZCMP
+#define RTRI__BLOCK_MASK(name) RTRI__FN(rtri__simd_mask_##name)
+#elif defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_NEON)
 /* simd: a step is two registers, every operation working on both, so their
    independent work interleaves instruction by instruction (measured faster
    than one register's whole test after the other's: docs/design.md) */
@@ -1485,6 +1816,11 @@ RTRI__KERNEL RTRI__VMASK RTRI__OP(andnot)(RTRI__VMASK a, RTRI__VMASK b)
     int i;
     for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_ANDNOT(a.reg[i], b.reg[i]);
     return o;
+}
+RTRI__KERNEL RTRI__VMASK RTRI__OP(orn)(RTRI__VMASK a, RTRI__VMASK b)
+{
+    const RTRI__VEC z = RTRI__OP(set)(0);
+    return RTRI__OP(or)(a, RTRI__OP(andnot)(b, RTRI__OP(le)(z, z)));
 }
 /* the sign bit: -x, |x| and copysign(1, x) as bit operations */
 RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a)
@@ -1690,11 +2026,36 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 
 /* ---------------- BVH: one ray against a whole mesh ---------------- */
 #ifndef RTRI_NO_BVH
-/* The box and leaf tests' AVX2 operations: V, eight floats or four
-   doubles (a node's eight boxes in one or two steps); L, a leaf's four
-   lanes (SSE for float, AVX for double). */
-#if defined(RTRI__SIMD_AVX2)
-#if RTRI__DOUBLE
+/* The box and leaf tests' vector operations: V, a node's eight boxes in one
+   or two steps; L, a leaf's four lanes; M, the type of their comparisons.
+   AVX2: V eight floats or four doubles, L SSE (float) or AVX (double),
+   comparisons as all-ones lanes read by movemask.  AVX-512 (RTRI__BVH_512):
+   V one __m512d for the double node (AVX-512F), and with AVX-512VL the
+   float node's __m256 and every leaf compare into mask registers
+   (RTRI__BVH_VL); without VL those keep their AVX2 forms.  Every form runs
+   the same operations in the same order, so the box masks and entry
+   parameters are the same bits (tests/bvh). */
+#if defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_AVX512)
+#define RTRI__BVH_SIMD
+#if defined(RTRI__SIMD_AVX512) && defined(__AVX512VL__)
+#define RTRI__BVH_VL
+#endif
+#if RTRI__DOUBLE && defined(RTRI__SIMD_AVX512)
+#define RTRI__BVH_V __m512d
+#define RTRI__BVH_VLANES 8
+#define RTRI__BVH_VLOAD _mm512_loadu_pd
+#define RTRI__BVH_VSTORE _mm512_storeu_pd
+#define RTRI__BVH_VSET _mm512_set1_pd
+#define RTRI__BVH_VSUB _mm512_sub_pd
+#define RTRI__BVH_VMUL _mm512_mul_pd
+#define RTRI__BVH_VADD _mm512_add_pd
+#define RTRI__BVH_VMAX _mm512_max_pd
+#define RTRI__BVH_VMIN _mm512_min_pd
+#define RTRI__BVH_VLE(a, b) _mm512_cmp_pd_mask(a, b, _CMP_LE_OQ)
+#define RTRI__BVH_VMASK(m) (m)
+#define RTRI__BVH_VABS(a)                                                     \
+    _mm512_castsi512_pd(_mm512_andnot_si512(_mm512_castpd_si512(_mm512_set1_pd(-0.0)), _mm512_castpd_si512(a)))
+#elif RTRI__DOUBLE
 #define RTRI__BVH_V __m256d
 #define RTRI__BVH_VLANES 4
 #define RTRI__BVH_VLOAD _mm256_loadu_pd
@@ -1708,20 +2069,6 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_VLE(a, b) _mm256_cmp_pd(a, b, _CMP_LE_OQ)
 #define RTRI__BVH_VMASK _mm256_movemask_pd
 #define RTRI__BVH_VABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
-#define RTRI__BVH_L __m256d
-#define RTRI__BVH_LLOAD _mm256_loadu_pd
-#define RTRI__BVH_LSET _mm256_set1_pd
-#define RTRI__BVH_LSUB _mm256_sub_pd
-#define RTRI__BVH_LMUL _mm256_mul_pd
-#define RTRI__BVH_LADD _mm256_add_pd
-#define RTRI__BVH_LMAX _mm256_max_pd
-#define RTRI__BVH_LOR _mm256_or_pd
-#define RTRI__BVH_LAND _mm256_and_pd
-#define RTRI__BVH_LGT(a, b) _mm256_cmp_pd(a, b, _CMP_GT_OQ)
-#define RTRI__BVH_LLT(a, b) _mm256_cmp_pd(a, b, _CMP_LT_OQ)
-#define RTRI__BVH_LMASK _mm256_movemask_pd
-#define RTRI__BVH_LABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
-#define RTRI__BVH_LNEG(a) _mm256_xor_pd(_mm256_set1_pd(-0.0), a)
 #else
 #define RTRI__BVH_V __m256
 #define RTRI__BVH_VLANES 8
@@ -1733,9 +2080,37 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_VADD _mm256_add_ps
 #define RTRI__BVH_VMAX _mm256_max_ps
 #define RTRI__BVH_VMIN _mm256_min_ps
+#if defined(RTRI__BVH_VL)
+#define RTRI__BVH_VLE(a, b) _mm256_cmp_ps_mask(a, b, _CMP_LE_OQ)
+#define RTRI__BVH_VMASK(m) (m)
+#else
 #define RTRI__BVH_VLE(a, b) _mm256_cmp_ps(a, b, _CMP_LE_OQ)
 #define RTRI__BVH_VMASK _mm256_movemask_ps
+#endif
 #define RTRI__BVH_VABS(a) _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a)
+#endif
+#if RTRI__DOUBLE
+#define RTRI__BVH_L __m256d
+#define RTRI__BVH_LLOAD _mm256_loadu_pd
+#define RTRI__BVH_LSET _mm256_set1_pd
+#define RTRI__BVH_LSUB _mm256_sub_pd
+#define RTRI__BVH_LMUL _mm256_mul_pd
+#define RTRI__BVH_LADD _mm256_add_pd
+#define RTRI__BVH_LMAX _mm256_max_pd
+#define RTRI__BVH_LABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
+#define RTRI__BVH_LNEG(a) _mm256_xor_pd(_mm256_set1_pd(-0.0), a)
+#if defined(RTRI__BVH_VL)
+#define RTRI__BVH_LGT(a, b) _mm256_cmp_pd_mask(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm256_cmp_pd_mask(a, b, _CMP_LT_OQ)
+#else
+#define RTRI__BVH_M __m256d
+#define RTRI__BVH_LOR _mm256_or_pd
+#define RTRI__BVH_LAND _mm256_and_pd
+#define RTRI__BVH_LGT(a, b) _mm256_cmp_pd(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm256_cmp_pd(a, b, _CMP_LT_OQ)
+#define RTRI__BVH_LMASK _mm256_movemask_pd
+#endif
+#else
 #define RTRI__BVH_L __m128
 #define RTRI__BVH_LLOAD _mm_loadu_ps
 #define RTRI__BVH_LSET _mm_set1_ps
@@ -1743,13 +2118,26 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMUL _mm_mul_ps
 #define RTRI__BVH_LADD _mm_add_ps
 #define RTRI__BVH_LMAX _mm_max_ps
+#define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
+#define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
+#if defined(RTRI__BVH_VL)
+#define RTRI__BVH_LGT(a, b) _mm_cmp_ps_mask(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm_cmp_ps_mask(a, b, _CMP_LT_OQ)
+#else
+#define RTRI__BVH_M __m128
 #define RTRI__BVH_LOR _mm_or_ps
 #define RTRI__BVH_LAND _mm_and_ps
 #define RTRI__BVH_LGT(a, b) _mm_cmp_ps(a, b, _CMP_GT_OQ)
 #define RTRI__BVH_LLT(a, b) _mm_cmp_ps(a, b, _CMP_LT_OQ)
 #define RTRI__BVH_LMASK _mm_movemask_ps
-#define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
-#define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
+#endif
+#endif
+#if defined(RTRI__BVH_VL)
+/* the leaf's comparisons: four bits of a mask register */
+#define RTRI__BVH_M __mmask8
+#define RTRI__BVH_LOR(a, b) RTRI__CAST(__mmask8, (a) | (b))
+#define RTRI__BVH_LAND(a, b) RTRI__CAST(__mmask8, (a) & (b))
+#define RTRI__BVH_LMASK(m) (m)
 #endif
 #endif
 /* max and |x| of numbers (no NaN rule needed where these are used) */
@@ -1878,6 +2266,22 @@ RTRI__API int RTRI__FN(rtri__bvh_keep)(const RTRI__REAL *a, const RTRI__REAL *b,
     nx = e1y * e2z - e1z * e2y;
     ny = e1z * e2x - e1x * e2z;
     nz = e1x * e2y - e1y * e2x;
+#if RTRI__DOUBLE
+    if (nx == 0 && ny == 0 && nz == 0) {
+        /* products of tiny double edges underflow (a scene below about
+           1e-154): again with the edges scaled exactly to [1/2, 1) */
+        double m = fabs(e1x), ev[6];
+        int i, ex;
+        ev[0] = e1x; ev[1] = e1y; ev[2] = e1z; ev[3] = e2x; ev[4] = e2y; ev[5] = e2z;
+        for (i = 1; i < 6; i++) m = fabs(ev[i]) > m ? fabs(ev[i]) : m;
+        if (!(m > 0)) return 0;
+        (void)frexp(m, &ex);
+        for (i = 0; i < 6; i++) ev[i] = ldexp(ev[i], -ex);
+        nx = ev[1] * ev[5] - ev[2] * ev[4];
+        ny = ev[2] * ev[3] - ev[0] * ev[5];
+        nz = ev[0] * ev[4] - ev[1] * ev[3];
+    }
+#endif
     return nx != 0 || ny != 0 || nz != 0;
 }
 
@@ -2091,10 +2495,12 @@ RTRI__API void RTRI__FN(rtri__bvh_collapse)(RTRI__TYPE(rtri__bvh_builder) *bld,
         if (c->count) {
             size_t leaf = bvh->nleaves++;
             bld->leaf_of[leaf] = kids[k];
-            node->child[k] = RTRI__BVH_LEAF | RTRI__CAST(uint32_t, leaf << 3) | RTRI__CAST(uint32_t, c->count - 1);
+            /* (masked to 32 bits: the counts fit, see RTRI__BVH_MAX_TRIS; a cast
+               would be "useless" to g++ where size_t is 32 bits) */
+            node->child[k] = RTRI__BVH_LEAF | (((leaf << 3) | (c->count - 1)) & 0xFFFFFFFFu);
         } else {
             size_t child = bvh->nnodes++;
-            node->child[k] = RTRI__CAST(uint32_t, child);
+            node->child[k] = child & 0xFFFFFFFFu;
             RTRI__FN(rtri__bvh_collapse)(bld, bvh, kids[k], child);
         }
     }
@@ -2289,9 +2695,9 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *n
     const RTRI__REAL onz = r->org[2] + delta * r->step[2], ofz = r->org[2] - delta * r->step[2];
     unsigned mask = 0;
     int k;
-#if defined(RTRI__SIMD_AVX2)
-    /* the loop below, eight lanes (float) or four (double) per instruction,
-       the mask by movemask */
+#if defined(RTRI__BVH_SIMD)
+    /* the loop below, eight lanes (float) or four (double; AVX-512: eight)
+       per instruction, the mask by movemask or a mask compare */
     for (k = 0; k < RTRI__BVH_WIDTH; k += RTRI__BVH_VLANES) {
         RTRI__BVH_V a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(onx)), RTRI__BVH_VSET(ix));
         RTRI__BVH_V b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(ony)), RTRI__BVH_VSET(iy));
@@ -2348,7 +2754,7 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     const RTRI__REAL *X1 = leaf->v[3 + r->kx], *Y1 = leaf->v[3 + r->ky], *Z1 = leaf->v[3 + r->kz];
     const RTRI__REAL *X2 = leaf->v[6 + r->kx], *Y2 = leaf->v[6 + r->ky], *Z2 = leaf->v[6 + r->kz];
     const RTRI__REAL ox = r->ox, oy = r->oy, oz = r->oz, sx = r->sx, sy = r->sy;
-#if defined(RTRI__SIMD_AVX2)
+#if defined(RTRI__BVH_SIMD)
     /* the loop below, all four lanes per instruction */
     RTRI__BVH_L vox = RTRI__BVH_LSET(ox), voy = RTRI__BVH_LSET(oy), voz = RTRI__BVH_LSET(oz);
     RTRI__BVH_L vsx = RTRI__BVH_LSET(sx), vsy = RTRI__BVH_LSET(sy);
@@ -2365,7 +2771,8 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     RTRI__BVH_L e2 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x1, y0), RTRI__BVH_LMUL(y1, x0));
     RTRI__BVH_L m = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(a0), RTRI__BVH_LABS(b0)),
                                    RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(a1)));
-    RTRI__BVH_L bound, nbound, pos, neg;
+    RTRI__BVH_L bound, nbound;
+    RTRI__BVH_M pos, neg;
     m = RTRI__BVH_LMAX(m, RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(b1), RTRI__BVH_LABS(c1)),
                                          RTRI__BVH_LMAX(RTRI__BVH_LABS(a2), RTRI__BVH_LABS(b2))));
     m = RTRI__BVH_LMAX(m, RTRI__BVH_LABS(c2));
@@ -2563,7 +2970,10 @@ done:
     return 1;
 }
 
-#if defined(RTRI__SIMD_AVX2)
+#if defined(RTRI__BVH_SIMD)
+#undef RTRI__BVH_SIMD
+#undef RTRI__BVH_VL
+#undef RTRI__BVH_M
 #undef RTRI__BVH_V
 #undef RTRI__BVH_VLANES
 #undef RTRI__BVH_VLOAD
@@ -2694,11 +3104,13 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
     const RTRI__VEC dy = RTRI__OP(set)(ray->dir.y), dz = RTRI__OP(set)(ray->dir.z);
     const RTRI__VEC zero = RTRI__OP(set)(0), big = RTRI__OP(set)(RTRI__REAL_MAX);
     const RTRI__VEC tmin = RTRI__OP(set)(ray->tmin), tmax = RTRI__OP(set)(ray->tmax);
+    const RTRI__VEC dlo = RTRI__OP(set)(RTRI__DET_LO), dhi = RTRI__OP(set)(RTRI__DET_HI);
     RTRI__ACC acc;
     size_t h;
     RTRI__OP(acc_start)(&acc);
     for (h = 0; h < w; h += RTRI__STEP) {
         const RTRI__REAL *c = b + h;
+        RTRI__VMASK inr;
         RTRI__VEC v0x = RTRI__OP(load)(c), v0y = RTRI__OP(load)(c + w);
         RTRI__VEC v0z = RTRI__OP(load)(c + 2 * w);
         RTRI__VEC e1x = RTRI__OP(sub)(RTRI__OP(load)(c + 3 * w), v0x);
@@ -2728,7 +3140,11 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
         ok = RTRI__OP(and)(ok, RTRI__OP(gt)(tn, RTRI__OP(mul)(tmin, adet)));
         ok = RTRI__OP(and)(ok, RTRI__OP(lt)(tn, RTRI__OP(mul)(tmax, adet)));
         ok = RTRI__OP(cull)(ok, RTRI__OP(gt)(det, zero), cb, cf);
-        RTRI__OP(acc_put)(&acc, h, ok);
+        /* every lane out of rtri_moller's scale guard passes (the scalar
+           may rescale it): inside it lane and scalar agree to the bit, so
+           the filter never drops a lane the scalar accepts */
+        inr = RTRI__OP(and)(RTRI__OP(ge)(adet, dlo), RTRI__OP(le)(adet, dhi));
+        RTRI__OP(acc_put)(&acc, h, RTRI__OP(orn)(ok, inr));
     }
     return RTRI__OP(acc_bits)(&acc);
 }
