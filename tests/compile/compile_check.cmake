@@ -5,6 +5,10 @@
 # Cross-compiling: -DNATIVE=<flags of the "native" configuration, |-separated>
 # (default -march=native), -DCLANG_FLAGS=--target=<triple> (clang only) and
 # -DEMULATOR=<command that runs the programs, |-separated>, e.g. qemu-aarch64|-L|<sysroot>.
+# -DEXE_SUFFIX=<the target's executable suffix> (.exe for MinGW, whose compiler
+# appends it to -o names: the program run is <name>${EXE_SUFFIX}) and
+# -DLINK_FLAGS=<the build's linker flags> (MinGW: -static, so Wine needs no DLLs),
+# added to every command that makes a program.
 # The header must stay clean under all of these (issue 12, item 4): in C
 # -Wmissing-prototypes too, in C++ -Wold-style-cast, and with g++ -Wuseless-cast.
 set(common -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion
@@ -22,6 +26,7 @@ string(REPLACE "|" ";" CLANG_FLAGS "${CLANG_FLAGS}")
 # -msse2 -mfpmath=sse, without which rtri.h refuses x87 excess precision)
 string(REPLACE "|" ";" BASE_FLAGS "${BASE_FLAGS}")
 string(REPLACE "|" ";" EMULATOR "${EMULATOR}")
+separate_arguments(LINK_FLAGS UNIX_COMMAND "${LINK_FLAGS}")
 file(WRITE ${OUT}/alone.c "#include \"rtri.h\"\nint rtri_probe(void);\nint rtri_probe(void) { return 0; }\n")
 set(failures 0)
 set(runs 0)
@@ -38,9 +43,12 @@ function(run_job label exe)
     list(GET cmd ${at1} wd)
     list(REMOVE_AT cmd ${at1} ${at})
   endif()
+  if(NOT exe STREQUAL "NONE")
+    list(APPEND cmd ${LINK_FLAGS})
+  endif()
   execute_process(COMMAND ${cmd} WORKING_DIRECTORY ${wd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(rc EQUAL 0 AND NOT exe STREQUAL "NONE")
-    execute_process(COMMAND ${EMULATOR} ${exe} RESULT_VARIABLE rc ERROR_VARIABLE err)
+    execute_process(COMMAND ${EMULATOR} ${exe}${EXE_SUFFIX} RESULT_VARIABLE rc ERROR_VARIABLE err)
   endif()
   if(NOT rc EQUAL 0)
     math(EXPR f "${failures} + 1")
