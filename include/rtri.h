@@ -430,6 +430,8 @@
 #define RTRI_VERSION_MAJOR 0
 #define RTRI_VERSION_MINOR 1
 #define RTRI_VERSION_PATCH 0
+/* the version as one number, for #if: major * 10000 + minor * 100 + patch */
+#define RTRI_VERSION (RTRI_VERSION_MAJOR * 10000 + RTRI_VERSION_MINOR * 100 + RTRI_VERSION_PATCH)
 
 #include <float.h>
 /* x87 excess precision (FLT_EVAL_METHOD 1 or 2, or TS 18661-3's 64, 128:
