@@ -1432,6 +1432,12 @@ static int rb_write_json(const char *path, const rb_opts *o, const char *machine
     return 1;
 }
 
+/* point types and colours of the plot's series (gnuplot pngcairo) */
+#define RB_MAX_PLOT 256
+static const int rb_plot_pt[13] = {7, 5, 9, 11, 13, 15, 1, 2, 3, 4, 6, 8, 10};
+static const char *const rb_plot_lc[10] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+                                           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+
 /* one point per kernel: x = ns/test on the reference configuration
    (1000 triangles, random rays, high hit rate, or the first timed scene),
    y1 = p99 relative t error pooled over the accuracy families, y2 = wrong
@@ -1441,9 +1447,10 @@ static void rb_plot(const rb_opts *o, const rb_kernel **ks, int nk, const char *
     char dat[1024], gp[1024], cmd[2300];
     const char *ext;
     FILE *f;
-    int i, n = 0;
+    int i, k, n = 0;
     size_t len = strlen(o->plot), j;
     const char *ref_scene = NULL;
+    const char *names[RB_MAX_PLOT];
     ext = len > 4 && strcmp(o->plot + len - 4, ".png") == 0 ? o->plot + len - 4 : o->plot + len;
     snprintf(dat, sizeof dat, "%.*s.dat", (int)(ext - o->plot), o->plot);
     snprintf(gp, sizeof gp, "%.*s.gp", (int)(ext - o->plot), o->plot);
@@ -1456,7 +1463,7 @@ static void rb_plot(const rb_opts *o, const rb_kernel **ks, int nk, const char *
     f = fopen(dat, "w");
     if (!f) { fprintf(stderr, "rtri_bench: cannot write %s\n", dat); return; }
     fprintf(f, "# kernel ns_per_test t_err_p99 wrong_per_million precision(32/64)  [%s]\n", ref_scene);
-    for (i = 0; i < nk; i++) {
+    for (i = 0; i < nk && n < RB_MAX_PLOT; i++) {
         double ns = NAN, wrong = 0, cases = 0, p99 = NAN;
         if (!strcmp(ks[i]->group, "bvh")) continue;
         for (j = 0; j < g_nrows; j++) {
@@ -1470,32 +1477,43 @@ static void rb_plot(const rb_opts *o, const rb_kernel **ks, int nk, const char *
             }
         }
         if (ns == ns && p99 == p99) {
-            /* log axes: exact zeros are drawn at the floor 1e-18 / 0.1 */
-            fprintf(f, "%s %.4f %.4e %.4e %d\n", ks[i]->name, ns, p99 > 1e-18 ? p99 : 1e-18,
+            /* log axes: exact zeros are drawn at the floor 1e-18 / 0.1; one
+               block per kernel (gnuplot's "index"), so each is its own series */
+            fprintf(f, "%s %.4f %.4e %.4e %d\n\n\n", ks[i]->name, ns, p99 > 1e-18 ? p99 : 1e-18,
                     cases > 0 && wrong > 0 ? 1e6 * wrong / cases : 0.1, ks[i]->precision);
-            n++;
+            names[n++] = ks[i]->name;
         }
     }
     fclose(f);
     if (!n) { printf("plot skipped: need speed and accuracy results for the same kernels\n"); return; }
     f = fopen(gp, "w");
     if (!f) { fprintf(stderr, "rtri_bench: cannot write %s\n", gp); return; }
+    /* no text labels on the points (they overlapped where kernels cluster):
+       each kernel its own point type and colour, named once in the key */
     fprintf(f,
-            "set terminal pngcairo size 1400,560 font 'sans,10' noenhanced\nset output '%s'\n"
-            "set multiplot layout 1,2 title \"rtri_bench: run time against error on %s, %s %s (blue: float, red: double)\"\n"
-            "set tmargin 3\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n"
-            "set logscale xy\nset grid\nset key off\nset xlabel 'ns per ray-triangle test (%s)'\n"
-            "set ylabel 'relative t error, p99 (all accuracy families)'\n"
-            "plot '%s' using 2:($5==32?$3:1/0) with points pt 7 ps 1.5 lc rgb '#1f77b4', "
-            "'' using 2:($5==64?$3:1/0) with points pt 5 ps 1.5 lc rgb '#d62728', "
-            "'' using 2:($5==32?$3:1/0):1 with labels offset 0,1 font 'sans,8', "
-            "'' using 2:($5==64?$3:1/0):1 with labels offset 0,-1 font 'sans,8'\n"
-            "set ylabel 'wrong hit/miss per 1e6 family cases (0 drawn at 0.1)'\n"
-            "plot '%s' using 2:($5==32?$4:1/0) with points pt 7 ps 1.5 lc rgb '#1f77b4', "
-            "'' using 2:($5==64?$4:1/0) with points pt 5 ps 1.5 lc rgb '#d62728', "
-            "'' using 2:($5==32?$4:1/0):1 with labels offset 0,1 font 'sans,8', "
-            "'' using 2:($5==64?$4:1/0):1 with labels offset 0,-1 font 'sans,8'\nunset multiplot\n",
-            o->plot, machine, RB_COMPILER, RB_FLAGS, ref_scene, dat, dat);
+            "set terminal pngcairo size 1500,620 font 'sans,10' noenhanced\nset output '%s'\n"
+            "set multiplot title \"rtri_bench: run time against error on %s, %s %s\"\n"
+            "set logscale xy\nset grid\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n"
+            "set xlabel 'ns per ray-triangle test (%s)'\n",
+            o->plot, machine, RB_COMPILER, RB_FLAGS, ref_scene);
+    for (k = 0; k < 2; k++) {
+        fprintf(f, "set origin %.2f,0\nset size 0.39,0.95\n", k ? 0.39 : 0.0);
+        fprintf(f, k ? "set ylabel 'wrong hit/miss per 1e6 family cases (0 drawn at 0.1)'\n"
+                     : "set ylabel 'relative t error, p99 (all accuracy families)'\n");
+        fprintf(f, "set key off\nplot ");
+        for (i = 0; i < n; i++)
+            fprintf(f, "%s'%s' index %d using 2:%d with points pt %d ps 1.6 lc rgb '%s' notitle", i ? ", " : "",
+                    dat, i, k ? 4 : 3, rb_plot_pt[i % 13], rb_plot_lc[(i / 13 + i) % 10]);
+        fprintf(f, "\n");
+    }
+    /* the key: the same series, drawn off the axes */
+    fprintf(f, "set origin 0.78,0\nset size 0.22,0.95\nunset logscale\nset xrange [0:1]\nset yrange [0:1]\n"
+               "unset xlabel\nunset ylabel\nunset grid\nunset tics\nunset border\n"
+               "set key inside left top vertical Left reverse font 'sans,9' spacing 1.1\nplot ");
+    for (i = 0; i < n; i++)
+        fprintf(f, "%s2 with points pt %d ps 1.6 lc rgb '%s' title '%s'", i ? ", " : "", rb_plot_pt[i % 13],
+                rb_plot_lc[(i / 13 + i) % 10], names[i]);
+    fprintf(f, "\nunset multiplot\n");
     fclose(f);
     snprintf(cmd, sizeof cmd, "%s '%s'", RB_GNUPLOT, gp);
     if (strcmp(RB_GNUPLOT, "") != 0 && system(cmd) == 0) printf("wrote %s (data %s, script %s)\n", o->plot, dat, gp);
