@@ -5,10 +5,12 @@
 # (e.g. bench/kernels_batch.c for the SIMD forms) needs no edit here.
 #
 # The bench is compiled at -O2 whatever the build type (the flag is appended
-# after the build type's flags, and the last -O wins); no -march unless
-# RTRI_BENCH_MARCH is set (e.g. -DRTRI_BENCH_MARCH=native).
+# after the build type's flags, and the last -O wins; RTRI_BENCH_OPT changes
+# it, e.g. -O3); no -march unless RTRI_BENCH_MARCH is set (e.g.
+# -DRTRI_BENCH_MARCH=native).
 
 set(RTRI_BENCH_MARCH "" CACHE STRING "value for -march= when compiling the bench (empty: none)")
+set(RTRI_BENCH_OPT "-O2" CACHE STRING "optimization flag of the bench (last -O wins)")
 
 file(GLOB _rb_kernel_srcs CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels_*.c ${CMAKE_CURRENT_SOURCE_DIR}/kernels_*.cpp)
@@ -54,7 +56,7 @@ foreach(isa IN LISTS _rb_isas)
   target_link_libraries(rtri_bench_batch_${isa} PRIVATE rtri::rtri rtri_dev_flags)
   set_target_properties(rtri_bench_batch_${isa} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_definitions(rtri_bench_batch_${isa} PRIVATE RB_ISA=${isa})
-  target_compile_options(rtri_bench_batch_${isa} PRIVATE -O2 ${_rb_isa_flags_${isa}})
+  target_compile_options(rtri_bench_batch_${isa} PRIVATE ${RTRI_BENCH_OPT} ${_rb_isa_flags_${isa}})
   if(RTRI_BENCH_HAS_FP_CONTRACT)
     target_compile_options(rtri_bench_batch_${isa} PRIVATE -ffp-contract=off)
   endif()
@@ -67,7 +69,7 @@ foreach(isa IN LISTS _rb_isas)
   target_link_libraries(rtri_bench_bvh_${isa} PRIVATE rtri::rtri rtri_dev_flags)
   set_target_properties(rtri_bench_bvh_${isa} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_definitions(rtri_bench_bvh_${isa} PRIVATE RB_ISA=${isa})
-  target_compile_options(rtri_bench_bvh_${isa} PRIVATE -O2 ${_rb_isa_flags_${isa}})
+  target_compile_options(rtri_bench_bvh_${isa} PRIVATE ${RTRI_BENCH_OPT} ${_rb_isa_flags_${isa}})
   if(RTRI_BENCH_HAS_FP_CONTRACT)
     target_compile_options(rtri_bench_bvh_${isa} PRIVATE -ffp-contract=off)
   endif()
@@ -96,8 +98,8 @@ target_include_directories(rtri_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtri_bench PRIVATE rtri::rtri rtri_dev_flags)
 set_target_properties(rtri_bench PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
                                             CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-set(_rb_flags "-O2")
-target_compile_options(rtri_bench PRIVATE -O2)
+set(_rb_flags "${RTRI_BENCH_OPT}")
+target_compile_options(rtri_bench PRIVATE ${RTRI_BENCH_OPT})
 if(RTRI_BENCH_HAS_FP_CONTRACT) # the batch kernels are compared bit for bit with the scalar loops
   target_compile_options(rtri_bench PRIVATE -ffp-contract=off)
   string(APPEND _rb_flags " -ffp-contract=off")
