@@ -218,6 +218,7 @@ foreach(cc ${COMPILERS})
   endforeach()
   # RTRI_NO_BATCH: the batch names are free
   run_job("${cc} RTRI_NO_BATCH" ${OUT}/nob ${cc} ${tflags} -std=c99 ${strict} ${inc} ${C}/no_batch.c -o ${OUT}/nob -lm)
+  run_job("${cc} RTRI_NO_BVH" ${OUT}/nobvh ${cc} ${tflags} -std=c99 ${strict} ${inc} ${C}/no_bvh.c -o ${OUT}/nobvh -lm)
   # RTRI_NO_FAST_MATH_WARNING: -ffast-math compiles without the warning
   math(EXPR runs "${runs} + 1")
   execute_process(COMMAND ${cc} ${tflags} -std=c99 -Wall -Werror -ffast-math -DRTRI_NO_FAST_MATH_WARNING ${inc}
