@@ -1358,6 +1358,13 @@ RTRI__API int rtri_mesh_check(const unsigned *idx, size_t istride, size_t ntris,
 /* the SAH's cost of a node visit, in triangle tests (docs/bvh.md) */
 #define RTRI__BVH_NODE_COST 3.0
 #define RTRI__BVH_BINS 16 /* SAH bins per axis */
+/* ranges of at most this many prims get the exact SAH sweep */
+#define RTRI__BVH_SMALL 16
+/* the build's loops over triangles on a box's lanes at once: SSE2 on x86 */
+#if !defined(RTRI_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64))
+#include <emmintrin.h>
+#define RTRI__BVH_BUILD_SSE2
+#endif
 /* binary build depth past which splits are median splits, so the
    traversal stack is bounded whatever the input */
 #define RTRI__BVH_SAH_DEPTH 48
@@ -1488,6 +1495,8 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__BVH_MAX_TRIS
 #undef RTRI__BVH_NODE_COST
 #undef RTRI__BVH_BINS
+#undef RTRI__BVH_SMALL
+#undef RTRI__BVH_BUILD_SSE2
 #undef RTRI__BVH_SAH_DEPTH
 #undef RTRI__BVH_STACK
 #undef RTRI__SIMD_NEON
@@ -3110,28 +3119,53 @@ typedef struct RTRI__TYPE(rtri_bvh) {
     void *alloc;
 } RTRI__TYPE(rtri_bvh);
 
-/* per-triangle record of the build: its box, the box's centre, its index */
+/* A box as the build keeps it: lanes 0-2 hold x, y, z; lane 3 is carried
+   along (zero) so the SSE2 forms below work on whole registers. */
+typedef struct RTRI__TYPE(rtri__bvh_box) {
+    RTRI__REAL lo[4], hi[4];
+} RTRI__TYPE(rtri__bvh_box);
+
+/* the fourth lane of a prim's lo and hi: its input index and its bins */
+typedef union RTRI__TYPE(rtri__bvh_word) {
+    RTRI__REAL r;
+    uint32_t u;
+    unsigned char b[4];
+} RTRI__TYPE(rtri__bvh_word);
+
+/* Per-triangle record of the build, 32 bytes (float) or 64 (double): its
+   box, its input index (fits: RTRI__BVH_MAX_TRIS), and the bin of its
+   centre on each axis in the last binning, which the partition reads back:
+   a triangle goes to the side whose bins hold it, so the sides' boxes are
+   the unions of their bins whatever the rounding of the centres. */
 typedef struct RTRI__TYPE(rtri__bvh_prim) {
-    RTRI__REAL lo[3], hi[3];
-    RTRI__REAL centre[3];
-    size_t tri; /* input index */
+    RTRI__REAL lo[3];
+    RTRI__TYPE(rtri__bvh_word) tri; /* .u */
+    RTRI__REAL hi[3];
+    RTRI__TYPE(rtri__bvh_word) bin; /* .b[axis] */
 } RTRI__TYPE(rtri__bvh_prim);
 
-/* a node of the binary tree the build makes first */
-typedef struct RTRI__TYPE(rtri__bvh_bnode) {
-    RTRI__REAL lo[3], hi[3];
-    size_t first, count; /* leaf: prims [first, first + count); inner: count 0 */
-    size_t left, right;  /* inner: the children's indices */
-} RTRI__TYPE(rtri__bvh_bnode);
+/* prims [first, first + count) as the build splits them: a child of a wide
+   node under construction */
+typedef struct RTRI__TYPE(rtri__bvh_range) {
+    RTRI__TYPE(rtri__bvh_box) box;  /* the triangles' box */
+    RTRI__TYPE(rtri__bvh_box) cbox; /* the box of their centres: the binning's range */
+    double area;                    /* of box */
+    size_t first, count;
+    int depth; /* in the binary tree of splits: median splits past RTRI__BVH_SAH_DEPTH */
+    int leaf;  /* 1: known to stay a leaf */
+} RTRI__TYPE(rtri__bvh_range);
+
+/* a leaf of the tree under construction: prims [first, first + count) */
+typedef struct RTRI__TYPE(rtri__bvh_leafrec) {
+    uint32_t first, count;
+} RTRI__TYPE(rtri__bvh_leafrec);
 
 typedef struct RTRI__TYPE(rtri__bvh_builder) {
     RTRI__TYPE(rtri__bvh_prim) *prims;
-    RTRI__TYPE(rtri__bvh_prim) *scratch; /* the right side of a partition */
-    RTRI__TYPE(rtri__bvh_bnode) *bnodes;
-    size_t nbnodes;
-    size_t nleaves;     /* binary leaves */
-    size_t *leaf_of;    /* per leaf block: the binary leaf it holds */
     RTRI__TYPE(rtri__bvh_node) *wide; /* the wide nodes, before the copy */
+    size_t nwide, wide_cap;
+    RTRI__TYPE(rtri__bvh_leafrec) *leaf; /* per leaf, in the order of the tree's array */
+    size_t nleaves;
 } RTRI__TYPE(rtri__bvh_builder);
 
 /* vertex k (0, 1, 2) of triangle t: from the index array, or 3t + k in a soup */
@@ -3223,225 +3257,678 @@ RTRI__API int RTRI__FN(rtri__bvh_keep)(const RTRI__REAL *a, const RTRI__REAL *b,
     }
 }
 
-/* The SAH split of prims [first, first + count): the axis and bin boundary
-   of least cost over RTRI__BVH_BINS bins of the centres on each axis.
-   Returns the number of prims on the left after partitioning them, or 0
-   when no split beats a leaf (the caller then makes a leaf if it may). */
-RTRI__API size_t RTRI__FN(rtri__bvh_split)(RTRI__TYPE(rtri__bvh_builder) *bld,
-                                       size_t first, size_t count,
-                                       double leaf_cost, double node_cost, int median)
+/* the empty box (lane 3 zero) */
+RTRI__API void RTRI__FN(rtri__bvh_box_clear)(RTRI__TYPE(rtri__bvh_box) *b)
 {
-    RTRI__TYPE(rtri__bvh_prim) *p = bld->prims + first;
-    RTRI__REAL clo[3], chi[3];
-    double best_cost = leaf_cost - node_cost;
-    int best_axis = -1, best_bin = 0, a;
-    size_t i, j;
-    RTRI__FN(rtri__bvh_box_empty)(clo, chi);
-    for (i = 0; i < count; i++)
-        RTRI__FN(rtri__bvh_box_grow)(clo, chi, p[i].centre, p[i].centre);
-    if (!median) {
-        for (a = 0; a < 3; a++) {
-            RTRI__REAL blo[RTRI__BVH_BINS][3], bhi[RTRI__BVH_BINS][3];
-            RTRI__REAL rlo[3], rhi[3];
-            size_t bn[RTRI__BVH_BINS], nleft;
-            double right_area[RTRI__BVH_BINS], scale;
-            size_t right_n[RTRI__BVH_BINS];
-            int b;
-            if (!(chi[a] > clo[a])) continue; /* all centres in one plane */
-            scale = RTRI__BVH_BINS / (RTRI__TO_DOUBLE(chi[a]) - RTRI__TO_DOUBLE(clo[a]));
-            for (b = 0; b < RTRI__BVH_BINS; b++) {
-                RTRI__FN(rtri__bvh_box_empty)(blo[b], bhi[b]);
-                bn[b] = 0;
-            }
-            for (i = 0; i < count; i++) {
-                b = RTRI__CAST(int, (RTRI__TO_DOUBLE(p[i].centre[a]) - RTRI__TO_DOUBLE(clo[a])) * scale);
-                b = b < RTRI__BVH_BINS - 1 ? b : RTRI__BVH_BINS - 1;
-                bn[b]++;
-                RTRI__FN(rtri__bvh_box_grow)(blo[b], bhi[b], p[i].lo, p[i].hi);
-            }
-            /* sweep from the right: area and count right of each boundary */
-            RTRI__FN(rtri__bvh_box_empty)(rlo, rhi);
-            nleft = 0;
-            for (b = RTRI__BVH_BINS - 1; b > 0; b--) {
-                RTRI__FN(rtri__bvh_box_grow)(rlo, rhi, blo[b], bhi[b]);
-                nleft += bn[b];
-                right_area[b] = RTRI__FN(rtri__bvh_area)(rlo, rhi);
-                right_n[b] = nleft;
-            }
-            /* sweep from the left; boundary b splits bins < b from >= b */
-            RTRI__FN(rtri__bvh_box_empty)(rlo, rhi);
-            nleft = 0;
-            for (b = 1; b < RTRI__BVH_BINS; b++) {
-                double cost;
-                RTRI__FN(rtri__bvh_box_grow)(rlo, rhi, blo[b - 1], bhi[b - 1]);
-                nleft += bn[b - 1];
-                if (!nleft || !right_n[b]) continue;
-                cost = RTRI__FN(rtri__bvh_area)(rlo, rhi) * RTRI__CAST(double, nleft) +
-                       right_area[b] * RTRI__CAST(double, right_n[b]);
-                if (cost < best_cost) {
-                    best_cost = cost;
-                    best_axis = a;
-                    best_bin = b;
-                }
-            }
-        }
+    RTRI__FN(rtri__bvh_box_empty)(b->lo, b->hi);
+    b->lo[3] = b->hi[3] = 0;
+}
+
+/* the centre of a prim's box on axis a (halves first: no sum overflows) */
+RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_centre)(const RTRI__TYPE(rtri__bvh_prim) *p, int a)
+{
+    return p->lo[a] * RTRI__TO_REAL(0.5) + p->hi[a] * RTRI__TO_REAL(0.5);
+}
+
+/* the bin of centre c on an axis binned from base, scale bins per unit:
+   clamped, so a centre that rounds outside the range, and a NaN from
+   0 * inf (an axis thinner than a bin's reciprocal overflows), still have
+   one.  The SSE2 forms compute the same: max(x, 0) is x > 0 ? x : 0. */
+RTRI__API int RTRI__FN(rtri__bvh_bin)(RTRI__REAL c, RTRI__REAL base, RTRI__REAL scale)
+{
+    RTRI__REAL x = (c - base) * scale;
+    x = x > 0 ? x : 0;
+    x = x < RTRI__TO_REAL(RTRI__BVH_BINS - 1) ? x : RTRI__TO_REAL(RTRI__BVH_BINS - 1);
+    return RTRI__CAST(int, x);
+}
+
+/* a prim's bin on axis a in the last binning */
+RTRI__API int RTRI__FN(rtri__bvh_prim_bin)(const RTRI__TYPE(rtri__bvh_prim) *p, int a)
+{
+    return RTRI__BYTES(&p->bin)[a];
+}
+
+/* The three loops over prims that the build spends its time in: the union
+   of two boxes (the SAH's sweeps), the binning, and the partition.  With
+   SSE2 they take a box's lanes in one register (float) or two (double);
+   every form performs the same IEEE operations (min(a, b) is a < b ? a :
+   b, _mm_min_p[sd]'s rule), so every path builds the same tree. */
+#if defined(RTRI__BVH_BUILD_SSE2) && !RTRI__DOUBLE
+/* d = the union of boxes d and s */
+RTRI__API void RTRI__FN(rtri__bvh_box_union)(RTRI__TYPE(rtri__bvh_box) *d, const RTRI__TYPE(rtri__bvh_box) *s)
+{
+    _mm_storeu_ps(d->lo, _mm_min_ps(_mm_loadu_ps(s->lo), _mm_loadu_ps(d->lo)));
+    _mm_storeu_ps(d->hi, _mm_max_ps(_mm_loadu_ps(s->hi), _mm_loadu_ps(d->hi)));
+}
+
+/* Bins prims p[0, n): on axis a the bin of the centre, (c - base[a]) *
+   scale[a] clamped (rtri__bvh_bin), is kept in the prim, bins[a][k] grows
+   by the prim's box and count[a][k] counts it. */
+RTRI__API void RTRI__FN(rtri__bvh_bin_prims)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
+                                         const RTRI__REAL *base, const RTRI__REAL *scale,
+                                         RTRI__TYPE(rtri__bvh_box) (*bins)[RTRI__BVH_BINS],
+                                         uint32_t (*count)[RTRI__BVH_BINS])
+{
+    /* lane 3 (the index and the bins) masked off: no arithmetic on them */
+    const __m128 keep = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    const __m128 half = _mm_set1_ps(0.5f), zero = _mm_setzero_ps();
+    const __m128 top = _mm_set1_ps(RTRI__BVH_BINS - 1);
+    const __m128 vb = _mm_and_ps(_mm_loadu_ps(base), keep), vs = _mm_and_ps(_mm_loadu_ps(scale), keep);
+    size_t i;
+    for (i = 0; i < n; i++) {
+        __m128 lo = _mm_and_ps(_mm_loadu_ps(p[i].lo), keep);
+        __m128 hi = _mm_and_ps(_mm_loadu_ps(p[i].hi), keep);
+        __m128 c = _mm_add_ps(_mm_mul_ps(lo, half), _mm_mul_ps(hi, half));
+        __m128 x = _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_sub_ps(c, vb), vs), zero), top);
+        __m128i k = _mm_cvttps_epi32(x);
+        int k0 = _mm_cvtsi128_si32(k), k1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(k, 0x55));
+        int k2 = _mm_cvtsi128_si32(_mm_shuffle_epi32(k, 0xAA));
+        int packed = _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(k, k), k));
+        RTRI__TYPE(rtri__bvh_box) *q;
+        memcpy(&p[i].bin, &packed, 4);
+        q = bins[0] + k0;
+        _mm_storeu_ps(q->lo, _mm_min_ps(lo, _mm_loadu_ps(q->lo)));
+        _mm_storeu_ps(q->hi, _mm_max_ps(hi, _mm_loadu_ps(q->hi)));
+        q = bins[1] + k1;
+        _mm_storeu_ps(q->lo, _mm_min_ps(lo, _mm_loadu_ps(q->lo)));
+        _mm_storeu_ps(q->hi, _mm_max_ps(hi, _mm_loadu_ps(q->hi)));
+        q = bins[2] + k2;
+        _mm_storeu_ps(q->lo, _mm_min_ps(lo, _mm_loadu_ps(q->lo)));
+        _mm_storeu_ps(q->hi, _mm_max_ps(hi, _mm_loadu_ps(q->hi)));
+        count[0][k0]++;
+        count[1][k1]++;
+        count[2][k2]++;
     }
-    if (best_axis < 0) {
+}
+
+/* Partitions prims p[0, n) in place: those whose bin on axis a is below
+   bin first; the boxes of the two sides' centres in lc and rc.  Returns
+   the number on the left. */
+RTRI__API size_t RTRI__FN(rtri__bvh_partition)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n, int a, int bin,
+                                           RTRI__TYPE(rtri__bvh_box) *lc, RTRI__TYPE(rtri__bvh_box) *rc)
+{
+    const __m128 keep = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    const __m128 half = _mm_set1_ps(0.5f);
+    __m128 llo = _mm_loadu_ps(lc->lo), lhi = _mm_loadu_ps(lc->hi);
+    __m128 rlo = _mm_loadu_ps(rc->lo), rhi = _mm_loadu_ps(rc->hi);
+    size_t l = 0, r = n;
+    for (;;) {
         RTRI__TYPE(rtri__bvh_prim) tmp;
-        size_t lo = 0, hi = count - 1, mid = count / 2;
-        if (!median) return 0;
-        /* median split on the widest centre axis: quickselect by centre,
-           ties by input index, so the tree does not depend on the order of
-           equal keys */
-        a = 0;
-        for (j = 1; j < 3; j++)
-            if (RTRI__TO_DOUBLE(chi[j]) - RTRI__TO_DOUBLE(clo[j]) > RTRI__TO_DOUBLE(chi[a]) - RTRI__TO_DOUBLE(clo[a])) a = RTRI__CAST(int, j);
-        while (lo < hi) {
-            RTRI__TYPE(rtri__bvh_prim) pivot = p[(lo + hi) / 2];
-            size_t l = lo, r = hi;
-            while (l <= r) {
-                while (p[l].centre[a] < pivot.centre[a] ||
-                       (p[l].centre[a] == pivot.centre[a] && p[l].tri < pivot.tri))
-                    l++;
-                while (p[r].centre[a] > pivot.centre[a] ||
-                       (p[r].centre[a] == pivot.centre[a] && p[r].tri > pivot.tri))
-                    r--;
-                if (l <= r) {
-                    tmp = p[l]; p[l] = p[r]; p[r] = tmp;
-                    l++;
-                    if (r == 0) break;
-                    r--;
-                }
+        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + l, a) < bin) {
+            __m128 c = _mm_add_ps(_mm_mul_ps(_mm_and_ps(_mm_loadu_ps(p[l].lo), keep), half),
+                                  _mm_mul_ps(_mm_and_ps(_mm_loadu_ps(p[l].hi), keep), half));
+            llo = _mm_min_ps(c, llo);
+            lhi = _mm_max_ps(c, lhi);
+            l++;
+        }
+        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + r - 1, a) >= bin) {
+            __m128 c = _mm_add_ps(_mm_mul_ps(_mm_and_ps(_mm_loadu_ps(p[r - 1].lo), keep), half),
+                                  _mm_mul_ps(_mm_and_ps(_mm_loadu_ps(p[r - 1].hi), keep), half));
+            rlo = _mm_min_ps(c, rlo);
+            rhi = _mm_max_ps(c, rhi);
+            r--;
+        }
+        if (l >= r) break;
+        tmp = p[l]; p[l] = p[r - 1]; p[r - 1] = tmp;
+    }
+    _mm_storeu_ps(lc->lo, llo);
+    _mm_storeu_ps(lc->hi, lhi);
+    _mm_storeu_ps(rc->lo, rlo);
+    _mm_storeu_ps(rc->hi, rhi);
+    return l;
+}
+/* box b = prim p's box (lane 3 zero) */
+RTRI__API void RTRI__FN(rtri__bvh_prim_box)(const RTRI__TYPE(rtri__bvh_prim) *p, RTRI__TYPE(rtri__bvh_box) *b)
+{
+    const __m128 keep = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    _mm_storeu_ps(b->lo, _mm_and_ps(_mm_loadu_ps(p->lo), keep));
+    _mm_storeu_ps(b->hi, _mm_and_ps(_mm_loadu_ps(p->hi), keep));
+}
+
+/* box and cbox grown by the boxes and centres of prims p[0, n) */
+RTRI__API void RTRI__FN(rtri__bvh_fit_prims)(const RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
+                                         RTRI__TYPE(rtri__bvh_box) *box, RTRI__TYPE(rtri__bvh_box) *cbox)
+{
+    const __m128 keep = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    const __m128 half = _mm_set1_ps(0.5f);
+    __m128 blo = _mm_loadu_ps(box->lo), bhi = _mm_loadu_ps(box->hi);
+    __m128 clo = _mm_loadu_ps(cbox->lo), chi = _mm_loadu_ps(cbox->hi);
+    size_t i;
+    for (i = 0; i < n; i++) {
+        __m128 lo = _mm_and_ps(_mm_loadu_ps(p[i].lo), keep);
+        __m128 hi = _mm_and_ps(_mm_loadu_ps(p[i].hi), keep);
+        __m128 c = _mm_add_ps(_mm_mul_ps(lo, half), _mm_mul_ps(hi, half));
+        blo = _mm_min_ps(lo, blo);
+        bhi = _mm_max_ps(hi, bhi);
+        clo = _mm_min_ps(c, clo);
+        chi = _mm_max_ps(c, chi);
+    }
+    _mm_storeu_ps(box->lo, blo);
+    _mm_storeu_ps(box->hi, bhi);
+    _mm_storeu_ps(cbox->lo, clo);
+    _mm_storeu_ps(cbox->hi, chi);
+}
+#elif defined(RTRI__BVH_BUILD_SSE2)
+RTRI__API void RTRI__FN(rtri__bvh_box_union)(RTRI__TYPE(rtri__bvh_box) *d, const RTRI__TYPE(rtri__bvh_box) *s)
+{
+    _mm_storeu_pd(d->lo, _mm_min_pd(_mm_loadu_pd(s->lo), _mm_loadu_pd(d->lo)));
+    _mm_storeu_pd(d->lo + 2, _mm_min_pd(_mm_loadu_pd(s->lo + 2), _mm_loadu_pd(d->lo + 2)));
+    _mm_storeu_pd(d->hi, _mm_max_pd(_mm_loadu_pd(s->hi), _mm_loadu_pd(d->hi)));
+    _mm_storeu_pd(d->hi + 2, _mm_max_pd(_mm_loadu_pd(s->hi + 2), _mm_loadu_pd(d->hi + 2)));
+}
+
+/* grows box q by the box (lo01, lo2_, hi01, hi2_) */
+RTRI__API void RTRI__FN(rtri__bvh_box_grow2)(RTRI__TYPE(rtri__bvh_box) *q, __m128d lo01, __m128d lo23,
+                                         __m128d hi01, __m128d hi23)
+{
+    _mm_storeu_pd(q->lo, _mm_min_pd(lo01, _mm_loadu_pd(q->lo)));
+    _mm_storeu_pd(q->lo + 2, _mm_min_pd(lo23, _mm_loadu_pd(q->lo + 2)));
+    _mm_storeu_pd(q->hi, _mm_max_pd(hi01, _mm_loadu_pd(q->hi)));
+    _mm_storeu_pd(q->hi + 2, _mm_max_pd(hi23, _mm_loadu_pd(q->hi + 2)));
+}
+
+RTRI__API void RTRI__FN(rtri__bvh_bin_prims)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
+                                         const RTRI__REAL *base, const RTRI__REAL *scale,
+                                         RTRI__TYPE(rtri__bvh_box) (*bins)[RTRI__BVH_BINS],
+                                         uint32_t (*count)[RTRI__BVH_BINS])
+{
+    const __m128d keep = _mm_castsi128_pd(_mm_set_epi32(0, 0, -1, -1));
+    const __m128d half = _mm_set1_pd(0.5), zero = _mm_setzero_pd();
+    const __m128d top = _mm_set1_pd(RTRI__BVH_BINS - 1);
+    const __m128d b01 = _mm_loadu_pd(base), b23 = _mm_and_pd(_mm_loadu_pd(base + 2), keep);
+    const __m128d s01 = _mm_loadu_pd(scale), s23 = _mm_and_pd(_mm_loadu_pd(scale + 2), keep);
+    size_t i;
+    for (i = 0; i < n; i++) {
+        __m128d lo01 = _mm_loadu_pd(p[i].lo), lo23 = _mm_and_pd(_mm_loadu_pd(p[i].lo + 2), keep);
+        __m128d hi01 = _mm_loadu_pd(p[i].hi), hi23 = _mm_and_pd(_mm_loadu_pd(p[i].hi + 2), keep);
+        __m128d c01 = _mm_add_pd(_mm_mul_pd(lo01, half), _mm_mul_pd(hi01, half));
+        __m128d c23 = _mm_add_pd(_mm_mul_pd(lo23, half), _mm_mul_pd(hi23, half));
+        __m128d x01 = _mm_min_pd(_mm_max_pd(_mm_mul_pd(_mm_sub_pd(c01, b01), s01), zero), top);
+        __m128d x23 = _mm_min_pd(_mm_max_pd(_mm_mul_pd(_mm_sub_pd(c23, b23), s23), zero), top);
+        __m128i k = _mm_unpacklo_epi64(_mm_cvttpd_epi32(x01), _mm_cvttpd_epi32(x23));
+        int k0 = _mm_cvtsi128_si32(k), k1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(k, 0x55));
+        int k2 = _mm_cvtsi128_si32(_mm_shuffle_epi32(k, 0xAA));
+        int packed = _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(k, k), k));
+        memcpy(&p[i].bin, &packed, 4);
+        RTRI__FN(rtri__bvh_box_grow2)(bins[0] + k0, lo01, lo23, hi01, hi23);
+        RTRI__FN(rtri__bvh_box_grow2)(bins[1] + k1, lo01, lo23, hi01, hi23);
+        RTRI__FN(rtri__bvh_box_grow2)(bins[2] + k2, lo01, lo23, hi01, hi23);
+        count[0][k0]++;
+        count[1][k1]++;
+        count[2][k2]++;
+    }
+}
+
+RTRI__API size_t RTRI__FN(rtri__bvh_partition)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n, int a, int bin,
+                                           RTRI__TYPE(rtri__bvh_box) *lc, RTRI__TYPE(rtri__bvh_box) *rc)
+{
+    const __m128d keep = _mm_castsi128_pd(_mm_set_epi32(0, 0, -1, -1));
+    const __m128d half = _mm_set1_pd(0.5);
+    __m128d llo01 = _mm_loadu_pd(lc->lo), llo23 = _mm_loadu_pd(lc->lo + 2);
+    __m128d lhi01 = _mm_loadu_pd(lc->hi), lhi23 = _mm_loadu_pd(lc->hi + 2);
+    __m128d rlo01 = _mm_loadu_pd(rc->lo), rlo23 = _mm_loadu_pd(rc->lo + 2);
+    __m128d rhi01 = _mm_loadu_pd(rc->hi), rhi23 = _mm_loadu_pd(rc->hi + 2);
+    size_t l = 0, r = n;
+    for (;;) {
+        RTRI__TYPE(rtri__bvh_prim) tmp;
+        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + l, a) < bin) {
+            const RTRI__REAL *lo = p[l].lo, *hi = p[l].hi;
+            __m128d c01 = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(lo), half), _mm_mul_pd(_mm_loadu_pd(hi), half));
+            __m128d c23 = _mm_add_pd(_mm_mul_pd(_mm_and_pd(_mm_loadu_pd(lo + 2), keep), half),
+                                     _mm_mul_pd(_mm_and_pd(_mm_loadu_pd(hi + 2), keep), half));
+            llo01 = _mm_min_pd(c01, llo01);
+            llo23 = _mm_min_pd(c23, llo23);
+            lhi01 = _mm_max_pd(c01, lhi01);
+            lhi23 = _mm_max_pd(c23, lhi23);
+            l++;
+        }
+        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + r - 1, a) >= bin) {
+            const RTRI__REAL *lo = p[r - 1].lo, *hi = p[r - 1].hi;
+            __m128d c01 = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(lo), half), _mm_mul_pd(_mm_loadu_pd(hi), half));
+            __m128d c23 = _mm_add_pd(_mm_mul_pd(_mm_and_pd(_mm_loadu_pd(lo + 2), keep), half),
+                                     _mm_mul_pd(_mm_and_pd(_mm_loadu_pd(hi + 2), keep), half));
+            rlo01 = _mm_min_pd(c01, rlo01);
+            rlo23 = _mm_min_pd(c23, rlo23);
+            rhi01 = _mm_max_pd(c01, rhi01);
+            rhi23 = _mm_max_pd(c23, rhi23);
+            r--;
+        }
+        if (l >= r) break;
+        tmp = p[l]; p[l] = p[r - 1]; p[r - 1] = tmp;
+    }
+    _mm_storeu_pd(lc->lo, llo01);
+    _mm_storeu_pd(lc->lo + 2, llo23);
+    _mm_storeu_pd(lc->hi, lhi01);
+    _mm_storeu_pd(lc->hi + 2, lhi23);
+    _mm_storeu_pd(rc->lo, rlo01);
+    _mm_storeu_pd(rc->lo + 2, rlo23);
+    _mm_storeu_pd(rc->hi, rhi01);
+    _mm_storeu_pd(rc->hi + 2, rhi23);
+    return l;
+}
+RTRI__API void RTRI__FN(rtri__bvh_prim_box)(const RTRI__TYPE(rtri__bvh_prim) *p, RTRI__TYPE(rtri__bvh_box) *b)
+{
+    const __m128d keep = _mm_castsi128_pd(_mm_set_epi32(0, 0, -1, -1));
+    _mm_storeu_pd(b->lo, _mm_loadu_pd(p->lo));
+    _mm_storeu_pd(b->lo + 2, _mm_and_pd(_mm_loadu_pd(p->lo + 2), keep));
+    _mm_storeu_pd(b->hi, _mm_loadu_pd(p->hi));
+    _mm_storeu_pd(b->hi + 2, _mm_and_pd(_mm_loadu_pd(p->hi + 2), keep));
+}
+
+RTRI__API void RTRI__FN(rtri__bvh_fit_prims)(const RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
+                                         RTRI__TYPE(rtri__bvh_box) *box, RTRI__TYPE(rtri__bvh_box) *cbox)
+{
+    const __m128d keep = _mm_castsi128_pd(_mm_set_epi32(0, 0, -1, -1));
+    const __m128d half = _mm_set1_pd(0.5);
+    __m128d blo01 = _mm_loadu_pd(box->lo), blo23 = _mm_loadu_pd(box->lo + 2);
+    __m128d bhi01 = _mm_loadu_pd(box->hi), bhi23 = _mm_loadu_pd(box->hi + 2);
+    __m128d clo01 = _mm_loadu_pd(cbox->lo), clo23 = _mm_loadu_pd(cbox->lo + 2);
+    __m128d chi01 = _mm_loadu_pd(cbox->hi), chi23 = _mm_loadu_pd(cbox->hi + 2);
+    size_t i;
+    for (i = 0; i < n; i++) {
+        __m128d lo01 = _mm_loadu_pd(p[i].lo), lo23 = _mm_and_pd(_mm_loadu_pd(p[i].lo + 2), keep);
+        __m128d hi01 = _mm_loadu_pd(p[i].hi), hi23 = _mm_and_pd(_mm_loadu_pd(p[i].hi + 2), keep);
+        __m128d c01 = _mm_add_pd(_mm_mul_pd(lo01, half), _mm_mul_pd(hi01, half));
+        __m128d c23 = _mm_add_pd(_mm_mul_pd(lo23, half), _mm_mul_pd(hi23, half));
+        blo01 = _mm_min_pd(lo01, blo01);
+        blo23 = _mm_min_pd(lo23, blo23);
+        bhi01 = _mm_max_pd(hi01, bhi01);
+        bhi23 = _mm_max_pd(hi23, bhi23);
+        clo01 = _mm_min_pd(c01, clo01);
+        clo23 = _mm_min_pd(c23, clo23);
+        chi01 = _mm_max_pd(c01, chi01);
+        chi23 = _mm_max_pd(c23, chi23);
+    }
+    _mm_storeu_pd(box->lo, blo01);
+    _mm_storeu_pd(box->lo + 2, blo23);
+    _mm_storeu_pd(box->hi, bhi01);
+    _mm_storeu_pd(box->hi + 2, bhi23);
+    _mm_storeu_pd(cbox->lo, clo01);
+    _mm_storeu_pd(cbox->lo + 2, clo23);
+    _mm_storeu_pd(cbox->hi, chi01);
+    _mm_storeu_pd(cbox->hi + 2, chi23);
+}
+#else
+RTRI__API void RTRI__FN(rtri__bvh_box_union)(RTRI__TYPE(rtri__bvh_box) *d, const RTRI__TYPE(rtri__bvh_box) *s)
+{
+    RTRI__FN(rtri__bvh_box_grow)(d->lo, d->hi, s->lo, s->hi);
+}
+
+RTRI__API void RTRI__FN(rtri__bvh_bin_prims)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
+                                         const RTRI__REAL *base, const RTRI__REAL *scale,
+                                         RTRI__TYPE(rtri__bvh_box) (*bins)[RTRI__BVH_BINS],
+                                         uint32_t (*count)[RTRI__BVH_BINS])
+{
+    size_t i;
+    int a;
+    for (i = 0; i < n; i++) {
+        unsigned char *keep = RTRI__CAST(unsigned char *, RTRI__CAST(void *, &p[i].bin));
+        for (a = 0; a < 3; a++) {
+            int k = RTRI__FN(rtri__bvh_bin)(RTRI__FN(rtri__bvh_centre)(p + i, a), base[a], scale[a]);
+            keep[a] = RTRI__CAST(unsigned char, k);
+            RTRI__FN(rtri__bvh_box_grow)(bins[a][k].lo, bins[a][k].hi, p[i].lo, p[i].hi);
+            count[a][k]++;
+        }
+    }
+}
+
+RTRI__API size_t RTRI__FN(rtri__bvh_partition)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n, int a, int bin,
+                                           RTRI__TYPE(rtri__bvh_box) *lc, RTRI__TYPE(rtri__bvh_box) *rc)
+{
+    size_t l = 0, r = n;
+    int j;
+    for (;;) {
+        RTRI__TYPE(rtri__bvh_prim) tmp;
+        RTRI__REAL c[3];
+        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + l, a) < bin) {
+            for (j = 0; j < 3; j++) c[j] = RTRI__FN(rtri__bvh_centre)(p + l, j);
+            RTRI__FN(rtri__bvh_box_grow)(lc->lo, lc->hi, c, c);
+            l++;
+        }
+        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + r - 1, a) >= bin) {
+            for (j = 0; j < 3; j++) c[j] = RTRI__FN(rtri__bvh_centre)(p + r - 1, j);
+            RTRI__FN(rtri__bvh_box_grow)(rc->lo, rc->hi, c, c);
+            r--;
+        }
+        if (l >= r) break;
+        tmp = p[l]; p[l] = p[r - 1]; p[r - 1] = tmp;
+    }
+    return l;
+}
+RTRI__API void RTRI__FN(rtri__bvh_prim_box)(const RTRI__TYPE(rtri__bvh_prim) *p, RTRI__TYPE(rtri__bvh_box) *b)
+{
+    int a;
+    for (a = 0; a < 3; a++) {
+        b->lo[a] = p->lo[a];
+        b->hi[a] = p->hi[a];
+    }
+    b->lo[3] = b->hi[3] = 0;
+}
+
+RTRI__API void RTRI__FN(rtri__bvh_fit_prims)(const RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
+                                         RTRI__TYPE(rtri__bvh_box) *box, RTRI__TYPE(rtri__bvh_box) *cbox)
+{
+    size_t i;
+    int a;
+    for (i = 0; i < n; i++) {
+        RTRI__REAL c[3];
+        for (a = 0; a < 3; a++) c[a] = RTRI__FN(rtri__bvh_centre)(p + i, a);
+        RTRI__FN(rtri__bvh_box_grow)(box->lo, box->hi, p[i].lo, p[i].hi);
+        RTRI__FN(rtri__bvh_box_grow)(cbox->lo, cbox->hi, c, c);
+    }
+}
+#endif
+
+/* range r's boxes and area from its prims */
+RTRI__API void RTRI__FN(rtri__bvh_range_fit)(const RTRI__TYPE(rtri__bvh_builder) *bld,
+                                         RTRI__TYPE(rtri__bvh_range) *r)
+{
+    RTRI__FN(rtri__bvh_box_clear)(&r->box);
+    RTRI__FN(rtri__bvh_box_clear)(&r->cbox);
+    RTRI__FN(rtri__bvh_fit_prims)(bld->prims + r->first, r->count, &r->box, &r->cbox);
+    r->area = RTRI__FN(rtri__bvh_area)(r->box.lo, r->box.hi);
+}
+
+/* prim p before prim q in the median split's order on axis a: by centre,
+   ties by input index, so the split does not depend on the order of equal
+   keys */
+RTRI__API int RTRI__FN(rtri__bvh_before)(const RTRI__TYPE(rtri__bvh_prim) *p,
+                                     const RTRI__TYPE(rtri__bvh_prim) *q, int a)
+{
+    RTRI__REAL cp = RTRI__FN(rtri__bvh_centre)(p, a), cq = RTRI__FN(rtri__bvh_centre)(q, a);
+    return cp < cq || (cp == cq && p->tri.u < q->tri.u);
+}
+
+/* The median split of range r (at least 2 prims) on its widest axis of
+   centres: quickselect, the lower half on the left. */
+RTRI__API void RTRI__FN(rtri__bvh_median)(RTRI__TYPE(rtri__bvh_builder) *bld,
+                                      const RTRI__TYPE(rtri__bvh_range) *r,
+                                      RTRI__TYPE(rtri__bvh_range) *lft,
+                                      RTRI__TYPE(rtri__bvh_range) *rgt)
+{
+    RTRI__TYPE(rtri__bvh_prim) *p = bld->prims + r->first, tmp;
+    size_t lo = 0, hi = r->count - 1, mid = r->count / 2;
+    int a = 0, j;
+    for (j = 1; j < 3; j++)
+        if (RTRI__TO_DOUBLE(r->cbox.hi[j]) - RTRI__TO_DOUBLE(r->cbox.lo[j]) >
+            RTRI__TO_DOUBLE(r->cbox.hi[a]) - RTRI__TO_DOUBLE(r->cbox.lo[a]))
+            a = j;
+    while (lo < hi) {
+        RTRI__TYPE(rtri__bvh_prim) pivot = p[(lo + hi) / 2];
+        size_t l = lo, h = hi;
+        while (l <= h) {
+            while (RTRI__FN(rtri__bvh_before)(p + l, &pivot, a)) l++;
+            while (RTRI__FN(rtri__bvh_before)(&pivot, p + h, a)) h--;
+            if (l <= h) {
+                tmp = p[l]; p[l] = p[h]; p[h] = tmp;
+                l++;
+                if (h == 0) break;
+                h--;
             }
-            if (mid <= r) hi = r;
-            else if (mid >= l) lo = l;
-            else break;
         }
-        return mid;
+        if (mid <= h) hi = h;
+        else if (mid >= l) lo = l;
+        else break;
     }
-    /* partition by the chosen bin boundary, stably (input order kept on
-       each side, so the result does not depend on anything but the input) */
-    {
-        double scale = RTRI__BVH_BINS / (RTRI__TO_DOUBLE(chi[best_axis]) - RTRI__TO_DOUBLE(clo[best_axis]));
-        size_t nl = 0, nr = 0;
-        RTRI__TYPE(rtri__bvh_prim) *right = bld->scratch;
-        for (i = 0; i < count; i++) {
-            int b = RTRI__CAST(int, (RTRI__TO_DOUBLE(p[i].centre[best_axis]) - RTRI__TO_DOUBLE(clo[best_axis])) * scale);
-            b = b < RTRI__BVH_BINS - 1 ? b : RTRI__BVH_BINS - 1;
-            if (b < best_bin) p[nl++] = p[i];
-            else right[nr++] = p[i];
-        }
-        memcpy(p + nl, right, nr * sizeof *p);
-        return nl;
-    }
+    lft->first = r->first;
+    lft->count = mid;
+    rgt->first = r->first + mid;
+    rgt->count = r->count - mid;
+    lft->depth = rgt->depth = r->depth + 1;
+    lft->leaf = rgt->leaf = 0;
+    RTRI__FN(rtri__bvh_range_fit)(bld, lft);
+    RTRI__FN(rtri__bvh_range_fit)(bld, rgt);
 }
 
-/* Builds the binary tree over prims [first, first + count) into bnodes,
-   returns the node's index. */
-RTRI__API size_t RTRI__FN(rtri__bvh_build_binary)(RTRI__TYPE(rtri__bvh_builder) *bld,
-                                              size_t first, size_t count, int depth)
+/* The SAH split of range r: the axis and bin boundary of least cost over
+   RTRI__BVH_BINS bins of the centres on each axis (all three binned in one
+   pass over the prims), then the prims partitioned in place by it.  In
+   units of one triangle test a leaf costs area * count, a split area *
+   RTRI__BVH_NODE_COST plus its sides' area * count.  Returns 1 with the two
+   sides, 0 when no split beats a leaf. */
+RTRI__API int RTRI__FN(rtri__bvh_sah)(RTRI__TYPE(rtri__bvh_builder) *bld,
+                                  const RTRI__TYPE(rtri__bvh_range) *r,
+                                  RTRI__TYPE(rtri__bvh_range) *lft,
+                                  RTRI__TYPE(rtri__bvh_range) *rgt)
 {
-    size_t id = bld->nbnodes++, i, nl;
-    RTRI__TYPE(rtri__bvh_bnode) *n = bld->bnodes + id;
-    double area;
-    RTRI__FN(rtri__bvh_box_empty)(n->lo, n->hi);
-    for (i = 0; i < count; i++)
-        RTRI__FN(rtri__bvh_box_grow)(n->lo, n->hi, bld->prims[first + i].lo,
-                                    bld->prims[first + i].hi);
-    n->first = first;
-    n->count = count;
-    n->left = n->right = 0;
-    if (count <= 1) {
-        bld->nleaves++;
-        return id;
-    }
-    area = RTRI__FN(rtri__bvh_area)(n->lo, n->hi);
-    /* SAH in units of one triangle test: a leaf costs area * count, a
-       split area * RTRI__BVH_NODE_COST plus its children's area * count */
-    nl = RTRI__FN(rtri__bvh_split)(bld, first, count,
-                                   count <= RTRI__BVH_LANES ? area * RTRI__CAST(double, count) : HUGE_VAL,
-                                   area * RTRI__BVH_NODE_COST, depth >= RTRI__BVH_SAH_DEPTH);
-    if (!nl) {
-        if (count <= RTRI__BVH_LANES) {
-            bld->nleaves++;
-            return id;
+    RTRI__TYPE(rtri__bvh_box) bins[3][RTRI__BVH_BINS];
+    uint32_t bn[3][RTRI__BVH_BINS];
+    RTRI__REAL base[4] = {0, 0, 0, 0}, scale[4] = {0, 0, 0, 0};
+    double best_cost = (r->count <= RTRI__BVH_LANES ? r->area * RTRI__CAST(double, r->count) : HUGE_VAL) -
+                       r->area * RTRI__BVH_NODE_COST;
+    size_t nl;
+    int best_axis = -1, best_bin = 0, a, b;
+    for (a = 0; a < 3; a++) {
+        base[a] = r->cbox.lo[a];
+        /* all centres in one plane (or a span that overflows): every prim
+           in bin 0, the axis skipped */
+        scale[a] = r->cbox.hi[a] > r->cbox.lo[a] ? RTRI__BVH_BINS / (r->cbox.hi[a] - r->cbox.lo[a]) : 0;
+        for (b = 0; b < RTRI__BVH_BINS; b++) {
+            RTRI__FN(rtri__bvh_box_clear)(&bins[a][b]);
+            bn[a][b] = 0;
         }
-        nl = RTRI__FN(rtri__bvh_split)(bld, first, count, HUGE_VAL, 0, 1);
     }
-    n->count = 0;
-    {
-        size_t l = RTRI__FN(rtri__bvh_build_binary)(bld, first, nl, depth + 1);
-        size_t r = RTRI__FN(rtri__bvh_build_binary)(bld, first + nl, count - nl, depth + 1);
-        n = bld->bnodes + id;
-        n->left = l;
-        n->right = r;
+    RTRI__FN(rtri__bvh_bin_prims)(bld->prims + r->first, r->count, base, scale, bins, bn);
+    for (a = 0; a < 3; a++) {
+        RTRI__TYPE(rtri__bvh_box) s;
+        double right_area[RTRI__BVH_BINS], area = 0;
+        size_t right_n[RTRI__BVH_BINS], n;
+        if (!(scale[a] > 0)) continue;
+        /* sweep from the right: area and count right of each boundary */
+        RTRI__FN(rtri__bvh_box_clear)(&s);
+        n = 0;
+        for (b = RTRI__BVH_BINS - 1; b > 0; b--) {
+            if (bn[a][b]) {
+                RTRI__FN(rtri__bvh_box_union)(&s, &bins[a][b]);
+                n += bn[a][b];
+                area = RTRI__FN(rtri__bvh_area)(s.lo, s.hi);
+            }
+            right_area[b] = area;
+            right_n[b] = n;
+        }
+        /* sweep from the left; boundary b splits bins < b from >= b */
+        RTRI__FN(rtri__bvh_box_clear)(&s);
+        n = 0;
+        for (b = 1; b < RTRI__BVH_BINS; b++) {
+            double cost;
+            if (bn[a][b - 1]) {
+                RTRI__FN(rtri__bvh_box_union)(&s, &bins[a][b - 1]);
+                n += bn[a][b - 1];
+                area = RTRI__FN(rtri__bvh_area)(s.lo, s.hi);
+            }
+            if (!n || !right_n[b]) continue;
+            cost = area * RTRI__CAST(double, n) + right_area[b] * RTRI__CAST(double, right_n[b]);
+            if (cost < best_cost) {
+                best_cost = cost;
+                best_axis = a;
+                best_bin = b;
+            }
+        }
     }
-    return id;
+    if (best_axis < 0) return 0;
+    RTRI__FN(rtri__bvh_box_clear)(&lft->cbox);
+    RTRI__FN(rtri__bvh_box_clear)(&rgt->cbox);
+    nl = RTRI__FN(rtri__bvh_partition)(bld->prims + r->first, r->count, best_axis, best_bin,
+                                      &lft->cbox, &rgt->cbox);
+    RTRI__FN(rtri__bvh_box_clear)(&lft->box);
+    RTRI__FN(rtri__bvh_box_clear)(&rgt->box);
+    for (b = 0; b < RTRI__BVH_BINS; b++)
+        RTRI__FN(rtri__bvh_box_union)(b < best_bin ? &lft->box : &rgt->box, &bins[best_axis][b]);
+    lft->area = RTRI__FN(rtri__bvh_area)(lft->box.lo, lft->box.hi);
+    rgt->area = RTRI__FN(rtri__bvh_area)(rgt->box.lo, rgt->box.hi);
+    lft->first = r->first;
+    lft->count = nl;
+    rgt->first = r->first + nl;
+    rgt->count = r->count - nl;
+    lft->depth = rgt->depth = r->depth + 1;
+    lft->leaf = rgt->leaf = 0;
+    return 1;
 }
 
-/* Turns binary node b into the wide node at index w of bvh->nodes: opens the
-   inner child of largest area until eight children or only leaves remain. */
-RTRI__API void RTRI__FN(rtri__bvh_collapse)(RTRI__TYPE(rtri__bvh_builder) *bld,
-                                        RTRI__TYPE(rtri_bvh) *bvh, size_t b, size_t w)
+/* The SAH split of a small range (at most RTRI__BVH_SMALL prims) over every
+   boundary between its prims sorted by centre on each axis (ties by input
+   index), instead of over bins: exact where binning costs most per prim
+   (the bins' setup and sweeps outweigh a few prims).  Axes on which all
+   centres are equal are skipped, as the binned split skips them.  Same
+   cost model and result as rtri__bvh_sah. */
+RTRI__API int RTRI__FN(rtri__bvh_sah_small)(RTRI__TYPE(rtri__bvh_builder) *bld,
+                                        const RTRI__TYPE(rtri__bvh_range) *r,
+                                        RTRI__TYPE(rtri__bvh_range) *lft,
+                                        RTRI__TYPE(rtri__bvh_range) *rgt)
 {
-    size_t kids[RTRI__BVH_WIDTH];
-    int nk = 0, k, a;
+    RTRI__TYPE(rtri__bvh_prim) *p = bld->prims + r->first, tmp[RTRI__BVH_SMALL];
+    RTRI__TYPE(rtri__bvh_box) box[RTRI__BVH_SMALL], s;
+    RTRI__REAL key[RTRI__BVH_SMALL];
+    unsigned char order[3][RTRI__BVH_SMALL];
+    double right_area[RTRI__BVH_SMALL];
+    double best_cost = (r->count <= RTRI__BVH_LANES ? r->area * RTRI__CAST(double, r->count) : HUGE_VAL) -
+                       r->area * RTRI__BVH_NODE_COST;
+    int n = RTRI__CAST(int, r->count), best_axis = -1, best_k = 0, a, i, j;
+    /* no split beats a leaf when a node costs as much as its triangles
+       (the sides' costs are not negative) */
+    if (RTRI__CAST(double, r->count) <= RTRI__BVH_NODE_COST) return 0;
+    for (i = 0; i < n; i++) RTRI__FN(rtri__bvh_prim_box)(p + i, box + i);
+    for (a = 0; a < 3; a++) {
+        unsigned char *o = order[a];
+        if (!(r->cbox.hi[a] > r->cbox.lo[a])) continue;
+        /* insertion sort of the prims by (centre, input index) */
+        for (i = 0; i < n; i++) {
+            RTRI__REAL c = RTRI__FN(rtri__bvh_centre)(p + i, a);
+            for (j = i; j > 0 && (key[j - 1] > c || (key[j - 1] == c && p[o[j - 1]].tri.u > p[i].tri.u)); j--) {
+                key[j] = key[j - 1];
+                o[j] = o[j - 1];
+            }
+            key[j] = c;
+            o[j] = RTRI__CAST(unsigned char, i);
+        }
+        /* sweep from the right: area right of each boundary k (prims >= k) */
+        s = box[o[n - 1]];
+        for (i = n - 1; i > 0; i--) {
+            if (i < n - 1) RTRI__FN(rtri__bvh_box_union)(&s, box + o[i]);
+            right_area[i] = RTRI__FN(rtri__bvh_area)(s.lo, s.hi);
+        }
+        s = box[o[0]];
+        for (i = 1; i < n; i++) {
+            double cost;
+            if (i > 1) RTRI__FN(rtri__bvh_box_union)(&s, box + o[i - 1]);
+            cost = RTRI__FN(rtri__bvh_area)(s.lo, s.hi) * i + right_area[i] * (n - i);
+            if (cost < best_cost) {
+                best_cost = cost;
+                best_axis = a;
+                best_k = i;
+            }
+        }
+    }
+    if (best_axis < 0) return 0;
+    for (i = 0; i < n; i++) tmp[i] = p[order[best_axis][i]];
+    memcpy(p, tmp, RTRI__CAST(size_t, n) * sizeof *p);
+    lft->first = r->first;
+    lft->count = RTRI__CAST(size_t, best_k);
+    rgt->first = r->first + lft->count;
+    rgt->count = r->count - lft->count;
+    lft->depth = rgt->depth = r->depth + 1;
+    lft->leaf = rgt->leaf = 0;
+    RTRI__FN(rtri__bvh_range_fit)(bld, lft);
+    RTRI__FN(rtri__bvh_range_fit)(bld, rgt);
+    return 1;
+}
+
+/* Splits range r in two (1) or keeps it a leaf (0): the SAH's choice; a
+   median split where the SAH finds none for more prims than a leaf holds,
+   and always past RTRI__BVH_SAH_DEPTH, so the tree's depth is bounded. */
+RTRI__API int RTRI__FN(rtri__bvh_split)(RTRI__TYPE(rtri__bvh_builder) *bld,
+                                    const RTRI__TYPE(rtri__bvh_range) *r,
+                                    RTRI__TYPE(rtri__bvh_range) *lft,
+                                    RTRI__TYPE(rtri__bvh_range) *rgt)
+{
+    if (r->count <= 1) return 0;
+    if (r->depth < RTRI__BVH_SAH_DEPTH) {
+        if (r->count <= RTRI__BVH_SMALL ? RTRI__FN(rtri__bvh_sah_small)(bld, r, lft, rgt)
+                                        : RTRI__FN(rtri__bvh_sah)(bld, r, lft, rgt))
+            return 1;
+        if (r->count <= RTRI__BVH_LANES) return 0;
+    }
+    RTRI__FN(rtri__bvh_median)(bld, r, lft, rgt);
+    return 1;
+}
+
+/* a new wide node's index, the array doubled when full; 0 when RTRI_MALLOC
+   fails (never a new node's index: the root is 0) */
+RTRI__API size_t RTRI__FN(rtri__bvh_new_node)(RTRI__TYPE(rtri__bvh_builder) *bld)
+{
+    if (bld->nwide == bld->wide_cap) {
+        size_t cap = 2 * bld->wide_cap;
+        RTRI__TYPE(rtri__bvh_node) *w;
+        if (cap > ~RTRI__CAST(size_t, 0) / sizeof *w) return 0;
+        w = RTRI__CAST(RTRI__TYPE(rtri__bvh_node) *, RTRI_MALLOC(cap * sizeof *w));
+        if (!w) return 0;
+        memcpy(w, bld->wide, bld->nwide * sizeof *w);
+        RTRI_FREE(bld->wide);
+        bld->wide = w;
+        bld->wide_cap = cap;
+    }
+    return bld->nwide++;
+}
+
+/* Makes wide node w over the n (1 or 2) ranges given: opens the child of
+   largest area that is not a leaf until eight children or only leaves
+   remain (the ranges split as they are opened), then numbers the children
+   in slot order, recursing into each inner one: the leaves and nodes lie in
+   depth-first order.  0 when RTRI_MALLOC fails. */
+RTRI__API int RTRI__FN(rtri__bvh_build_wide)(RTRI__TYPE(rtri__bvh_builder) *bld,
+                                         const RTRI__TYPE(rtri__bvh_range) *in, int n, size_t w)
+{
+    RTRI__TYPE(rtri__bvh_range) kids[RTRI__BVH_WIDTH], sides[2];
     RTRI__TYPE(rtri__bvh_node) *node;
-    const RTRI__TYPE(rtri__bvh_bnode) *bn = bld->bnodes;
-    if (bn[b].count) {
-        kids[nk++] = b; /* a leaf as the root */
-    } else {
-        kids[nk++] = bn[b].left;
-        kids[nk++] = bn[b].right;
-    }
+    int nk = n, k, a;
+    for (k = 0; k < n; k++) kids[k] = in[k];
     while (nk < RTRI__BVH_WIDTH) {
         int open = -1;
         double best = -1;
-        for (k = 0; k < nk; k++) {
-            const RTRI__TYPE(rtri__bvh_bnode) *c = bn + kids[k];
-            double area = RTRI__FN(rtri__bvh_area)(c->lo, c->hi);
-            if (!c->count && area > best) {
-                best = area;
+        for (k = 0; k < nk; k++)
+            if (!kids[k].leaf && kids[k].area > best) {
+                best = kids[k].area;
                 open = k;
             }
-        }
         if (open < 0) break;
-        {
-            size_t o = kids[open];
-            kids[open] = bn[o].left;
-            kids[nk++] = bn[o].right;
+        if (!RTRI__FN(rtri__bvh_split)(bld, kids + open, sides, sides + 1)) {
+            kids[open].leaf = 1;
+            continue;
         }
+        kids[open] = sides[0];
+        kids[nk++] = sides[1];
     }
     node = bld->wide + w;
     for (k = 0; k < RTRI__BVH_WIDTH; k++) {
         for (a = 0; a < 3; a++) {
-            node->bounds[2 * a][k] = RTRI__REAL_INF;
-            node->bounds[2 * a + 1][k] = -RTRI__REAL_INF;
+            node->bounds[2 * a][k] = k < nk ? kids[k].box.lo[a] : RTRI__REAL_INF;
+            node->bounds[2 * a + 1][k] = k < nk ? kids[k].box.hi[a] : -RTRI__REAL_INF;
         }
         node->child[k] = 0;
     }
     memset(node->pad, 0, sizeof node->pad);
     node->used = (1u << nk) - 1u;
     node->reach = 0;
+    for (k = 0; k < nk; k++)
+        for (a = 0; a < 3; a++)
+            node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(kids[k].box.lo[a]), RTRI__FN(rtri__bvh_abs)(kids[k].box.hi[a])));
     for (k = 0; k < nk; k++) {
-        const RTRI__TYPE(rtri__bvh_bnode) *c = bn + kids[k];
-        for (a = 0; a < 3; a++) {
-            node->bounds[2 * a][k] = c->lo[a];
-            node->bounds[2 * a + 1][k] = c->hi[a];
-            node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(c->lo[a]), RTRI__FN(rtri__bvh_abs)(c->hi[a])));
-        }
-        if (c->count) {
-            size_t leaf = bvh->nleaves++;
-            bld->leaf_of[leaf] = kids[k];
+        const RTRI__TYPE(rtri__bvh_range) *c = kids + k;
+        if (!c->leaf && RTRI__FN(rtri__bvh_split)(bld, c, sides, sides + 1)) {
+            size_t child = RTRI__FN(rtri__bvh_new_node)(bld);
+            if (!child) return 0;
+            bld->wide[w].child[k] = child & 0xFFFFFFFFu; /* (the array may have moved) */
+            if (!RTRI__FN(rtri__bvh_build_wide)(bld, sides, 2, child)) return 0;
+        } else {
+            size_t leaf = bld->nleaves++;
+            bld->leaf[leaf].first = c->first & 0xFFFFFFFFu;
+            bld->leaf[leaf].count = c->count & 0xFFFFFFFFu;
             /* (masked to 32 bits: the counts fit, see RTRI__BVH_MAX_TRIS; a cast
                would be "useless" to g++ where size_t is 32 bits) */
-            node->child[k] = RTRI__BVH_LEAF | (((leaf << 3) | (c->count - 1)) & 0xFFFFFFFFu);
-        } else {
-            size_t child = bvh->nnodes++;
-            node->child[k] = child & 0xFFFFFFFFu;
-            RTRI__FN(rtri__bvh_collapse)(bld, bvh, kids[k], child);
+            bld->wide[w].child[k] = RTRI__BVH_LEAF | (((leaf << 3) | (c->count - 1)) & 0xFFFFFFFFu);
         }
     }
+    return 1;
 }
 
 RTRI__API void RTRI__FN(rtri_bvh_free)(RTRI__TYPE(rtri_bvh) *bvh)
@@ -3463,6 +3950,7 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
     size_t is = istride ? istride : 3 * sizeof(unsigned);
     size_t i, kept = 0, off_verts, off_index, total;
     RTRI__TYPE(rtri__bvh_builder) bld;
+    RTRI__TYPE(rtri__bvh_range) root;
     unsigned char *base;
     (void)options;
     if (!bvh) return RTRI_BVH_EARG;
@@ -3483,28 +3971,27 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
         }
     }
     if (!ntris) return RTRI_BVH_OK;
-    /* build memory: prims and the partition scratch, binary nodes, the wide
-       nodes (at most one per binary inner node, and the root) and the leaf
-       map, in one block */
-    {
-        size_t per = 2 * sizeof(RTRI__TYPE(rtri__bvh_prim)) +
-                     2 * sizeof(RTRI__TYPE(rtri__bvh_bnode)) +
-                     sizeof(RTRI__TYPE(rtri__bvh_node)) + sizeof(size_t);
-        unsigned char *tmp;
-        if (ntris > (~RTRI__CAST(size_t, 0) - 64) / per) return RTRI_BVH_EARG;
-        tmp = RTRI__CAST(unsigned char *, RTRI_MALLOC(ntris * per + 64));
-        if (!tmp) return RTRI_BVH_ENOMEM;
-        bld.wide = RTRI__CAST(RTRI__TYPE(rtri__bvh_node) *, RTRI__CAST(void *, tmp));
-        bld.prims = RTRI__CAST(RTRI__TYPE(rtri__bvh_prim) *, RTRI__CAST(void *, bld.wide + ntris));
-        bld.scratch = bld.prims + ntris;
-        bld.bnodes = RTRI__CAST(RTRI__TYPE(rtri__bvh_bnode) *, RTRI__CAST(void *, bld.scratch + ntris));
-        bld.leaf_of = RTRI__CAST(size_t *, RTRI__CAST(void *, bld.bnodes + 2 * ntris));
+    /* build memory: the prims and the leaf records in one block (the sizes
+       fit: ntris < 2^28), the wide nodes in an array that doubles, starting
+       at about twice what meshes need */
+    bld.prims = RTRI__CAST(RTRI__TYPE(rtri__bvh_prim) *,
+                           RTRI_MALLOC(ntris * (sizeof *bld.prims + sizeof *bld.leaf)));
+    if (!bld.prims) return RTRI_BVH_ENOMEM;
+    bld.leaf = RTRI__CAST(RTRI__TYPE(rtri__bvh_leafrec) *, RTRI__CAST(void *, bld.prims + ntris));
+    bld.wide_cap = ntris / 5 + 1;
+    bld.wide = RTRI__CAST(RTRI__TYPE(rtri__bvh_node) *, RTRI_MALLOC(bld.wide_cap * sizeof *bld.wide));
+    if (!bld.wide) {
+        RTRI_FREE(bld.prims);
+        return RTRI_BVH_ENOMEM;
     }
-    bld.nbnodes = 0;
+    bld.nwide = 1; /* the root */
     bld.nleaves = 0;
+    RTRI__FN(rtri__bvh_box_clear)(&root.box);
+    RTRI__FN(rtri__bvh_box_clear)(&root.cbox);
     for (i = 0; i < ntris; i++) {
         const RTRI__REAL *v[3];
         RTRI__TYPE(rtri__bvh_prim) *p = bld.prims + kept;
+        RTRI__REAL c[3];
         int a, k;
         for (k = 0; k < 3; k++)
             v[k] = RTRI__FN(rtri__bvh_vertex)(verts, vs, RTRI__FN(rtri__bvh_corner)(idx, is, i, k));
@@ -3519,22 +4006,37 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
             lo = v[2][a] < lo ? v[2][a] : lo; hi = v[2][a] > hi ? v[2][a] : hi;
             p->lo[a] = lo;
             p->hi[a] = hi;
-            p->centre[a] = RTRI__TO_REAL(0.5 * (RTRI__TO_DOUBLE(lo) + RTRI__TO_DOUBLE(hi)));
         }
-        p->tri = i;
+        p->tri.r = 0;
+        p->tri.u = i & 0xFFFFFFFFu;
+        p->bin.r = 0;
+        for (a = 0; a < 3; a++) c[a] = RTRI__FN(rtri__bvh_centre)(p, a);
+        RTRI__FN(rtri__bvh_box_grow)(root.box.lo, root.box.hi, p->lo, p->hi);
+        RTRI__FN(rtri__bvh_box_grow)(root.cbox.lo, root.cbox.hi, c, c);
         kept++;
     }
     bvh->ntris = kept;
     if (kept) {
-        RTRI__FN(rtri__bvh_build_binary)(&bld, 0, kept, 0);
-        bvh->nnodes = 1;
-        RTRI__FN(rtri__bvh_collapse)(&bld, bvh, 0, 0);
+        root.area = RTRI__FN(rtri__bvh_area)(root.box.lo, root.box.hi);
+        root.first = 0;
+        root.count = kept;
+        root.depth = 0;
+        root.leaf = 0;
+        if (!RTRI__FN(rtri__bvh_build_wide)(&bld, &root, 1, 0)) {
+            RTRI_FREE(bld.wide);
+            RTRI_FREE(bld.prims);
+            memset(bvh, 0, sizeof *bvh);
+            return RTRI_BVH_ENOMEM;
+        }
+        bvh->nnodes = bld.nwide;
+        bvh->nleaves = bld.nleaves;
         off_verts = rtri__bvh_align64(bvh->nnodes * sizeof(RTRI__TYPE(rtri__bvh_node)));
         off_index = rtri__bvh_align64(off_verts + bvh->nleaves * sizeof(RTRI__TYPE(rtri__bvh_leaf)));
         total = off_index + bvh->nleaves * RTRI__BVH_LANES * sizeof(size_t) + 63;
         bvh->alloc = RTRI_MALLOC(total);
         if (!bvh->alloc) {
             RTRI_FREE(bld.wide);
+            RTRI_FREE(bld.prims);
             memset(bvh, 0, sizeof *bvh);
             return RTRI_BVH_ENOMEM;
         }
@@ -3544,25 +4046,25 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
         bvh->leaves = RTRI__CAST(RTRI__TYPE(rtri__bvh_leaf) *, RTRI__CAST(void *, base + off_verts));
         bvh->index = RTRI__CAST(size_t *, RTRI__CAST(void *, base + off_index));
         memcpy(bvh->nodes, bld.wide, bvh->nnodes * sizeof *bvh->nodes);
-        memset(bvh->leaves, 0, bvh->nleaves * sizeof *bvh->leaves);
         for (i = 0; i < bvh->nleaves; i++) {
-            const RTRI__TYPE(rtri__bvh_bnode) *b = bld.bnodes + bld.leaf_of[i];
+            const RTRI__TYPE(rtri__bvh_leafrec) *b = bld.leaf + i;
+            RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + i;
             size_t lane;
             for (lane = 0; lane < RTRI__BVH_LANES; lane++) {
-                size_t t = lane < b->count ? bld.prims[b->first + lane].tri : 0;
+                size_t t = lane < b->count ? bld.prims[b->first + lane].tri.u : 0;
                 int k, a;
                 bvh->index[i * RTRI__BVH_LANES + lane] = t;
-                if (lane >= b->count) continue;
                 for (k = 0; k < 3; k++) {
-                    const RTRI__REAL *v = RTRI__FN(rtri__bvh_vertex)(
-                        verts, vs, RTRI__FN(rtri__bvh_corner)(idx, is, t, k));
-                    for (a = 0; a < 3; a++) bvh->leaves[i].v[3 * k + a][lane] = v[a];
+                    const RTRI__REAL *v = lane < b->count
+                        ? RTRI__FN(rtri__bvh_vertex)(verts, vs, RTRI__FN(rtri__bvh_corner)(idx, is, t, k)) : 0;
+                    for (a = 0; a < 3; a++) leaf->v[3 * k + a][lane] = v ? v[a] : 0;
                 }
             }
         }
         bvh->bytes = total;
     }
     RTRI_FREE(bld.wide);
+    RTRI_FREE(bld.prims);
     return RTRI_BVH_OK;
 }
 
