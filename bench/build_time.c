@@ -23,6 +23,16 @@
 #ifndef BT_NO_EMBREE
 #include <embree3/rtcore.h>
 #endif
+#include "bench.h"
+#include "rays.h"
+
+void *rb_alloc(size_t n, size_t size);
+void *rb_alloc(size_t n, size_t size)
+{
+    void *p = calloc(n ? n : 1, size ? size : 1);
+    if (!p) { fprintf(stderr, "out of memory\n"); exit(2); }
+    return p;
+}
 
 #ifdef BT_BASE
 void *base_build_f(const float *v, size_t nv, const unsigned *t, size_t nt);
@@ -44,6 +54,26 @@ static BT_NOINLINE int bt_build_f(rtri_bvhf *b, const float *v, size_t nv, const
 static BT_NOINLINE int bt_build_d(rtri_bvhd *b, const double *v, size_t nv, const unsigned *t, size_t nt)
 {
     return rtri_bvh_build_d(b, v, nv, 0, t, 0, nt, 0);
+}
+/* traces rays [0, n) of a set with the float BVH; returns the number of hits */
+static BT_NOINLINE size_t bt_trace_f(const rtri_bvhf *b, const rb_rayset *s, rb_bvh_hit *out)
+{
+    size_t r, nh = 0;
+    for (r = 0; r < s->n; r++) {
+        const float *q = s->rf + 6 * r;
+        rtri_rayf ray = rtri_ray_f(rtri_vec3_f(q[0], q[1], q[2]), rtri_vec3_f(q[3], q[4], q[5]));
+        rtri_hitf h;
+        size_t idx;
+        ray.tmin = (float)s->tmin[r];
+        ray.tmax = s->tmax[r] < HUGE_VAL ? (float)s->tmax[r] : HUGE_VALF;
+        out[r].prim = RB_MISS;
+        if (rtri_bvh_intersect_f(b, &ray, s->any ? RTRI_ANY_HIT : 0u, &h, &idx)) {
+            out[r].prim = (uint32_t)idx;
+            out[r].t = h.t;
+            nh++;
+        }
+    }
+    return nh;
 }
 static double now(void)
 {
@@ -68,7 +98,7 @@ static double vmax(const double *v, int n) { double m = v[0]; int i; for (i = 1;
 
 int main(int argc, char **argv)
 {
-    int reps = 7, dof = 1, dod = 1, ai;
+    int reps = 7, dof = 1, dod = 1, ai, trace = 0;
 #ifndef BT_NO_EMBREE
     RTCDevice dev = rtcNewDevice("threads=1");
 #endif
@@ -79,6 +109,7 @@ int main(int argc, char **argv)
         size_t i, nv;
         int r, ok;
         if (!strcmp(argv[ai], "--reps") && ai + 1 < argc) { reps = atoi(argv[++ai]); if (reps < 1 || reps > 256) reps = 7; continue; }
+        if (!strcmp(argv[ai], "--trace") && ai + 1 < argc) { trace = atoi(argv[++ai]); continue; }
         if (!strcmp(argv[ai], "--only") && ai + 1 < argc) { ai++; dof = strchr(argv[ai], 'f') != NULL; dod = strchr(argv[ai], 'd') != NULL; continue; }
         memset(&m, 0, sizeof m);
         if (!strncmp(argv[ai], "gen:noisy", 9))
@@ -91,6 +122,42 @@ int main(int argc, char **argv)
         vpad = (float *)malloc((3 * nv + 4) * sizeof *vpad);
         vd = (double *)malloc(3 * nv * sizeof *vd);
         for (i = 0; i < 3 * nv; i++) { vf[i] = vpad[i] = (float)m.pos[i]; vd[i] = (double)vf[i]; }
+        if (trace > 0) {
+            /* the bench's three ray sets, R x R each, traced by the float BVH */
+            rb_mesh_view view;
+            rb_rayset sets[3];
+            rb_bvh_hit *hit;
+            rtri_bvhf bf;
+            double ts[3][256];
+            int k;
+            (void)rb_rays_leak;
+            memset(&view, 0, sizeof view);
+            view.v = vf; view.nverts = nv; view.tri = m.tri; view.ntris = m.ntris;
+            if (!rb_rays_view(&view) || bt_build_f(&bf, vf, nv, m.tri, m.ntris)) return 1;
+            rb_rays_primary(&view, trace, &sets[0]);
+            hit = (rb_bvh_hit *)rb_alloc(sets[0].n, sizeof *hit);
+            bt_trace_f(&bf, &sets[0], hit);
+            rb_rays_bounce(&view, &sets[0], hit, trace, 1, &sets[1], &sets[2]);
+            for (r = 0; r < reps; r++)
+                for (k = 0; k < 3; k++) {
+                    double t0 = now();
+                    bt_trace_f(&bf, &sets[k], hit);
+                    ts[k][r] = (now() - t0) * 1e9 / (double)sets[k].n;
+                }
+            for (k = 0; k < 3; k++) {
+                unsigned long long sum = 0;
+                size_t j, nh = bt_trace_f(&bf, &sets[k], hit);
+                for (j = 0; j < sets[k].n; j++) sum = sum * 31 + hit[j].prim;
+                printf("%-40s trace %-8s %8.1f ns/ray  %zu hits  checksum %016llx\n", argv[ai], sets[k].name,
+                       median(ts[k], reps), nh, sum);
+                rb_rays_free(&sets[k]);
+            }
+            free(hit);
+            rtri_bvh_free_f(&bf);
+            free(vf); free(vpad); free(vd);
+            rtri_mesh_free(&m);
+            continue;
+        }
         for (r = 0; r < reps; r++) {
             rtri_bvhf bf;
             rtri_bvhd bd;

@@ -1359,7 +1359,7 @@ RTRI__API int rtri_mesh_check(const unsigned *idx, size_t istride, size_t ntris,
 #define RTRI__BVH_NODE_COST 3.0
 #define RTRI__BVH_BINS 16 /* SAH bins per axis */
 /* ranges of at most this many prims get the exact SAH sweep */
-#define RTRI__BVH_SMALL 16
+#define RTRI__BVH_SMALL 8
 /* the build's loops over triangles on a box's lanes at once: SSE2 on x86 */
 #if !defined(RTRI_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64))
 #include <emmintrin.h>
@@ -3274,11 +3274,11 @@ RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_centre)(const RTRI__TYPE(rtri__bvh_prim)
    clamped, so a centre that rounds outside the range, and a NaN from
    0 * inf (an axis thinner than a bin's reciprocal overflows), still have
    one.  The SSE2 forms compute the same: max(x, 0) is x > 0 ? x : 0. */
-RTRI__API int RTRI__FN(rtri__bvh_bin)(RTRI__REAL c, RTRI__REAL base, RTRI__REAL scale)
+RTRI__API int RTRI__FN(rtri__bvh_bin)(RTRI__REAL c, RTRI__REAL base, RTRI__REAL scale, RTRI__REAL top)
 {
     RTRI__REAL x = (c - base) * scale;
     x = x > 0 ? x : 0;
-    x = x < RTRI__TO_REAL(RTRI__BVH_BINS - 1) ? x : RTRI__TO_REAL(RTRI__BVH_BINS - 1);
+    x = x < top ? x : top;
     return RTRI__CAST(int, x);
 }
 
@@ -3302,17 +3302,17 @@ RTRI__API void RTRI__FN(rtri__bvh_box_union)(RTRI__TYPE(rtri__bvh_box) *d, const
 }
 
 /* Bins prims p[0, n): on axis a the bin of the centre, (c - base[a]) *
-   scale[a] clamped (rtri__bvh_bin), is kept in the prim, bins[a][k] grows
+   scale[a] clamped to [0, nbins - 1] (rtri__bvh_bin), is kept in the prim, bins[a][k] grows
    by the prim's box and count[a][k] counts it. */
 RTRI__API void RTRI__FN(rtri__bvh_bin_prims)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
-                                         const RTRI__REAL *base, const RTRI__REAL *scale,
+                                         const RTRI__REAL *base, const RTRI__REAL *scale, int nbins,
                                          RTRI__TYPE(rtri__bvh_box) (*bins)[RTRI__BVH_BINS],
                                          uint32_t (*count)[RTRI__BVH_BINS])
 {
     /* lane 3 (the index and the bins) masked off: no arithmetic on them */
     const __m128 keep = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
     const __m128 half = _mm_set1_ps(0.5f), zero = _mm_setzero_ps();
-    const __m128 top = _mm_set1_ps(RTRI__BVH_BINS - 1);
+    const __m128 top = _mm_set1_ps(RTRI__CAST(float, nbins - 1));
     const __m128 vb = _mm_and_ps(_mm_loadu_ps(base), keep), vs = _mm_and_ps(_mm_loadu_ps(scale), keep);
     size_t i;
     for (i = 0; i < n; i++) {
@@ -3428,13 +3428,13 @@ RTRI__API void RTRI__FN(rtri__bvh_box_grow2)(RTRI__TYPE(rtri__bvh_box) *q, __m12
 }
 
 RTRI__API void RTRI__FN(rtri__bvh_bin_prims)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
-                                         const RTRI__REAL *base, const RTRI__REAL *scale,
+                                         const RTRI__REAL *base, const RTRI__REAL *scale, int nbins,
                                          RTRI__TYPE(rtri__bvh_box) (*bins)[RTRI__BVH_BINS],
                                          uint32_t (*count)[RTRI__BVH_BINS])
 {
     const __m128d keep = _mm_castsi128_pd(_mm_set_epi32(0, 0, -1, -1));
     const __m128d half = _mm_set1_pd(0.5), zero = _mm_setzero_pd();
-    const __m128d top = _mm_set1_pd(RTRI__BVH_BINS - 1);
+    const __m128d top = _mm_set1_pd(nbins - 1);
     const __m128d b01 = _mm_loadu_pd(base), b23 = _mm_and_pd(_mm_loadu_pd(base + 2), keep);
     const __m128d s01 = _mm_loadu_pd(scale), s23 = _mm_and_pd(_mm_loadu_pd(scale + 2), keep);
     size_t i;
@@ -3555,7 +3555,7 @@ RTRI__API void RTRI__FN(rtri__bvh_box_union)(RTRI__TYPE(rtri__bvh_box) *d, const
 }
 
 RTRI__API void RTRI__FN(rtri__bvh_bin_prims)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
-                                         const RTRI__REAL *base, const RTRI__REAL *scale,
+                                         const RTRI__REAL *base, const RTRI__REAL *scale, int nbins,
                                          RTRI__TYPE(rtri__bvh_box) (*bins)[RTRI__BVH_BINS],
                                          uint32_t (*count)[RTRI__BVH_BINS])
 {
@@ -3564,7 +3564,8 @@ RTRI__API void RTRI__FN(rtri__bvh_bin_prims)(RTRI__TYPE(rtri__bvh_prim) *p, size
     for (i = 0; i < n; i++) {
         unsigned char *keep = RTRI__CAST(unsigned char *, RTRI__CAST(void *, &p[i].bin));
         for (a = 0; a < 3; a++) {
-            int k = RTRI__FN(rtri__bvh_bin)(RTRI__FN(rtri__bvh_centre)(p + i, a), base[a], scale[a]);
+            int k = RTRI__FN(rtri__bvh_bin)(RTRI__FN(rtri__bvh_centre)(p + i, a), base[a], scale[a],
+                                            RTRI__TO_REAL(nbins - 1));
             keep[a] = RTRI__CAST(unsigned char, k);
             RTRI__FN(rtri__bvh_box_grow)(bins[a][k].lo, bins[a][k].hi, p[i].lo, p[i].hi);
             count[a][k]++;
@@ -3681,8 +3682,10 @@ RTRI__API void RTRI__FN(rtri__bvh_median)(RTRI__TYPE(rtri__bvh_builder) *bld,
 }
 
 /* The SAH split of range r: the axis and bin boundary of least cost over
-   RTRI__BVH_BINS bins of the centres on each axis (all three binned in one
-   pass over the prims), then the prims partitioned in place by it.  In
+   bins of the centres on each axis (all three binned in one pass over the
+   prims), then the prims partitioned in place by it.  RTRI__BVH_BINS bins
+   from 64 prims, half as many below: the bins' setup and sweeps cost per
+   node, and the trees change little (docs/bvh.md).  In
    units of one triangle test a leaf costs area * count, a split area *
    RTRI__BVH_NODE_COST plus its sides' area * count.  Returns 1 with the two
    sides, 0 when no split beats a leaf. */
@@ -3697,18 +3700,19 @@ RTRI__API int RTRI__FN(rtri__bvh_sah)(RTRI__TYPE(rtri__bvh_builder) *bld,
     double best_cost = (r->count <= RTRI__BVH_LANES ? r->area * RTRI__CAST(double, r->count) : HUGE_VAL) -
                        r->area * RTRI__BVH_NODE_COST;
     size_t nl;
+    int nbins = r->count < 64 ? RTRI__BVH_BINS / 2 : RTRI__BVH_BINS;
     int best_axis = -1, best_bin = 0, a, b;
     for (a = 0; a < 3; a++) {
         base[a] = r->cbox.lo[a];
         /* all centres in one plane (or a span that overflows): every prim
            in bin 0, the axis skipped */
-        scale[a] = r->cbox.hi[a] > r->cbox.lo[a] ? RTRI__BVH_BINS / (r->cbox.hi[a] - r->cbox.lo[a]) : 0;
-        for (b = 0; b < RTRI__BVH_BINS; b++) {
+        scale[a] = r->cbox.hi[a] > r->cbox.lo[a] ? RTRI__TO_REAL(nbins) / (r->cbox.hi[a] - r->cbox.lo[a]) : 0;
+        for (b = 0; b < nbins; b++) {
             RTRI__FN(rtri__bvh_box_clear)(&bins[a][b]);
             bn[a][b] = 0;
         }
     }
-    RTRI__FN(rtri__bvh_bin_prims)(bld->prims + r->first, r->count, base, scale, bins, bn);
+    RTRI__FN(rtri__bvh_bin_prims)(bld->prims + r->first, r->count, base, scale, nbins, bins, bn);
     for (a = 0; a < 3; a++) {
         RTRI__TYPE(rtri__bvh_box) s;
         double right_area[RTRI__BVH_BINS], area = 0;
@@ -3717,7 +3721,7 @@ RTRI__API int RTRI__FN(rtri__bvh_sah)(RTRI__TYPE(rtri__bvh_builder) *bld,
         /* sweep from the right: area and count right of each boundary */
         RTRI__FN(rtri__bvh_box_clear)(&s);
         n = 0;
-        for (b = RTRI__BVH_BINS - 1; b > 0; b--) {
+        for (b = nbins - 1; b > 0; b--) {
             if (bn[a][b]) {
                 RTRI__FN(rtri__bvh_box_union)(&s, &bins[a][b]);
                 n += bn[a][b];
@@ -3729,7 +3733,7 @@ RTRI__API int RTRI__FN(rtri__bvh_sah)(RTRI__TYPE(rtri__bvh_builder) *bld,
         /* sweep from the left; boundary b splits bins < b from >= b */
         RTRI__FN(rtri__bvh_box_clear)(&s);
         n = 0;
-        for (b = 1; b < RTRI__BVH_BINS; b++) {
+        for (b = 1; b < nbins; b++) {
             double cost;
             if (bn[a][b - 1]) {
                 RTRI__FN(rtri__bvh_box_union)(&s, &bins[a][b - 1]);
@@ -3752,7 +3756,7 @@ RTRI__API int RTRI__FN(rtri__bvh_sah)(RTRI__TYPE(rtri__bvh_builder) *bld,
                                       &lft->cbox, &rgt->cbox);
     RTRI__FN(rtri__bvh_box_clear)(&lft->box);
     RTRI__FN(rtri__bvh_box_clear)(&rgt->box);
-    for (b = 0; b < RTRI__BVH_BINS; b++)
+    for (b = 0; b < nbins; b++)
         RTRI__FN(rtri__bvh_box_union)(b < best_bin ? &lft->box : &rgt->box, &bins[best_axis][b]);
     lft->area = RTRI__FN(rtri__bvh_area)(lft->box.lo, lft->box.hi);
     rgt->area = RTRI__FN(rtri__bvh_area)(rgt->box.lo, rgt->box.hi);
