@@ -2,7 +2,8 @@
    whole mesh, rtri_bvh (float and double, each instruction set the CPU has)
    beside Embree's default and robust BVHs on one thread.
 
-   Per mesh: build time (median) and memory per triangle; Mrays/s on the three
+   Per mesh: build time (median CPU time, the kernels in turn, and its ratio
+   to Embree default's per repetition) and memory per triangle; Mrays/s on the three
    ray sets of bench/rays.h (primary, diffuse, shadow), the kernels run
    interleaved in every repetition so the machine's noise hits all alike, and
    the speed over Embree default's taken per repetition (median, min, max).
@@ -18,11 +19,13 @@
        hit nothing (rb_rays_leak)
    A REAL disagreement of rtri_bvh, any brute-force difference and any
    rtri_bvh leak make the run fail (exit 1). */
+#define _POSIX_C_SOURCE 200112L /* clock_gettime */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include "rtri.h"
 #include "bench.h"
 #include "rays.h"
@@ -53,6 +56,7 @@ typedef struct rb_bk {
     const rb_bvh_ops *ops;
     void *bvh;
     double build_ms;
+    double build_x, build_x_min, build_x_max; /* ms over Embree default's in the same repetition */
     size_t bytes, kept;
 } rb_bk;
 
@@ -211,6 +215,18 @@ static int rb_bcmp(const void *a, const void *b)
     double x = *(const double *)a, y = *(const double *)b;
     return x < y ? -1 : x > y;
 }
+/* the process's CPU time in seconds (user and system, every thread): the
+   builds are timed by it, as on a shared machine the wall clock also counts
+   other jobs' time slices; on an idle one the two agree (one thread) */
+static double rb_cpu_now(void)
+{
+#if defined(CLOCK_PROCESS_CPUTIME_ID)
+    struct timespec ts;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) == 0) return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+#endif
+    return rb_now();
+}
+
 static double rb_bmedian(const double *v, int n)
 {
     double *w = (double *)rb_alloc((size_t)n, sizeof(double)), m;
@@ -491,7 +507,9 @@ int rb_section_bvh(const rb_bvh_opts *o)
     printf("   %dx%d rays per set: primary (pinhole camera framing the bounding sphere), diffuse (cosine-\n"
            "   weighted bounce from the primary hits), shadow (any hit toward a point light, tmax = its distance);\n"
            "   Mrays/s: median of %d repetitions, kernels interleaved; x Embree: Embree default's time over the\n"
-           "   kernel's in the same repetition (median [min .. max]); build: median ms; B/tri: bytes held per\n"
+           "   kernel's in the same repetition (median [min .. max]); build: median ms of process CPU time, kernels\n"
+           "   in turn in each repetition, / Embree: that time over Embree default's in the same repetition\n"
+           "   (median [min .. max]); B/tri: bytes held per\n"
            "   triangle (Embree: its memory monitor, shared vertex and index buffers not counted).\n"
            "   check: every ray against embree_robust (agree / edge / dup / REAL, as in the mesh section),\n"
            "   a sample against rtri_batch_watertight (bits: answers differing in index or bits of t, u, v)\n",
@@ -532,28 +550,47 @@ int rb_section_bvh(const rb_bvh_opts *o)
             ks[nk].kind = RB_K_EMB_ROBUST; ks[nk].precision = 32;
             iref_robust = nk++;
         }
-        /* builds: median of up to 5 (one on big meshes), the last one kept */
-        for (i = 0; i < nk; i++) {
-            int nb = bm.view.ntris < 200000 ? (o->reps < 5 ? o->reps : 5) : 1, b, err = 0;
-            double tb[5];
-            rb_progress("bvh %s: building %s", base, ks[i].name);
-            for (b = 0; b < nb; b++) {
-                double t0 = rb_now();
-                rb_bk_free(&ks[i]);
-                ks[i].bvh = rb_bk_build(&ks[i], &bm, &ks[i].bytes, &ks[i].kept, &err);
-                tb[b] = (rb_now() - t0) * 1e3;
-                if (!ks[i].bvh) break;
-            }
-            if (!ks[i].bvh) {
-                fprintf(stderr, "rtri_bench: %s: %s build failed (%s)\n", base, ks[i].name,
+        /* builds: up to 5 repetitions (one on big meshes), the kernels in turn
+           in each, so a slow phase of a shared machine slows them alike; the
+           median ms, the median [min .. max] of the time over Embree default's
+           in the same repetition, the last build kept */
+        {
+            int nb = bm.view.ntris < 200000 ? (o->reps < 5 ? o->reps : 5) : 1, b, failed = -1, err = 0;
+            double tb[RB_BVH_MAXK][5];
+            for (b = 0; b < nb && failed < 0; b++)
+                for (i = 0; i < nk; i++) {
+                    double t0;
+                    rb_progress("bvh %s: building %s (%d of %d)", base, ks[i].name, b + 1, nb);
+                    rb_bk_free(&ks[i]);
+                    t0 = rb_cpu_now();
+                    ks[i].bvh = rb_bk_build(&ks[i], &bm, &ks[i].bytes, &ks[i].kept, &err);
+                    tb[i][b] = (rb_cpu_now() - t0) * 1e3;
+                    if (!ks[i].bvh) {
+                        failed = i;
+                        break;
+                    }
+                }
+            if (failed >= 0) {
+                fprintf(stderr, "rtri_bench: %s: %s build failed (%s)\n", base, ks[failed].name,
                         err ? rtri_batch_error(err) : "Embree error");
                 for (b = 0; b < nk; b++) rb_bk_free(&ks[b]);
                 rb_bmesh_free(&bm);
                 ret = 2;
                 nk = 0;
-                break;
             }
-            ks[i].build_ms = rb_bmedian(tb, nb);
+            for (i = 0; i < nk; i++) {
+                double q[5];
+                ks[i].build_ms = rb_bmedian(tb[i], nb);
+                ks[i].build_x = ks[i].build_x_min = ks[i].build_x_max = NAN;
+                if (iref_default < 0) continue;
+                for (b = 0; b < nb; b++) q[b] = tb[i][b] / tb[iref_default][b];
+                ks[i].build_x = rb_bmedian(q, nb);
+                ks[i].build_x_min = ks[i].build_x_max = q[0];
+                for (b = 1; b < nb; b++) {
+                    ks[i].build_x_min = q[b] < ks[i].build_x_min ? q[b] : ks[i].build_x_min;
+                    ks[i].build_x_max = q[b] > ks[i].build_x_max ? q[b] : ks[i].build_x_max;
+                }
+            }
         }
         if (!nk) continue;
         /* the ray sets, traced by the most capable float BVH */
@@ -573,10 +610,14 @@ int rb_section_bvh(const rb_bvh_opts *o)
             rb_bmesh_free(&bm);
             continue;
         }
-        printf("  %-22s %9s %8s %7s\n", "build", "ms", "B/tri", "kept");
-        for (i = 0; i < nk; i++)
-            printf("  %-22s %9.2f %8.1f %7zu\n", ks[i].name, ks[i].build_ms,
+        printf("  %-22s %9s %8s %7s  %s\n", "build", "ms", "B/tri", "kept", "/ Embree [min .. max]");
+        for (i = 0; i < nk; i++) {
+            printf("  %-22s %9.2f %8.1f %7zu", ks[i].name, ks[i].build_ms,
                    (double)ks[i].bytes / (double)bm.view.ntris, ks[i].kept);
+            if (ks[i].build_x == ks[i].build_x)
+                printf("  %5.2f [%.2f .. %.2f]", ks[i].build_x, ks[i].build_x_min, ks[i].build_x_max);
+            printf("\n");
+        }
         printf("  %-8s %-22s %8s %21s | %7s %5s %4s %4s | %6s %4s\n", "rays", "kernel", "Mrays/s",
                "x Embree [min .. max]", "agree", "edge", "dup", "REAL", "sample", "bits");
         for (s = 0; s < 3; s++)
