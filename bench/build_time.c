@@ -78,7 +78,7 @@ static BT_NOINLINE size_t bt_trace_f(const rtri_bvhf *b, const rb_rayset *s, rb_
 static double now(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts); /* CPU time: the machine is shared */
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 static int cmpd(const void *a, const void *b)

@@ -4050,18 +4050,20 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
         bvh->leaves = RTRI__CAST(RTRI__TYPE(rtri__bvh_leaf) *, RTRI__CAST(void *, base + off_verts));
         bvh->index = RTRI__CAST(size_t *, RTRI__CAST(void *, base + off_index));
         memcpy(bvh->nodes, bld.wide, bvh->nnodes * sizeof *bvh->nodes);
+        /* the leaves' own copies of the vertices, unused lanes zero */
         for (i = 0; i < bvh->nleaves; i++) {
             const RTRI__TYPE(rtri__bvh_leafrec) *b = bld.leaf + i;
             RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + i;
             size_t lane;
+            int k, a;
+            if (b->count < RTRI__BVH_LANES) memset(leaf, 0, sizeof *leaf);
             for (lane = 0; lane < RTRI__BVH_LANES; lane++) {
                 size_t t = lane < b->count ? bld.prims[b->first + lane].tri.u : 0;
-                int k, a;
                 bvh->index[i * RTRI__BVH_LANES + lane] = t;
+                if (lane >= b->count) continue;
                 for (k = 0; k < 3; k++) {
-                    const RTRI__REAL *v = lane < b->count
-                        ? RTRI__FN(rtri__bvh_vertex)(verts, vs, RTRI__FN(rtri__bvh_corner)(idx, is, t, k)) : 0;
-                    for (a = 0; a < 3; a++) leaf->v[3 * k + a][lane] = v ? v[a] : 0;
+                    const RTRI__REAL *v = RTRI__FN(rtri__bvh_vertex)(verts, vs, RTRI__FN(rtri__bvh_corner)(idx, is, t, k));
+                    for (a = 0; a < 3; a++) leaf->v[3 * k + a][lane] = v[a];
                 }
             }
         }
