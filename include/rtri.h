@@ -285,10 +285,27 @@
        The tree: 8 children per node (their boxes as structure of arrays,
        256 bytes a node in float, 448 in double), leaves of at most 4
        triangles (one block of lanes), built top-down by the surface area
-       heuristic over 16 bins per axis on every axis, O(n log n),
-       deterministic: the same input gives the same tree bit for bit.
-       bvh->bytes is the memory held (one RTRI_MALLOC block); the build
-       also takes a temporary block of about 1 KB per triangle (float).
+       heuristic over 16 bins per axis on every axis (8 below 64
+       triangles, every boundary below 9), each node's children found by
+       splitting its largest child, O(n log n), deterministic: the same
+       input gives the same tree bit for bit, on every code path (the
+       build's loops use SSE2 on x86, plain C elsewhere or with
+       RTRI_NO_SIMD).  bvh->bytes is the memory held (one RTRI_MALLOC
+       block); the build also takes temporary blocks of about 90 bytes per
+       triangle in float, 160 in double (build time: docs/bvh.md).
+     int rtri_bvh_refit_f(rtri_bvhf *bvh, const float *verts, size_t nverts,
+                          size_t vstride, const unsigned *idx, size_t istride);
+       After the vertices moved: the same triangles (idx as given to the
+       build, or NULL for a soup) at new positions.  The leaves' copies and
+       every box are recomputed, the tree's shape kept, in O(n) and with
+       no allocation; its answers are then those of the batch over the
+       moved triangles, as after a build (a tree refit far from the shape
+       it was built for traces slower: build again then).  The triangles
+       left out by the build stay out.  Every index is checked first
+       (RTRI_BVH_EINDEX, bvh->bad); RTRI_BVH_EARG for a NULL pointer, a bad
+       stride, too few vertices for a soup, or a kept triangle with a
+       non-finite coordinate (bvh->bad = that triangle); on every error
+       the tree is left as it was.
      void rtri_bvh_free_f(rtri_bvhf *bvh): releases it; a freed or failed
        tree is empty (every query a miss).
      int rtri_bvh_intersect_f(const rtri_bvhf *bvh, const rtri_rayf *ray,
@@ -420,7 +437,9 @@
      next   BVH (rtri_bvh_*); AVX-512 batch path and BVH forms; the watertight test misses where its plane's
             t is no point of the triangle (a ray almost in its plane);
             RTRI_TIE_BREAK; exact point in mesh (rtri_bvh_inside_*,
-            rtri_inside_brute_*), rtri_bvh_crossings_*, rtri_mesh_check.
+            rtri_inside_brute_*), rtri_bvh_crossings_*, rtri_mesh_check;
+            rtri_bvh_refit_*; a BVH build without the binary tree (about
+            2.5x fewer instructions).
 */
 #if !defined(RTRI__REAL)
 /* ================= the public head, read once ================= */
@@ -4071,6 +4090,108 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
     }
     RTRI_FREE(bld.wide);
     RTRI_FREE(bld.prims);
+    return RTRI_BVH_OK;
+}
+
+/* the box of the triangles in lanes [0, count) of leaf l, re-read from verts
+   into the leaf */
+RTRI__API void RTRI__FN(rtri__bvh_refit_leaf)(RTRI__TYPE(rtri_bvh) *bvh, size_t l, size_t count,
+                                          const RTRI__REAL *verts, size_t vs, const unsigned *idx,
+                                          size_t is, RTRI__REAL *lo, RTRI__REAL *hi)
+{
+    RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + l;
+    size_t lane;
+    int k, a;
+    RTRI__FN(rtri__bvh_box_empty)(lo, hi);
+    for (lane = 0; lane < count; lane++) {
+        size_t t = bvh->index[l * RTRI__BVH_LANES + lane];
+        for (k = 0; k < 3; k++) {
+            const RTRI__REAL *v = RTRI__FN(rtri__bvh_vertex)(verts, vs, RTRI__FN(rtri__bvh_corner)(idx, is, t, k));
+            for (a = 0; a < 3; a++) leaf->v[3 * k + a][lane] = v[a];
+            RTRI__FN(rtri__bvh_box_grow)(lo, hi, v, v);
+        }
+    }
+}
+
+RTRI__API int RTRI__FN(rtri_bvh_refit)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL *verts,
+                                    size_t nverts, size_t vstride, const unsigned *idx,
+                                    size_t istride)
+{
+    size_t vs = vstride ? vstride : 3 * sizeof(RTRI__REAL);
+    size_t is = istride ? istride : 3 * sizeof(unsigned);
+    size_t i, j;
+    int k, a, pass;
+    if (!bvh) return RTRI_BVH_EARG;
+    if ((bvh->ntris && !verts) || vs < 3 * sizeof(RTRI__REAL) || vs % sizeof(RTRI__REAL) ||
+        is < 3 * sizeof(unsigned) || is % sizeof(unsigned))
+        return RTRI_BVH_EARG;
+    if (!idx && bvh->ninput > nverts / 3) return RTRI_BVH_EARG;
+    /* every index checked before any vertex is read, as the build does */
+    if (idx) {
+        for (i = 0; i < bvh->ninput; i++) {
+            const unsigned *t = RTRI__AT(unsigned, RTRI__BYTES(idx) + i * is);
+            if (t[0] >= nverts || t[1] >= nverts || t[2] >= nverts) {
+                bvh->bad = i;
+                return RTRI_BVH_EINDEX;
+            }
+        }
+    }
+    /* pass 0: every kept triangle's new vertices finite, before anything
+       is written (a non-finite box would open every node above it);
+       pass 1: the leaves re-read and the boxes rebuilt from the bottom:
+       a node's children lie after it in the array */
+    for (pass = 0; pass < 2; pass++) {
+        for (j = bvh->nnodes; j-- > 0;) {
+            RTRI__TYPE(rtri__bvh_node) *node = bvh->nodes + j;
+            for (k = 0; k < RTRI__BVH_WIDTH; k++) {
+                uint32_t c = node->child[k];
+                RTRI__REAL lo[3], hi[3];
+                if (!((node->used >> k) & 1u)) continue;
+                if (c & RTRI__BVH_LEAF) {
+                    size_t l = (c & ~RTRI__BVH_LEAF) >> 3, count = (c & 7u) + 1, lane;
+                    if (pass == 0) {
+                        for (lane = 0; lane < count; lane++) {
+                            size_t t = bvh->index[l * RTRI__BVH_LANES + lane];
+                            int m;
+                            for (m = 0; m < 3; m++) {
+                                const RTRI__REAL *v = RTRI__FN(rtri__bvh_vertex)(
+                                    verts, vs, RTRI__FN(rtri__bvh_corner)(idx, is, t, m));
+                                if (!(RTRI__FN(rtri__finite)(v[0]) && RTRI__FN(rtri__finite)(v[1]) &&
+                                      RTRI__FN(rtri__finite)(v[2]))) {
+                                    bvh->bad = t;
+                                    return RTRI_BVH_EARG;
+                                }
+                            }
+                        }
+                        continue;
+                    }
+                    RTRI__FN(rtri__bvh_refit_leaf)(bvh, l, count, verts, vs, idx, is, lo, hi);
+                } else {
+                    const RTRI__TYPE(rtri__bvh_node) *cn = bvh->nodes + c;
+                    int m;
+                    if (pass == 0) continue;
+                    RTRI__FN(rtri__bvh_box_empty)(lo, hi);
+                    for (m = 0; m < RTRI__BVH_WIDTH; m++) {
+                        if (!((cn->used >> m) & 1u)) continue;
+                        for (a = 0; a < 3; a++) {
+                            lo[a] = cn->bounds[2 * a][m] < lo[a] ? cn->bounds[2 * a][m] : lo[a];
+                            hi[a] = cn->bounds[2 * a + 1][m] > hi[a] ? cn->bounds[2 * a + 1][m] : hi[a];
+                        }
+                    }
+                }
+                for (a = 0; a < 3; a++) {
+                    node->bounds[2 * a][k] = lo[a];
+                    node->bounds[2 * a + 1][k] = hi[a];
+                }
+            }
+            if (pass == 0) continue;
+            node->reach = 0;
+            for (k = 0; k < RTRI__BVH_WIDTH; k++)
+                if ((node->used >> k) & 1u)
+                    for (a = 0; a < 3; a++)
+                        node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(node->bounds[2 * a][k]), RTRI__FN(rtri__bvh_abs)(node->bounds[2 * a + 1][k])));
+        }
+    }
     return RTRI_BVH_OK;
 }
 

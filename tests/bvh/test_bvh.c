@@ -228,17 +228,16 @@ static int compare_one(const mesh *m, const bvh_t *bvh, const batch_t *set, ray_
            ((flags & RTRI_NO_UV) || (same_bits(hb.u, hs.u) && same_bits(hb.v, hs.v)));
 }
 
-/* every family and flag set on one mesh; n rays per family */
-static void check_mesh(const mesh *m, size_t n, unsigned long long seed)
+/* every family and flag set on one mesh against a BVH of it; n rays per family */
+static void check_against(const mesh *m, const bvh_t *tree, size_t n, unsigned long long seed)
 {
-    bvh_t bvh;
+    const bvh_t bvh = *tree;
     batch_t set;
-    int err = P(rtri_bvh_build)(&bvh, m->pos, m->nverts, 0, m->idx, 0, m->ntris, 0);
     int berr = P(rtri_batch_build)(&set, RTRI_BATCH_VERTS, m->pos, m->nverts, 0, m->idx, 0,
                                    m->ntris, NULL, 0);
     int f;
-    CHECK(err == 0 && berr == 0, "%s: build %d, batch build %d", m->name, err, berr);
-    if (err || berr) return;
+    CHECK(berr == 0, "%s: batch build %d", m->name, berr);
+    if (berr) return;
     for (f = 0; f < NFAMILIES; f++) {
         rtri_test_rng g;
         long bad = 0, hits = 0, total = 0;
@@ -262,8 +261,69 @@ static void check_mesh(const mesh *m, size_t n, unsigned long long seed)
         CHECK(hits > 0 || m->ntris == 0 || f == AXIS, "%s, %s rays: no hit at all", m->name,
               family_name[f]);
     }
-    P(rtri_bvh_free)(&bvh);
     P(rtri_batch_free)(&set);
+}
+
+/* every family and flag set on one mesh; n rays per family */
+static void check_mesh(const mesh *m, size_t n, unsigned long long seed)
+{
+    bvh_t bvh;
+    int err = P(rtri_bvh_build)(&bvh, m->pos, m->nverts, 0, m->idx, 0, m->ntris, 0);
+    CHECK(err == 0, "%s: build %d", m->name, err);
+    if (err) return;
+    check_against(m, &bvh, n, seed);
+    P(rtri_bvh_free)(&bvh);
+}
+
+/* rtri_bvh_refit: the tree of m refit to its vertices bent (same indices)
+   answers as the batch over the bent mesh; bad indices, a NULL pointer and
+   a vertex moved to infinity are refused and leave the tree as it was */
+static void check_refit(const mesh *m, size_t n, unsigned long long seed)
+{
+    mesh bent = *m;
+    bvh_t bvh;
+    size_t v;
+    int err = P(rtri_bvh_build)(&bvh, m->pos, m->nverts, 0, m->idx, 0, m->ntris, 0), e;
+    char name[96];
+    CHECK(err == 0, "%s: build %d", m->name, err);
+    if (err) return;
+    bent.pos = (real *)malloc((3 * m->nverts + 1) * sizeof(real));
+    bent.idx = (unsigned *)malloc((3 * m->ntris + 1) * sizeof(unsigned));
+    memcpy(bent.idx, m->idx, 3 * m->ntris * sizeof(unsigned));
+    snprintf(name, sizeof name, "%s bent, refit", m->name);
+    bent.name = name;
+    for (v = 0; v < m->nverts; v++) {
+        double x = (double)m->pos[3 * v], y = (double)m->pos[3 * v + 1], z = (double)m->pos[3 * v + 2];
+        bent.pos[3 * v] = (real)(x + 0.4 * sin(2.0 * y) + 3.0);
+        bent.pos[3 * v + 1] = (real)(1.5 * y - 0.2 * z);
+        bent.pos[3 * v + 2] = (real)(z + 0.3 * cos(3.0 * x));
+    }
+    e = P(rtri_bvh_refit)(&bvh, bent.pos, bent.nverts, 0, bent.idx, 0);
+    CHECK(e == 0, "%s: refit %d", bent.name, e);
+    check_against(&bent, &bvh, n, seed);
+    /* refused: the tree still answers for the bent mesh */
+    bent.idx[3 * (m->ntris / 2) + 1] = (unsigned)m->nverts;
+    e = P(rtri_bvh_refit)(&bvh, m->pos, m->nverts, 0, bent.idx, 0);
+    CHECK(e == RTRI_BVH_EINDEX && bvh.bad == m->ntris / 2, "%s: a bad index: %d, bad %zu", bent.name, e, bvh.bad);
+    bent.idx[3 * (m->ntris / 2) + 1] = m->idx[3 * (m->ntris / 2) + 1];
+    CHECK(P(rtri_bvh_refit)(NULL, m->pos, m->nverts, 0, m->idx, 0) == RTRI_BVH_EARG &&
+              P(rtri_bvh_refit)(&bvh, NULL, m->nverts, 0, m->idx, 0) == RTRI_BVH_EARG &&
+              P(rtri_bvh_refit)(&bvh, m->pos, m->nverts, 2, m->idx, 0) == RTRI_BVH_EARG,
+          "%s: NULL pointers and a bad stride are refused", bent.name);
+    {
+        real keep = m->pos[3 * m->idx[0]];
+        m->pos[3 * m->idx[0]] = (real)HUGE_VAL;
+        e = P(rtri_bvh_refit)(&bvh, m->pos, m->nverts, 0, m->idx, 0);
+        m->pos[3 * m->idx[0]] = keep;
+        CHECK(e == RTRI_BVH_EARG, "%s: an infinite vertex is refused: %d", bent.name, e);
+    }
+    check_against(&bent, &bvh, n / 4 + 1, seed + 100);
+    /* and back: refit to the original vertices answers as a fresh build */
+    e = P(rtri_bvh_refit)(&bvh, m->pos, m->nverts, 0, m->idx, 0);
+    CHECK(e == 0, "%s: refit back %d", m->name, e);
+    check_against(m, &bvh, n / 4 + 1, seed + 200);
+    P(rtri_bvh_free)(&bvh);
+    mesh_free(&bent);
 }
 
 /* the unit normal of triangle t, in double */
@@ -683,6 +743,10 @@ int main(void)
 
     check_deterministic(&torus);
     if (have_spot) check_deterministic(&spot);
+    check_refit(&sphere, 300, 21);
+    check_refit(&torus, 300, 22);
+    check_refit(&grid, 200, 23);
+    if (have_spot) check_refit(&spot, 300, 24);
 #if defined(RTRI_TEST_THREADS)
     check_threads(&torus);
 #endif
