@@ -3307,11 +3307,12 @@ RTRI__API int RTRI__FN(rtri__bvh_prim_bin)(const RTRI__TYPE(rtri__bvh_prim) *p, 
     return RTRI__BYTES(&p->bin)[a];
 }
 
-/* The three loops over prims that the build spends its time in: the union
-   of two boxes (the SAH's sweeps), the binning, and the partition.  With
-   SSE2 they take a box's lanes in one register (float) or two (double);
-   every form performs the same IEEE operations (min(a, b) is a < b ? a :
-   b, _mm_min_p[sd]'s rule), so every path builds the same tree. */
+/* The operations the build spends its time in: the union of two boxes, a
+   prim's box and centre (the SAH's sweeps, the partition, the fits), and
+   the binning loop.  With SSE2 they take a box's lanes in one register
+   (float) or two (double); every form performs the same IEEE operations
+   (min(a, b) is a < b ? a : b, _mm_min_p[sd]'s rule), so every path builds
+   the same tree. */
 #if defined(RTRI__BVH_BUILD_SSE2) && !RTRI__DOUBLE
 /* d = the union of boxes d and s */
 RTRI__API void RTRI__FN(rtri__bvh_box_union)(RTRI__TYPE(rtri__bvh_box) *d, const RTRI__TYPE(rtri__bvh_box) *s)
@@ -3360,42 +3361,6 @@ RTRI__API void RTRI__FN(rtri__bvh_bin_prims)(RTRI__TYPE(rtri__bvh_prim) *p, size
     }
 }
 
-/* Partitions prims p[0, n) in place: those whose bin on axis a is below
-   bin first; the boxes of the two sides' centres in lc and rc.  Returns
-   the number on the left. */
-RTRI__API size_t RTRI__FN(rtri__bvh_partition)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n, int a, int bin,
-                                           RTRI__TYPE(rtri__bvh_box) *lc, RTRI__TYPE(rtri__bvh_box) *rc)
-{
-    const __m128 keep = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
-    const __m128 half = _mm_set1_ps(0.5f);
-    __m128 llo = _mm_loadu_ps(lc->lo), lhi = _mm_loadu_ps(lc->hi);
-    __m128 rlo = _mm_loadu_ps(rc->lo), rhi = _mm_loadu_ps(rc->hi);
-    size_t l = 0, r = n;
-    for (;;) {
-        RTRI__TYPE(rtri__bvh_prim) tmp;
-        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + l, a) < bin) {
-            __m128 c = _mm_add_ps(_mm_mul_ps(_mm_and_ps(_mm_loadu_ps(p[l].lo), keep), half),
-                                  _mm_mul_ps(_mm_and_ps(_mm_loadu_ps(p[l].hi), keep), half));
-            llo = _mm_min_ps(c, llo);
-            lhi = _mm_max_ps(c, lhi);
-            l++;
-        }
-        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + r - 1, a) >= bin) {
-            __m128 c = _mm_add_ps(_mm_mul_ps(_mm_and_ps(_mm_loadu_ps(p[r - 1].lo), keep), half),
-                                  _mm_mul_ps(_mm_and_ps(_mm_loadu_ps(p[r - 1].hi), keep), half));
-            rlo = _mm_min_ps(c, rlo);
-            rhi = _mm_max_ps(c, rhi);
-            r--;
-        }
-        if (l >= r) break;
-        tmp = p[l]; p[l] = p[r - 1]; p[r - 1] = tmp;
-    }
-    _mm_storeu_ps(lc->lo, llo);
-    _mm_storeu_ps(lc->hi, lhi);
-    _mm_storeu_ps(rc->lo, rlo);
-    _mm_storeu_ps(rc->hi, rhi);
-    return l;
-}
 /* box b = prim p's box (lane 3 zero) */
 RTRI__API void RTRI__FN(rtri__bvh_prim_box)(const RTRI__TYPE(rtri__bvh_prim) *p, RTRI__TYPE(rtri__bvh_box) *b)
 {
@@ -3404,28 +3369,15 @@ RTRI__API void RTRI__FN(rtri__bvh_prim_box)(const RTRI__TYPE(rtri__bvh_prim) *p,
     _mm_storeu_ps(b->hi, _mm_and_ps(_mm_loadu_ps(p->hi), keep));
 }
 
-/* box and cbox grown by the boxes and centres of prims p[0, n) */
-RTRI__API void RTRI__FN(rtri__bvh_fit_prims)(const RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
-                                         RTRI__TYPE(rtri__bvh_box) *box, RTRI__TYPE(rtri__bvh_box) *cbox)
+/* box c = the point at prim p's centre */
+RTRI__API void RTRI__FN(rtri__bvh_prim_centre)(const RTRI__TYPE(rtri__bvh_prim) *p, RTRI__TYPE(rtri__bvh_box) *c)
 {
     const __m128 keep = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
     const __m128 half = _mm_set1_ps(0.5f);
-    __m128 blo = _mm_loadu_ps(box->lo), bhi = _mm_loadu_ps(box->hi);
-    __m128 clo = _mm_loadu_ps(cbox->lo), chi = _mm_loadu_ps(cbox->hi);
-    size_t i;
-    for (i = 0; i < n; i++) {
-        __m128 lo = _mm_and_ps(_mm_loadu_ps(p[i].lo), keep);
-        __m128 hi = _mm_and_ps(_mm_loadu_ps(p[i].hi), keep);
-        __m128 c = _mm_add_ps(_mm_mul_ps(lo, half), _mm_mul_ps(hi, half));
-        blo = _mm_min_ps(lo, blo);
-        bhi = _mm_max_ps(hi, bhi);
-        clo = _mm_min_ps(c, clo);
-        chi = _mm_max_ps(c, chi);
-    }
-    _mm_storeu_ps(box->lo, blo);
-    _mm_storeu_ps(box->hi, bhi);
-    _mm_storeu_ps(cbox->lo, clo);
-    _mm_storeu_ps(cbox->hi, chi);
+    __m128 x = _mm_add_ps(_mm_mul_ps(_mm_and_ps(_mm_loadu_ps(p->lo), keep), half),
+                          _mm_mul_ps(_mm_and_ps(_mm_loadu_ps(p->hi), keep), half));
+    _mm_storeu_ps(c->lo, x);
+    _mm_storeu_ps(c->hi, x);
 }
 #elif defined(RTRI__BVH_BUILD_SSE2)
 RTRI__API void RTRI__FN(rtri__bvh_box_union)(RTRI__TYPE(rtri__bvh_box) *d, const RTRI__TYPE(rtri__bvh_box) *s)
@@ -3478,53 +3430,6 @@ RTRI__API void RTRI__FN(rtri__bvh_bin_prims)(RTRI__TYPE(rtri__bvh_prim) *p, size
     }
 }
 
-RTRI__API size_t RTRI__FN(rtri__bvh_partition)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n, int a, int bin,
-                                           RTRI__TYPE(rtri__bvh_box) *lc, RTRI__TYPE(rtri__bvh_box) *rc)
-{
-    const __m128d keep = _mm_castsi128_pd(_mm_set_epi32(0, 0, -1, -1));
-    const __m128d half = _mm_set1_pd(0.5);
-    __m128d llo01 = _mm_loadu_pd(lc->lo), llo23 = _mm_loadu_pd(lc->lo + 2);
-    __m128d lhi01 = _mm_loadu_pd(lc->hi), lhi23 = _mm_loadu_pd(lc->hi + 2);
-    __m128d rlo01 = _mm_loadu_pd(rc->lo), rlo23 = _mm_loadu_pd(rc->lo + 2);
-    __m128d rhi01 = _mm_loadu_pd(rc->hi), rhi23 = _mm_loadu_pd(rc->hi + 2);
-    size_t l = 0, r = n;
-    for (;;) {
-        RTRI__TYPE(rtri__bvh_prim) tmp;
-        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + l, a) < bin) {
-            const RTRI__REAL *lo = p[l].lo, *hi = p[l].hi;
-            __m128d c01 = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(lo), half), _mm_mul_pd(_mm_loadu_pd(hi), half));
-            __m128d c23 = _mm_add_pd(_mm_mul_pd(_mm_and_pd(_mm_loadu_pd(lo + 2), keep), half),
-                                     _mm_mul_pd(_mm_and_pd(_mm_loadu_pd(hi + 2), keep), half));
-            llo01 = _mm_min_pd(c01, llo01);
-            llo23 = _mm_min_pd(c23, llo23);
-            lhi01 = _mm_max_pd(c01, lhi01);
-            lhi23 = _mm_max_pd(c23, lhi23);
-            l++;
-        }
-        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + r - 1, a) >= bin) {
-            const RTRI__REAL *lo = p[r - 1].lo, *hi = p[r - 1].hi;
-            __m128d c01 = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(lo), half), _mm_mul_pd(_mm_loadu_pd(hi), half));
-            __m128d c23 = _mm_add_pd(_mm_mul_pd(_mm_and_pd(_mm_loadu_pd(lo + 2), keep), half),
-                                     _mm_mul_pd(_mm_and_pd(_mm_loadu_pd(hi + 2), keep), half));
-            rlo01 = _mm_min_pd(c01, rlo01);
-            rlo23 = _mm_min_pd(c23, rlo23);
-            rhi01 = _mm_max_pd(c01, rhi01);
-            rhi23 = _mm_max_pd(c23, rhi23);
-            r--;
-        }
-        if (l >= r) break;
-        tmp = p[l]; p[l] = p[r - 1]; p[r - 1] = tmp;
-    }
-    _mm_storeu_pd(lc->lo, llo01);
-    _mm_storeu_pd(lc->lo + 2, llo23);
-    _mm_storeu_pd(lc->hi, lhi01);
-    _mm_storeu_pd(lc->hi + 2, lhi23);
-    _mm_storeu_pd(rc->lo, rlo01);
-    _mm_storeu_pd(rc->lo + 2, rlo23);
-    _mm_storeu_pd(rc->hi, rhi01);
-    _mm_storeu_pd(rc->hi + 2, rhi23);
-    return l;
-}
 RTRI__API void RTRI__FN(rtri__bvh_prim_box)(const RTRI__TYPE(rtri__bvh_prim) *p, RTRI__TYPE(rtri__bvh_box) *b)
 {
     const __m128d keep = _mm_castsi128_pd(_mm_set_epi32(0, 0, -1, -1));
@@ -3534,38 +3439,17 @@ RTRI__API void RTRI__FN(rtri__bvh_prim_box)(const RTRI__TYPE(rtri__bvh_prim) *p,
     _mm_storeu_pd(b->hi + 2, _mm_and_pd(_mm_loadu_pd(p->hi + 2), keep));
 }
 
-RTRI__API void RTRI__FN(rtri__bvh_fit_prims)(const RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
-                                         RTRI__TYPE(rtri__bvh_box) *box, RTRI__TYPE(rtri__bvh_box) *cbox)
+RTRI__API void RTRI__FN(rtri__bvh_prim_centre)(const RTRI__TYPE(rtri__bvh_prim) *p, RTRI__TYPE(rtri__bvh_box) *c)
 {
     const __m128d keep = _mm_castsi128_pd(_mm_set_epi32(0, 0, -1, -1));
     const __m128d half = _mm_set1_pd(0.5);
-    __m128d blo01 = _mm_loadu_pd(box->lo), blo23 = _mm_loadu_pd(box->lo + 2);
-    __m128d bhi01 = _mm_loadu_pd(box->hi), bhi23 = _mm_loadu_pd(box->hi + 2);
-    __m128d clo01 = _mm_loadu_pd(cbox->lo), clo23 = _mm_loadu_pd(cbox->lo + 2);
-    __m128d chi01 = _mm_loadu_pd(cbox->hi), chi23 = _mm_loadu_pd(cbox->hi + 2);
-    size_t i;
-    for (i = 0; i < n; i++) {
-        __m128d lo01 = _mm_loadu_pd(p[i].lo), lo23 = _mm_and_pd(_mm_loadu_pd(p[i].lo + 2), keep);
-        __m128d hi01 = _mm_loadu_pd(p[i].hi), hi23 = _mm_and_pd(_mm_loadu_pd(p[i].hi + 2), keep);
-        __m128d c01 = _mm_add_pd(_mm_mul_pd(lo01, half), _mm_mul_pd(hi01, half));
-        __m128d c23 = _mm_add_pd(_mm_mul_pd(lo23, half), _mm_mul_pd(hi23, half));
-        blo01 = _mm_min_pd(lo01, blo01);
-        blo23 = _mm_min_pd(lo23, blo23);
-        bhi01 = _mm_max_pd(hi01, bhi01);
-        bhi23 = _mm_max_pd(hi23, bhi23);
-        clo01 = _mm_min_pd(c01, clo01);
-        clo23 = _mm_min_pd(c23, clo23);
-        chi01 = _mm_max_pd(c01, chi01);
-        chi23 = _mm_max_pd(c23, chi23);
-    }
-    _mm_storeu_pd(box->lo, blo01);
-    _mm_storeu_pd(box->lo + 2, blo23);
-    _mm_storeu_pd(box->hi, bhi01);
-    _mm_storeu_pd(box->hi + 2, bhi23);
-    _mm_storeu_pd(cbox->lo, clo01);
-    _mm_storeu_pd(cbox->lo + 2, clo23);
-    _mm_storeu_pd(cbox->hi, chi01);
-    _mm_storeu_pd(cbox->hi + 2, chi23);
+    __m128d x01 = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(p->lo), half), _mm_mul_pd(_mm_loadu_pd(p->hi), half));
+    __m128d x23 = _mm_add_pd(_mm_mul_pd(_mm_and_pd(_mm_loadu_pd(p->lo + 2), keep), half),
+                             _mm_mul_pd(_mm_and_pd(_mm_loadu_pd(p->hi + 2), keep), half));
+    _mm_storeu_pd(c->lo, x01);
+    _mm_storeu_pd(c->lo + 2, x23);
+    _mm_storeu_pd(c->hi, x01);
+    _mm_storeu_pd(c->hi + 2, x23);
 }
 #else
 RTRI__API void RTRI__FN(rtri__bvh_box_union)(RTRI__TYPE(rtri__bvh_box) *d, const RTRI__TYPE(rtri__bvh_box) *s)
@@ -3592,29 +3476,6 @@ RTRI__API void RTRI__FN(rtri__bvh_bin_prims)(RTRI__TYPE(rtri__bvh_prim) *p, size
     }
 }
 
-RTRI__API size_t RTRI__FN(rtri__bvh_partition)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n, int a, int bin,
-                                           RTRI__TYPE(rtri__bvh_box) *lc, RTRI__TYPE(rtri__bvh_box) *rc)
-{
-    size_t l = 0, r = n;
-    int j;
-    for (;;) {
-        RTRI__TYPE(rtri__bvh_prim) tmp;
-        RTRI__REAL c[3];
-        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + l, a) < bin) {
-            for (j = 0; j < 3; j++) c[j] = RTRI__FN(rtri__bvh_centre)(p + l, j);
-            RTRI__FN(rtri__bvh_box_grow)(lc->lo, lc->hi, c, c);
-            l++;
-        }
-        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + r - 1, a) >= bin) {
-            for (j = 0; j < 3; j++) c[j] = RTRI__FN(rtri__bvh_centre)(p + r - 1, j);
-            RTRI__FN(rtri__bvh_box_grow)(rc->lo, rc->hi, c, c);
-            r--;
-        }
-        if (l >= r) break;
-        tmp = p[l]; p[l] = p[r - 1]; p[r - 1] = tmp;
-    }
-    return l;
-}
 RTRI__API void RTRI__FN(rtri__bvh_prim_box)(const RTRI__TYPE(rtri__bvh_prim) *p, RTRI__TYPE(rtri__bvh_box) *b)
 {
     int a;
@@ -3625,19 +3486,53 @@ RTRI__API void RTRI__FN(rtri__bvh_prim_box)(const RTRI__TYPE(rtri__bvh_prim) *p,
     b->lo[3] = b->hi[3] = 0;
 }
 
+RTRI__API void RTRI__FN(rtri__bvh_prim_centre)(const RTRI__TYPE(rtri__bvh_prim) *p, RTRI__TYPE(rtri__bvh_box) *c)
+{
+    int a;
+    for (a = 0; a < 3; a++) c->lo[a] = c->hi[a] = RTRI__FN(rtri__bvh_centre)(p, a);
+    c->lo[3] = c->hi[3] = 0;
+}
+#endif
+
+/* Partitions prims p[0, n) in place: those whose bin on axis a is below
+   bin first; the boxes of the two sides' centres grown in lc and rc.
+   Returns the number on the left. */
+RTRI__API size_t RTRI__FN(rtri__bvh_partition)(RTRI__TYPE(rtri__bvh_prim) *p, size_t n, int a, int bin,
+                                           RTRI__TYPE(rtri__bvh_box) *lc, RTRI__TYPE(rtri__bvh_box) *rc)
+{
+    RTRI__TYPE(rtri__bvh_box) c;
+    size_t l = 0, r = n;
+    for (;;) {
+        RTRI__TYPE(rtri__bvh_prim) tmp;
+        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + l, a) < bin) {
+            RTRI__FN(rtri__bvh_prim_centre)(p + l, &c);
+            RTRI__FN(rtri__bvh_box_union)(lc, &c);
+            l++;
+        }
+        while (l < r && RTRI__FN(rtri__bvh_prim_bin)(p + r - 1, a) >= bin) {
+            RTRI__FN(rtri__bvh_prim_centre)(p + r - 1, &c);
+            RTRI__FN(rtri__bvh_box_union)(rc, &c);
+            r--;
+        }
+        if (l >= r) break;
+        tmp = p[l]; p[l] = p[r - 1]; p[r - 1] = tmp;
+    }
+    return l;
+}
+
+/* box and cbox grown by the boxes and centres of prims p[0, n) */
 RTRI__API void RTRI__FN(rtri__bvh_fit_prims)(const RTRI__TYPE(rtri__bvh_prim) *p, size_t n,
                                          RTRI__TYPE(rtri__bvh_box) *box, RTRI__TYPE(rtri__bvh_box) *cbox)
 {
+    RTRI__TYPE(rtri__bvh_box) b;
     size_t i;
-    int a;
     for (i = 0; i < n; i++) {
-        RTRI__REAL c[3];
-        for (a = 0; a < 3; a++) c[a] = RTRI__FN(rtri__bvh_centre)(p + i, a);
-        RTRI__FN(rtri__bvh_box_grow)(box->lo, box->hi, p[i].lo, p[i].hi);
-        RTRI__FN(rtri__bvh_box_grow)(cbox->lo, cbox->hi, c, c);
+        RTRI__FN(rtri__bvh_prim_box)(p + i, &b);
+        RTRI__FN(rtri__bvh_box_union)(box, &b);
+        RTRI__FN(rtri__bvh_prim_centre)(p + i, &b);
+        RTRI__FN(rtri__bvh_box_union)(cbox, &b);
     }
 }
-#endif
 
 /* range r's boxes and area from its prims */
 RTRI__API void RTRI__FN(rtri__bvh_range_fit)(const RTRI__TYPE(rtri__bvh_builder) *bld,
