@@ -3544,6 +3544,18 @@ RTRI__API void RTRI__FN(rtri__bvh_range_fit)(const RTRI__TYPE(rtri__bvh_builder)
     r->area = RTRI__FN(rtri__bvh_area)(r->box.lo, r->box.hi);
 }
 
+/* the two sides of range r split after its first nl prims (boxes apart) */
+RTRI__API void RTRI__FN(rtri__bvh_sides)(const RTRI__TYPE(rtri__bvh_range) *r, size_t nl,
+                                     RTRI__TYPE(rtri__bvh_range) *lft, RTRI__TYPE(rtri__bvh_range) *rgt)
+{
+    lft->first = r->first;
+    lft->count = nl;
+    rgt->first = r->first + nl;
+    rgt->count = r->count - nl;
+    lft->depth = rgt->depth = r->depth + 1;
+    lft->leaf = rgt->leaf = 0;
+}
+
 /* prim p before prim q in the median split's order on axis a: by centre,
    ties by input index, so the split does not depend on the order of equal
    keys */
@@ -3585,12 +3597,7 @@ RTRI__API void RTRI__FN(rtri__bvh_median)(RTRI__TYPE(rtri__bvh_builder) *bld,
         else if (mid >= l) lo = l;
         else break;
     }
-    lft->first = r->first;
-    lft->count = mid;
-    rgt->first = r->first + mid;
-    rgt->count = r->count - mid;
-    lft->depth = rgt->depth = r->depth + 1;
-    lft->leaf = rgt->leaf = 0;
+    RTRI__FN(rtri__bvh_sides)(r, mid, lft, rgt);
     RTRI__FN(rtri__bvh_range_fit)(bld, lft);
     RTRI__FN(rtri__bvh_range_fit)(bld, rgt);
 }
@@ -3674,12 +3681,7 @@ RTRI__API int RTRI__FN(rtri__bvh_sah)(RTRI__TYPE(rtri__bvh_builder) *bld,
         RTRI__FN(rtri__bvh_box_union)(b < best_bin ? &lft->box : &rgt->box, &bins[best_axis][b]);
     lft->area = RTRI__FN(rtri__bvh_area)(lft->box.lo, lft->box.hi);
     rgt->area = RTRI__FN(rtri__bvh_area)(rgt->box.lo, rgt->box.hi);
-    lft->first = r->first;
-    lft->count = nl;
-    rgt->first = r->first + nl;
-    rgt->count = r->count - nl;
-    lft->depth = rgt->depth = r->depth + 1;
-    lft->leaf = rgt->leaf = 0;
+    RTRI__FN(rtri__bvh_sides)(r, nl, lft, rgt);
     return 1;
 }
 
@@ -3740,12 +3742,7 @@ RTRI__API int RTRI__FN(rtri__bvh_sah_small)(RTRI__TYPE(rtri__bvh_builder) *bld,
     if (best_axis < 0) return 0;
     for (i = 0; i < n; i++) tmp[i] = p[order[best_axis][i]];
     memcpy(p, tmp, RTRI__CAST(size_t, n) * sizeof *p);
-    lft->first = r->first;
-    lft->count = RTRI__CAST(size_t, best_k);
-    rgt->first = r->first + lft->count;
-    rgt->count = r->count - lft->count;
-    lft->depth = rgt->depth = r->depth + 1;
-    lft->leaf = rgt->leaf = 0;
+    RTRI__FN(rtri__bvh_sides)(r, RTRI__CAST(size_t, best_k), lft, rgt);
     RTRI__FN(rtri__bvh_range_fit)(bld, lft);
     RTRI__FN(rtri__bvh_range_fit)(bld, rgt);
     return 1;
