@@ -1,16 +1,22 @@
 /* build_time.c - rtri_bvh_build_{f,d} against Embree 3's single-thread build
-   (a device with threads=1, default scene flags), timed in the same process,
-   interleaved and paired per repetition.  Not part of the CMake build:
-     gcc -std=c99 -O3 -march=native -ffp-contract=off -Iinclude -Itools \
+   (a device with threads=1, default scene flags), timed by process CPU time
+   in the same process, interleaved and paired per repetition.  Not part of
+   the CMake build:
+     gcc -std=c99 -O3 -march=native -ffp-contract=off -Iinclude -Itools -Ibench \
          bench/build_time.c -o build_time -lembree3 -lm
-   (add -DBT_NO_EMBREE to leave Embree out, e.g. for callgrind; -DBT_BASE
-   and an object defining base_build_{f,d} / base_free_{f,d} over another
-   copy of rtri.h (RTRI_DEF static) to time that build beside this one).
-   Usage: build_time [--reps N] [--only f|d|fd] MESH...   MESH: an OBJ/PLY
-   file or gen:noisy[:N] (1.5 million triangles by default).
+   (add -DBT_NO_EMBREE to leave Embree out, e.g. for callgrind:
+   valgrind --tool=callgrind --toggle-collect='bt_build_*' counts the builds
+   alone; -DBT_BASE and an object defining base_build_{f,d} /
+   base_free_{f,d} over another copy of rtri.h (RTRI_DEF static) to time
+   that build beside this one).
+   Usage: build_time [--reps N] [--only f|d|fd] [--trace R] MESH...
+   MESH: an OBJ/PLY file or gen:noisy[:N] (1.5 million triangles by default).
    Prints per mesh the median ms of each build and the medians of the
-   per-repetition ratios rtri / Embree (min .. max), and a checksum of the
-   tree (node and leaf counts and bytes: the same for every form). */
+   per-repetition ratios rtri / Embree (min .. max), and the tree's node and
+   leaf counts and bytes.  --trace R instead builds the float tree and traces
+   the bench's three ray sets of R x R rays (bench/rays.h) in bt_trace_f
+   (for --toggle-collect='bt_trace_f'): ns per ray and a checksum of the
+   hits (primary and diffuse: the same for every correct tree). */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
 #include <stdio.h>
