@@ -211,6 +211,8 @@ int main(int argc, char **argv)
             qf[r] = bf_[r] > 0 ? tf[r] / bf_[r] : 0;
             qd[r] = bd_[r] > 0 ? td[r] / bd_[r] : 0;
         }
+        (void)qf;
+        (void)qd;
 #ifdef BT_BASE
         printf("%-40s base f %8.2f ms  d %8.2f ms  new/base f %.3f [%.3f .. %.3f]  d %.3f [%.3f .. %.3f]\n", argv[ai],
                median(bf_, reps), median(bd_, reps), median(qf, reps), vmin(qf, reps), vmax(qf, reps),
