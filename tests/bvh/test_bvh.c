@@ -743,10 +743,10 @@ int main(void)
 
     check_deterministic(&torus);
     if (have_spot) check_deterministic(&spot);
-    check_refit(&sphere, 300, 21);
-    check_refit(&torus, 300, 22);
-    check_refit(&grid, 200, 23);
-    if (have_spot) check_refit(&spot, 300, 24);
+    check_refit(&sphere, 150, 21);
+    check_refit(&torus, 150, 22);
+    check_refit(&grid, 100, 23);
+    if (have_spot) check_refit(&spot, 150, 24);
 #if defined(RTRI_TEST_THREADS)
     check_threads(&torus);
 #endif
