@@ -3069,6 +3069,8 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 /* max and |x| of numbers (no NaN rule needed where these are used) */
 RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_max)(RTRI__REAL a, RTRI__REAL b) { return a > b ? a : b; }
 RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_abs)(RTRI__REAL a) { return a < 0 ? -a : a; }
+/* the box test's margin per unit of coordinate magnitude (see rtri__bvh_boxes) */
+RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_widen)(void) { return RTRI__TO_REAL(16.0 * RTRI__UNIT_ROUNDOFF); }
 
 /* ------------------------------------------------------------------------
    BVH: one ray against a whole mesh
@@ -3386,6 +3388,7 @@ RTRI__API void RTRI__FN(rtri__bvh_collapse)(RTRI__TYPE(rtri__bvh_builder) *bld,
 {
     size_t kids[RTRI__BVH_WIDTH];
     int nk = 0, k, a;
+    RTRI__REAL widen;
     RTRI__TYPE(rtri__bvh_node) *node;
     const RTRI__TYPE(rtri__bvh_bnode) *bn = bld->bnodes;
     if (bn[b].count) {
@@ -3425,11 +3428,22 @@ RTRI__API void RTRI__FN(rtri__bvh_collapse)(RTRI__TYPE(rtri__bvh_builder) *bld,
     node->reach = 0;
     for (k = 0; k < nk; k++) {
         const RTRI__TYPE(rtri__bvh_bnode) *c = bn + kids[k];
-        for (a = 0; a < 3; a++) {
-            node->bounds[2 * a][k] = c->lo[a];
-            node->bounds[2 * a + 1][k] = c->hi[a];
+        for (a = 0; a < 3; a++)
             node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(c->lo[a]), RTRI__FN(rtri__bvh_abs)(c->hi[a])));
+    }
+    /* the boxes widened by the node's part of the box test's margin, 16u
+       reach (an exact product: a power of two), each end rounded outward
+       (see rtri__bvh_boxes) */
+    widen = node->reach * RTRI__FN(rtri__bvh_widen)();
+    for (k = 0; k < nk; k++) {
+        const RTRI__TYPE(rtri__bvh_bnode) *c = bn + kids[k];
+        for (a = 0; a < 3; a++) {
+            node->bounds[2 * a][k] = RTRI__MATH(nextafter)(c->lo[a] - widen, -RTRI__REAL_INF);
+            node->bounds[2 * a + 1][k] = RTRI__MATH(nextafter)(c->hi[a] + widen, RTRI__REAL_INF);
         }
+    }
+    for (k = 0; k < nk; k++) {
+        const RTRI__TYPE(rtri__bvh_bnode) *c = bn + kids[k];
         if (c->count) {
             size_t leaf = bvh->nleaves++;
             bld->leaf_of[leaf] = kids[k];
@@ -3570,8 +3584,12 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
 typedef struct RTRI__TYPE(rtri__bvh_ray) {
     RTRI__REAL org[3];
     RTRI__REAL inv[3]; /* 1/dir; NaN where |dir| is below 1/RTRI__REAL_MAX (see below) */
-    RTRI__REAL step[3]; /* +1 or -1: the sign of dir (of -0 too) */
-    int near_row[3], far_row[3]; /* rows of bounds[] met first and last per axis */
+    /* org moved by the ray's part of the box widening (see rtri__bvh_boxes)
+       against dir (onear, for the planes entered) and along it (ofar) */
+    RTRI__REAL onear[3], ofar[3];
+    /* where in bounds[][] the planes entered and left on each axis start
+       (row * RTRI__BVH_WIDTH: the low row for a positive dir) */
+    size_t near_at[3], far_at[3];
     RTRI__REAL tmin;
     RTRI__REAL org_reach; /* the largest |org| component */
 } RTRI__TYPE(rtri__bvh_ray);
@@ -3607,7 +3625,10 @@ RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_cull_beyond)(RTRI__REAL t)
      is what makes it watertight).  Each box is widened by
      delta = 16u * M, M the largest |bound - org| over the box's six planes,
      which bounds that for every triangle inside (twice the 8u, for the
-     roundings of delta and of the widened planes themselves).
+     roundings of the widened planes themselves).  M <= reach + |org|: the
+     build widens the stored boxes by 16u reach (rounded outward), the ray
+     moves its origin by 16u |org| (an exact product, a power of two) toward
+     each plane it tests.
    - Parameter (Ize, "Robust BVH Ray Traversal", JCGT 2013): the entry and
      exit parameters (plane - org) * inv are each within gamma(3) of exact;
      raising the exit by rtri__bvh_raise keeps entry <= exit whenever the
@@ -3618,23 +3639,21 @@ RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_cull_beyond)(RTRI__REAL t)
    so small that 1/dir overflows has inv = NaN, which skips that slab:
    conservative.  Returns the mask of children entered; tnear[k] their
    entry parameters. */
-RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_widen)(void) { return RTRI__TO_REAL(16.0 * RTRI__UNIT_ROUNDOFF); }
 
-RTRI__API unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
-                                         const RTRI__TYPE(rtri__bvh_ray) *r,
-                                         RTRI__REAL tfar, RTRI__REAL *tnear)
+RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
+                                            const RTRI__TYPE(rtri__bvh_ray) *r,
+                                            RTRI__REAL tfar, RTRI__REAL *tnear)
 {
-    const RTRI__REAL *nx = node->bounds[r->near_row[0]], *fx = node->bounds[r->far_row[0]];
-    const RTRI__REAL *ny = node->bounds[r->near_row[1]], *fy = node->bounds[r->far_row[1]];
-    const RTRI__REAL *nz = node->bounds[r->near_row[2]], *fz = node->bounds[r->far_row[2]];
+    const RTRI__REAL *nx = node->bounds[0] + r->near_at[0], *fx = node->bounds[0] + r->far_at[0];
+    const RTRI__REAL *ny = node->bounds[0] + r->near_at[1], *fy = node->bounds[0] + r->far_at[1];
+    const RTRI__REAL *nz = node->bounds[0] + r->near_at[2], *fz = node->bounds[0] + r->far_at[2];
     const RTRI__REAL ix = r->inv[0], iy = r->inv[1], iz = r->inv[2];
-    /* the widening: M <= reach + |org|, for all eight boxes at once */
-    const RTRI__REAL delta = (node->reach + r->org_reach) * RTRI__FN(rtri__bvh_widen)();
-    /* the widened planes, relative to org: near - (org + delta s) and
-       far - (org - delta s), s the sign of dir */
-    const RTRI__REAL onx = r->org[0] + delta * r->step[0], ofx = r->org[0] - delta * r->step[0];
-    const RTRI__REAL ony = r->org[1] + delta * r->step[1], ofy = r->org[1] - delta * r->step[1];
-    const RTRI__REAL onz = r->org[2] + delta * r->step[2], ofz = r->org[2] - delta * r->step[2];
+    /* the widened planes relative to org: the stored boxes carry the
+       node's part of the widening, 16u reach (rtri__bvh_collapse), the ray
+       adds 16u |org|: together 16u (reach + |org|) >= 16u M */
+    const RTRI__REAL onx = r->onear[0], ofx = r->ofar[0];
+    const RTRI__REAL ony = r->onear[1], ofy = r->ofar[1];
+    const RTRI__REAL onz = r->onear[2], ofz = r->ofar[2];
     unsigned mask = 0;
     int k;
 #if defined(RTRI__BVH_SIMD)
@@ -3684,13 +3703,26 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *n
 }
 
 /* Which lanes of a leaf may hit: the watertight test's edge functions in
-   the leaf's own precision with a bound on their rounding error, as the
-   batch's filter; it never drops a triangle whose exact edge signs the
-   scalar test can accept (the bound: see rtri__pmask_wt). */
+   the leaf's own precision with a bound on their rounding error; it never
+   drops a triangle whose exact edge signs the scalar test can accept.  The
+   bound, as the batch's (rtri__pmask_wt) but in terms of the sheared
+   coordinates, which are small for the triangles near the ray: a, b, c
+   (vertex - origin) are the scalar's bits; x = a - sx c is within 3.01 u m
+   of exact, fused or not (m = max |a|,|b|,|c|), so lane and scalar x
+   differ by d <= 6.02 u m.  With s = max |x|,|y| of the lane, the scalar's
+   exact edge and the lane's exact edge differ by <= 4 s d + 2 d^2 =
+   24.08 u m s + 72.5 u^2 m^2, and the lane's rounding adds <= 4.02 u s^2;
+   the constants 25, 80 and 5 below also cover the bound's own 5 roundings,
+   and 16 subnormal steps the products that underflow (an overflow makes
+   the bound inf, a NaN the edges uncertain: the lane passes).  For a
+   camera 3 mesh radii away from triangles 1/150 of a radius wide, the old
+   80 u m^2 was as large as the edge functions (docs/bvh.md). */
 RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                const RTRI__TYPE(rtri__wtray) *r)
 {
-    const RTRI__REAL gam = RTRI__TO_REAL(80.0 * RTRI__UNIT_ROUNDOFF);
+    const RTRI__REAL gam_ss = RTRI__TO_REAL(5.0 * RTRI__UNIT_ROUNDOFF);
+    const RTRI__REAL gam_ms = RTRI__TO_REAL(25.0 * RTRI__UNIT_ROUNDOFF);
+    const RTRI__REAL gam_mm = RTRI__TO_REAL(80.0 * RTRI__UNIT_ROUNDOFF * RTRI__UNIT_ROUNDOFF);
     const RTRI__REAL tiny = 16 * RTRI__REAL_TINY;
     const RTRI__REAL *X0 = leaf->v[r->kx], *Y0 = leaf->v[r->ky], *Z0 = leaf->v[r->kz];
     const RTRI__REAL *X1 = leaf->v[3 + r->kx], *Y1 = leaf->v[3 + r->ky], *Z1 = leaf->v[3 + r->kz];
@@ -3713,12 +3745,20 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     RTRI__BVH_L e2 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x1, y0), RTRI__BVH_LMUL(y1, x0));
     RTRI__BVH_L m = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(a0), RTRI__BVH_LABS(b0)),
                                    RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(a1)));
+    RTRI__BVH_L sh = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(x0), RTRI__BVH_LABS(y0)),
+                                    RTRI__BVH_LMAX(RTRI__BVH_LABS(x1), RTRI__BVH_LABS(y1)));
     RTRI__BVH_L bound, nbound;
     RTRI__BVH_M pos, neg;
     m = RTRI__BVH_LMAX(m, RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(b1), RTRI__BVH_LABS(c1)),
                                          RTRI__BVH_LMAX(RTRI__BVH_LABS(a2), RTRI__BVH_LABS(b2))));
     m = RTRI__BVH_LMAX(m, RTRI__BVH_LABS(c2));
-    bound = RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam), m), m), RTRI__BVH_LSET(tiny));
+    sh = RTRI__BVH_LMAX(sh, RTRI__BVH_LMAX(RTRI__BVH_LABS(x2), RTRI__BVH_LABS(y2)));
+    /* s (gam_ss s + gam_ms m) + gam_mm m m + tiny */
+    bound = RTRI__BVH_LADD(
+        RTRI__BVH_LADD(RTRI__BVH_LMUL(sh, RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_ss), sh),
+                                                         RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_ms), m))),
+                       RTRI__BVH_LMUL(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_mm), m), m)),
+        RTRI__BVH_LSET(tiny));
     nbound = RTRI__BVH_LNEG(bound);
     pos = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LGT(e0, bound), RTRI__BVH_LGT(e1, bound)), RTRI__BVH_LGT(e2, bound));
     neg = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LLT(e0, nbound), RTRI__BVH_LLT(e1, nbound)), RTRI__BVH_LLT(e2, nbound));
@@ -3736,7 +3776,7 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
         RTRI__REAL x1 = a1 - sx * c1, y1 = b1 - sy * c1;
         RTRI__REAL x2 = a2 - sx * c2, y2 = b2 - sy * c2;
         RTRI__REAL e0 = x2 * y1 - y2 * x1, e1 = x0 * y2 - y0 * x2, e2 = x1 * y0 - y1 * x0;
-        RTRI__REAL m = a0 < 0 ? -a0 : a0, g, bound;
+        RTRI__REAL m = a0 < 0 ? -a0 : a0, g, bound, sh = x0 < 0 ? -x0 : x0;
         g = b0 < 0 ? -b0 : b0; m = g > m ? g : m;
         g = c0 < 0 ? -c0 : c0; m = g > m ? g : m;
         g = a1 < 0 ? -a1 : a1; m = g > m ? g : m;
@@ -3745,7 +3785,12 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
         g = a2 < 0 ? -a2 : a2; m = g > m ? g : m;
         g = b2 < 0 ? -b2 : b2; m = g > m ? g : m;
         g = c2 < 0 ? -c2 : c2; m = g > m ? g : m;
-        bound = gam * m * m + tiny;
+        g = y0 < 0 ? -y0 : y0; sh = g > sh ? g : sh;
+        g = x1 < 0 ? -x1 : x1; sh = g > sh ? g : sh;
+        g = y1 < 0 ? -y1 : y1; sh = g > sh ? g : sh;
+        g = x2 < 0 ? -x2 : x2; sh = g > sh ? g : sh;
+        g = y2 < 0 ? -y2 : y2; sh = g > sh ? g : sh;
+        bound = sh * (gam_ss * sh + gam_ms * m) + gam_mm * m * m + tiny;
         pass[k] = !(((e0 > bound) | (e1 > bound) | (e2 > bound)) &
                     ((e0 < -bound) | (e1 < -bound) | (e2 < -bound)));
     }
@@ -3753,6 +3798,95 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     return mask;
 #endif
 }
+
+#if defined(RTRI__BVH_SIMD)
+/* Which of the filter's lanes can pass the watertight test's hit path:
+   rtri__plane_t and the test of its t against (tmin, tmax), for four lanes
+   at once in AVX doubles.  The same IEEE operations in the same order as
+   the scalar routine (float vertices convert to double exactly), so each
+   lane's t and bound are the scalar's bits and a lane dropped here is one
+   the scalar test rejects.  What this saves: a diffuse or shadow ray's
+   origin lies just off the triangle it leaves, whose 2D test passes at t
+   < tmin; the scalar test went as far as t to reject it (docs/bvh.md). */
+#if RTRI__DOUBLE
+#define RTRI__BVH_PLOAD(p) _mm256_loadu_pd(p)
+#else
+#define RTRI__BVH_PLOAD(p) _mm256_cvtps_pd(_mm_loadu_ps(p))
+#endif
+RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                              const RTRI__TYPE(rtri__wtray) *r,
+                                              const RTRI__TYPE(rtri_ray) *ray)
+{
+    const __m256d absmask = _mm256_set1_pd(-0.0);
+    const __m256d ox = _mm256_set1_pd(RTRI__TO_DOUBLE(r->ox));
+    const __m256d oy = _mm256_set1_pd(RTRI__TO_DOUBLE(r->oy));
+    const __m256d oz = _mm256_set1_pd(RTRI__TO_DOUBLE(r->oz));
+    const __m256d dx = _mm256_set1_pd(RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kx)));
+    const __m256d dy = _mm256_set1_pd(RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->ky)));
+    const __m256d dz = _mm256_set1_pd(RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kz)));
+    __m256d p0x = RTRI__BVH_PLOAD(leaf->v[r->kx]), p0y = RTRI__BVH_PLOAD(leaf->v[r->ky]);
+    __m256d p0z = RTRI__BVH_PLOAD(leaf->v[r->kz]);
+    __m256d f1x = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + r->kx]), p0x);
+    __m256d f1y = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + r->ky]), p0y);
+    __m256d f1z = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + r->kz]), p0z);
+    __m256d f2x = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + r->kx]), p0x);
+    __m256d f2y = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + r->ky]), p0y);
+    __m256d f2z = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + r->kz]), p0z);
+    __m256d qx = _mm256_sub_pd(p0x, ox), qy = _mm256_sub_pd(p0y, oy), qz = _mm256_sub_pd(p0z, oz);
+    /* rtri__plane_t, line by line */
+    __m256d yz = _mm256_mul_pd(f1y, f2z), zy = _mm256_mul_pd(f1z, f2y);
+    __m256d zx = _mm256_mul_pd(f1z, f2x), xz = _mm256_mul_pd(f1x, f2z);
+    __m256d xy = _mm256_mul_pd(f1x, f2y), yx = _mm256_mul_pd(f1y, f2x);
+    __m256d nx = _mm256_sub_pd(yz, zy), ny = _mm256_sub_pd(zx, xz), nz = _mm256_sub_pd(xy, yx);
+    __m256d bx = _mm256_add_pd(_mm256_add_pd(_mm256_andnot_pd(absmask, yz), _mm256_andnot_pd(absmask, zy)),
+                               _mm256_andnot_pd(absmask, nx));
+    __m256d by = _mm256_add_pd(_mm256_add_pd(_mm256_andnot_pd(absmask, zx), _mm256_andnot_pd(absmask, xz)),
+                               _mm256_andnot_pd(absmask, ny));
+    __m256d bz = _mm256_add_pd(_mm256_add_pd(_mm256_andnot_pd(absmask, xy), _mm256_andnot_pd(absmask, yx)),
+                               _mm256_andnot_pd(absmask, nz));
+    __m256d num = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(nx, qx), _mm256_mul_pd(ny, qy)), _mm256_mul_pd(nz, qz));
+    __m256d den = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(nx, dx), _mm256_mul_pd(ny, dy)), _mm256_mul_pd(nz, dz));
+    __m256d dnum = _mm256_mul_pd(
+        _mm256_set1_pd(RTRI__GAMMA(9)),
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(bx, _mm256_andnot_pd(absmask, qx)),
+                                    _mm256_mul_pd(by, _mm256_andnot_pd(absmask, qy))),
+                      _mm256_mul_pd(bz, _mm256_andnot_pd(absmask, qz))));
+    __m256d dden = _mm256_mul_pd(
+        _mm256_set1_pd(RTRI__GAMMA(8)),
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(bx, _mm256_andnot_pd(absmask, dx)),
+                                    _mm256_mul_pd(by, _mm256_andnot_pd(absmask, dy))),
+                      _mm256_mul_pd(bz, _mm256_andnot_pd(absmask, dz))));
+    __m256d aden = _mm256_andnot_pd(absmask, den);
+    __m256d t = _mm256_div_pd(num, den), at = _mm256_andnot_pd(absmask, t);
+    __m256d dt = _mm256_add_pd(
+        _mm256_mul_pd(_mm256_div_pd(_mm256_add_pd(dnum, _mm256_mul_pd(at, dden)), _mm256_sub_pd(aden, dden)),
+                      _mm256_set1_pd(1.0 + RTRI__GAMMA(2))),
+        _mm256_mul_pd(_mm256_set1_pd(RTRI__UNIT_ROUNDOFF_D), at));
+    /* |den| > dden (else the scalar returns "no hit"), then its interval test */
+    __m256d pass = _mm256_and_pd(
+        _mm256_cmp_pd(aden, dden, _CMP_GT_OQ),
+        _mm256_and_pd(_mm256_cmp_pd(_mm256_sub_pd(t, dt), _mm256_set1_pd(RTRI__TO_DOUBLE(ray->tmin)), _CMP_GT_OQ),
+                      _mm256_cmp_pd(t, _mm256_set1_pd(RTRI__TO_DOUBLE(ray->tmax)), _CMP_LT_OQ)));
+    unsigned mask = RTRI__CAST(unsigned, _mm256_movemask_pd(pass));
+#if RTRI__DOUBLE
+    {
+        /* the scalar test's scale rescue (rtri__wt_wide) reruns a lane on the
+           scene scaled by a power of two when the largest |coordinate| of
+           its vertices and org has a binary exponent beyond
+           +-RTRI__SCALE_EXP: such a lane is the scalar's to decide */
+        __m256d m = _mm256_max_pd(_mm256_max_pd(_mm256_andnot_pd(absmask, ox), _mm256_andnot_pd(absmask, oy)),
+                                  _mm256_andnot_pd(absmask, oz));
+        int i;
+        for (i = 0; i < 9; i++) m = _mm256_max_pd(m, _mm256_andnot_pd(absmask, _mm256_loadu_pd(leaf->v[i])));
+        mask |= RTRI__CAST(unsigned, _mm256_movemask_pd(_mm256_or_pd(
+            _mm256_cmp_pd(m, _mm256_set1_pd(ldexp(1.0, -RTRI__SCALE_EXP - 1)), _CMP_LT_OQ),
+            _mm256_cmp_pd(m, _mm256_set1_pd(ldexp(1.0, RTRI__SCALE_EXP)), _CMP_GE_OQ))));
+    }
+#endif
+    return mask;
+}
+#undef RTRI__BVH_PLOAD
+#endif
 
 /* The leaf: the lanes the filter keeps, each by the scalar watertight
    test; the closest hit, ties at equal t to the lowest input index (the
@@ -3767,6 +3901,9 @@ RTRI__API int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint32_t
     const size_t *index = bvh->index + block * RTRI__BVH_LANES;
     unsigned mask = RTRI__FN(rtri__bvh_leaf_filter)(leaf, wt) & ((1u << count) - 1u);
     size_t k;
+#if defined(RTRI__BVH_SIMD)
+    if (mask) mask &= RTRI__FN(rtri__bvh_leaf_plane)(leaf, wt, test);
+#endif
     for (k = 0; mask; k++, mask >>= 1) {
         RTRI__TYPE(rtri_hit) h;
         RTRI__TYPE(rtri_vec3) a, b, c;
@@ -3787,17 +3924,42 @@ RTRI__API int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint32_t
     return 0;
 }
 
-/* the box tests' view of one axis of the ray direction d */
-RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis, RTRI__REAL d)
+/* the box tests' view of one axis of the ray direction d; delta: the
+   ray's part of the widening */
+RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis, RTRI__REAL d,
+                                     RTRI__REAL delta)
 {
     int neg = RTRI__MATH(copysign)(1, d) < 0; /* by the sign bit: -0 enters at the high end */
     RTRI__REAL inv = 1 / d;
     /* 1/d overflowed for a nonzero d: NaN skips this slab */
     inv = ((RTRI__FN(rtri__bvh_abs)(inv) <= RTRI__REAL_MAX) | (d == 0)) ? inv : RTRI__MATH(nan)("");
     br->inv[axis] = inv;
-    br->step[axis] = neg ? -1 : 1;
-    br->near_row[axis] = 2 * axis + neg;
-    br->far_row[axis] = 2 * axis + 1 - neg;
+    br->onear[axis] = neg ? br->org[axis] - delta : br->org[axis] + delta;
+    br->ofar[axis] = neg ? br->org[axis] + delta : br->org[axis] - delta;
+    br->near_at[axis] = RTRI__CAST(size_t, 2 * axis + neg) * RTRI__BVH_WIDTH;
+    br->far_at[axis] = RTRI__CAST(size_t, 2 * axis + 1 - neg) * RTRI__BVH_WIDTH;
+}
+
+/* the box tests' ray; returns 0 for a NaN or infinite origin (a NaN or
+   infinite dir the caller's rtri__wt_setup refused) */
+RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br,
+                                         const RTRI__TYPE(rtri_ray) *ray)
+{
+    RTRI__REAL delta;
+    br->org[0] = ray->org.x;
+    br->org[1] = ray->org.y;
+    br->org[2] = ray->org.z;
+    if (!((br->org[0] - br->org[0]) + (br->org[1] - br->org[1]) + (br->org[2] - br->org[2]) == 0))
+        return 0;
+    br->org_reach = RTRI__FN(rtri__bvh_max)(
+        RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br->org[0]), RTRI__FN(rtri__bvh_abs)(br->org[1])),
+        RTRI__FN(rtri__bvh_abs)(br->org[2]));
+    delta = br->org_reach * RTRI__FN(rtri__bvh_widen)();
+    RTRI__FN(rtri__bvh_axis)(br, 0, ray->dir.x, delta);
+    RTRI__FN(rtri__bvh_axis)(br, 1, ray->dir.y, delta);
+    RTRI__FN(rtri__bvh_axis)(br, 2, ray->dir.z, delta);
+    br->tmin = ray->tmin;
+    return 1;
 }
 
 RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
@@ -3816,17 +3978,8 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
     if (!bvh || !ray || !hit || !bvh->nodes) return 0;
     if (!RTRI__FN(rtri__wt_setup)(&wt, ray)) return 0;
     if (!(ray->tmin <= ray->tmax)) return 0; /* also NaN */
-    br.org[0] = ray->org.x;
-    br.org[1] = ray->org.y;
-    br.org[2] = ray->org.z;
     /* NaN or infinite origin: a miss (the direction was checked above) */
-    if (!((br.org[0] - br.org[0]) + (br.org[1] - br.org[1]) + (br.org[2] - br.org[2]) == 0)) return 0;
-    br.org_reach = RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br.org[0]), RTRI__FN(rtri__bvh_abs)(br.org[1])),
-                                 RTRI__FN(rtri__bvh_abs)(br.org[2]));
-    RTRI__FN(rtri__bvh_axis)(&br, 0, ray->dir.x);
-    RTRI__FN(rtri__bvh_axis)(&br, 1, ray->dir.y);
-    RTRI__FN(rtri__bvh_axis)(&br, 2, ray->dir.z);
-    br.tmin = ray->tmin;
+    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, ray)) return 0;
     test = *ray;
     best.t = best.u = best.v = 0;
     best.front = 0;
@@ -3931,15 +4084,7 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
     if (!bvh || !ray || !RTRI__FN(rtri__wt_setup)(&wt, ray)) return RTRI_BVH_EARG;
     if (!(ray->tmin <= ray->tmax) || !RTRI__FN(rtri__finite3)(ray->org)) return RTRI_BVH_EARG;
     if (!bvh->nodes) return 0;
-    br.org[0] = ray->org.x;
-    br.org[1] = ray->org.y;
-    br.org[2] = ray->org.z;
-    br.org_reach = RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br.org[0]), RTRI__FN(rtri__bvh_abs)(br.org[1])),
-                                 RTRI__FN(rtri__bvh_abs)(br.org[2]));
-    RTRI__FN(rtri__bvh_axis)(&br, 0, ray->dir.x);
-    RTRI__FN(rtri__bvh_axis)(&br, 1, ray->dir.y);
-    RTRI__FN(rtri__bvh_axis)(&br, 2, ray->dir.z);
-    br.tmin = ray->tmin;
+    (void)RTRI__FN(rtri__bvh_ray_setup)(&br, ray); /* the origin is finite */
     stack[sp++] = 0;
     while (sp) {
         uint32_t ref = stack[--sp];
