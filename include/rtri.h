@@ -3705,24 +3705,27 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node)
 /* Which lanes of a leaf may hit: the watertight test's edge functions in
    the leaf's own precision with a bound on their rounding error; it never
    drops a triangle whose exact edge signs the scalar test can accept.  The
-   bound, as the batch's (rtri__pmask_wt) but in terms of the sheared
-   coordinates, which are small for the triangles near the ray: a, b, c
-   (vertex - origin) are the scalar's bits; x = a - sx c is within 3.01 u m
-   of exact, fused or not (m = max |a|,|b|,|c|), so lane and scalar x
-   differ by d <= 6.02 u m.  With s = max |x|,|y| of the lane, the scalar's
-   exact edge and the lane's exact edge differ by <= 4 s d + 2 d^2 =
-   24.08 u m s + 72.5 u^2 m^2, and the lane's rounding adds <= 4.02 u s^2;
-   the constants 25, 80 and 5 below also cover the bound's own 5 roundings,
-   and 16 subnormal steps the products that underflow (an overflow makes
-   the bound inf, a NaN the edges uncertain: the lane passes).  For a
-   camera 3 mesh radii away from triangles 1/150 of a radius wide, the old
-   80 u m^2 was as large as the edge functions (docs/bvh.md). */
+   bound is in terms of the sheared coordinates, which are small for the
+   triangles near the ray.  a, b, c (vertex - origin) are the scalar's
+   bits, and so is x = a - sx c unless one of the two fuses it into an FMA
+   (gcc may, in either): the two then differ by d <= u |sx c| +
+   1.01 u (|x_s| + |x_l|) <= 1.02 u C + 2.03 u s, C = max |c|, s = max
+   |x|, |y| of the lane (|sx|, |sy| <= 1 + 2u, |x_s| <= s + d).  The
+   scalar's exact edge and the lane's exact edge differ by <= 4 s d + 2 d^2
+   <= 4.08 u C s + 8.12 u s^2 + 2.08 u^2 C^2 + (u^2 s^2, u^2 C s terms),
+   and the lane's rounding adds <= 4.02 u s^2: the constants 13, 5 and 5
+   below cover that (with room for the u^2 terms) and the
+   bound's own 5 roundings; 16 subnormal steps cover products that
+   underflow (an overflow makes the bound inf, a NaN the edges uncertain:
+   the lane passes).  For a camera 3 mesh radii away from triangles 1/150
+   of a radius wide, the batch's 80 u m^2 (m = max |a|,|b|,|c|) was as
+   large as the edge functions (docs/bvh.md). */
 RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                const RTRI__TYPE(rtri__wtray) *r)
 {
-    const RTRI__REAL gam_ss = RTRI__TO_REAL(5.0 * RTRI__UNIT_ROUNDOFF);
-    const RTRI__REAL gam_ms = RTRI__TO_REAL(25.0 * RTRI__UNIT_ROUNDOFF);
-    const RTRI__REAL gam_mm = RTRI__TO_REAL(80.0 * RTRI__UNIT_ROUNDOFF * RTRI__UNIT_ROUNDOFF);
+    const RTRI__REAL gam_ss = RTRI__TO_REAL(13.0 * RTRI__UNIT_ROUNDOFF);
+    const RTRI__REAL gam_cs = RTRI__TO_REAL(5.0 * RTRI__UNIT_ROUNDOFF);
+    const RTRI__REAL gam_cc = RTRI__TO_REAL(5.0 * RTRI__UNIT_ROUNDOFF * RTRI__UNIT_ROUNDOFF);
     const RTRI__REAL tiny = 16 * RTRI__REAL_TINY;
     const RTRI__REAL *X0 = leaf->v[r->kx], *Y0 = leaf->v[r->ky], *Z0 = leaf->v[r->kz];
     const RTRI__REAL *X1 = leaf->v[3 + r->kx], *Y1 = leaf->v[3 + r->ky], *Z1 = leaf->v[3 + r->kz];
@@ -3743,21 +3746,17 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     RTRI__BVH_L e0 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x2, y1), RTRI__BVH_LMUL(y2, x1));
     RTRI__BVH_L e1 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x0, y2), RTRI__BVH_LMUL(y0, x2));
     RTRI__BVH_L e2 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x1, y0), RTRI__BVH_LMUL(y1, x0));
-    RTRI__BVH_L m = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(a0), RTRI__BVH_LABS(b0)),
-                                   RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(a1)));
+    RTRI__BVH_L cm = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(c1)), RTRI__BVH_LABS(c2));
     RTRI__BVH_L sh = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(x0), RTRI__BVH_LABS(y0)),
                                     RTRI__BVH_LMAX(RTRI__BVH_LABS(x1), RTRI__BVH_LABS(y1)));
     RTRI__BVH_L bound, nbound;
     RTRI__BVH_M pos, neg;
-    m = RTRI__BVH_LMAX(m, RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(b1), RTRI__BVH_LABS(c1)),
-                                         RTRI__BVH_LMAX(RTRI__BVH_LABS(a2), RTRI__BVH_LABS(b2))));
-    m = RTRI__BVH_LMAX(m, RTRI__BVH_LABS(c2));
     sh = RTRI__BVH_LMAX(sh, RTRI__BVH_LMAX(RTRI__BVH_LABS(x2), RTRI__BVH_LABS(y2)));
-    /* s (gam_ss s + gam_ms m) + gam_mm m m + tiny */
+    /* s (gam_ss s + gam_cs C) + gam_cc C C + tiny */
     bound = RTRI__BVH_LADD(
         RTRI__BVH_LADD(RTRI__BVH_LMUL(sh, RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_ss), sh),
-                                                         RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_ms), m))),
-                       RTRI__BVH_LMUL(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_mm), m), m)),
+                                                         RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_cs), cm))),
+                       RTRI__BVH_LMUL(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_cc), cm), cm)),
         RTRI__BVH_LSET(tiny));
     nbound = RTRI__BVH_LNEG(bound);
     pos = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LGT(e0, bound), RTRI__BVH_LGT(e1, bound)), RTRI__BVH_LGT(e2, bound));
@@ -3776,21 +3775,15 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
         RTRI__REAL x1 = a1 - sx * c1, y1 = b1 - sy * c1;
         RTRI__REAL x2 = a2 - sx * c2, y2 = b2 - sy * c2;
         RTRI__REAL e0 = x2 * y1 - y2 * x1, e1 = x0 * y2 - y0 * x2, e2 = x1 * y0 - y1 * x0;
-        RTRI__REAL m = a0 < 0 ? -a0 : a0, g, bound, sh = x0 < 0 ? -x0 : x0;
-        g = b0 < 0 ? -b0 : b0; m = g > m ? g : m;
-        g = c0 < 0 ? -c0 : c0; m = g > m ? g : m;
-        g = a1 < 0 ? -a1 : a1; m = g > m ? g : m;
-        g = b1 < 0 ? -b1 : b1; m = g > m ? g : m;
-        g = c1 < 0 ? -c1 : c1; m = g > m ? g : m;
-        g = a2 < 0 ? -a2 : a2; m = g > m ? g : m;
-        g = b2 < 0 ? -b2 : b2; m = g > m ? g : m;
-        g = c2 < 0 ? -c2 : c2; m = g > m ? g : m;
+        RTRI__REAL cm = c0 < 0 ? -c0 : c0, g, bound, sh = x0 < 0 ? -x0 : x0;
+        g = c1 < 0 ? -c1 : c1; cm = g > cm ? g : cm;
+        g = c2 < 0 ? -c2 : c2; cm = g > cm ? g : cm;
         g = y0 < 0 ? -y0 : y0; sh = g > sh ? g : sh;
         g = x1 < 0 ? -x1 : x1; sh = g > sh ? g : sh;
         g = y1 < 0 ? -y1 : y1; sh = g > sh ? g : sh;
         g = x2 < 0 ? -x2 : x2; sh = g > sh ? g : sh;
         g = y2 < 0 ? -y2 : y2; sh = g > sh ? g : sh;
-        bound = sh * (gam_ss * sh + gam_ms * m) + gam_mm * m * m + tiny;
+        bound = sh * (gam_ss * sh + gam_cs * cm) + gam_cc * cm * cm + tiny;
         pass[k] = !(((e0 > bound) | (e1 > bound) | (e2 > bound)) &
                     ((e0 < -bound) | (e1 < -bound) | (e2 < -bound)));
     }
@@ -3800,14 +3793,20 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
 }
 
 #if defined(RTRI__BVH_SIMD)
-/* Which of the filter's lanes can pass the watertight test's hit path:
-   rtri__plane_t and the test of its t against (tmin, tmax), for four lanes
-   at once in AVX doubles.  The same IEEE operations in the same order as
-   the scalar routine (float vertices convert to double exactly), so each
-   lane's t and bound are the scalar's bits and a lane dropped here is one
-   the scalar test rejects.  What this saves: a diffuse or shadow ray's
-   origin lies just off the triangle it leaves, whose 2D test passes at t
-   < tmin; the scalar test went as far as t to reject it (docs/bvh.md). */
+/* Which of the filter's lanes can pass the watertight test's hit path, by
+   the t it reports: rtri__plane_t for four lanes at once in AVX doubles
+   (float vertices convert to double exactly), the same operations in the
+   same order, so without contraction each lane's t and dt are the
+   scalar's bits.  The scalar accepts only t_s - dt_s > tmin and t_s < tmax,
+   where |t_s - t_exact| <= dt_s; these t_v, dt_v bound t_exact the same
+   way whichever products gcc fuses into FMAs, in either code.  So a lane
+   with t_v + dt_v <= tmin is surely rejected, under any contraction:
+   t_exact <= tmin < t_s - dt_s is impossible.  NaN keeps a lane (the
+   scalar decides), and so does |den_v| <= dden_v.  (Dropping lanes beyond
+   tmax as well needs a bound on dt_s, and cost more than it saved.)
+   What this saves: a diffuse or shadow ray's origin lies just off the
+   triangle it leaves, whose 2D test passes at t < tmin; the scalar test
+   went as far as t to reject it (docs/bvh.md). */
 #if RTRI__DOUBLE
 #define RTRI__BVH_PLOAD(p) _mm256_loadu_pd(p)
 #else
@@ -3862,12 +3861,9 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_lea
         _mm256_mul_pd(_mm256_div_pd(_mm256_add_pd(dnum, _mm256_mul_pd(at, dden)), _mm256_sub_pd(aden, dden)),
                       _mm256_set1_pd(1.0 + RTRI__GAMMA(2))),
         _mm256_mul_pd(_mm256_set1_pd(RTRI__UNIT_ROUNDOFF_D), at));
-    /* |den| > dden (else the scalar returns "no hit"), then its interval test */
-    __m256d pass = _mm256_and_pd(
-        _mm256_cmp_pd(aden, dden, _CMP_GT_OQ),
-        _mm256_and_pd(_mm256_cmp_pd(_mm256_sub_pd(t, dt), _mm256_set1_pd(RTRI__TO_DOUBLE(ray->tmin)), _CMP_GT_OQ),
-                      _mm256_cmp_pd(t, _mm256_set1_pd(RTRI__TO_DOUBLE(ray->tmax)), _CMP_LT_OQ)));
-    unsigned mask = RTRI__CAST(unsigned, _mm256_movemask_pd(pass));
+    __m256d before = _mm256_cmp_pd(_mm256_add_pd(t, dt), _mm256_set1_pd(RTRI__TO_DOUBLE(ray->tmin)), _CMP_LE_OQ);
+    __m256d drop = _mm256_and_pd(_mm256_cmp_pd(aden, dden, _CMP_GT_OQ), before);
+    unsigned mask = ~RTRI__CAST(unsigned, _mm256_movemask_pd(drop)) & 15u;
 #if RTRI__DOUBLE
     {
         /* the scalar test's scale rescue (rtri__wt_wide) reruns a lane on the
@@ -3925,19 +3921,22 @@ RTRI__API int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint32_t
 }
 
 /* the box tests' view of one axis of the ray direction d; delta: the
-   ray's part of the widening */
+   ray's part of the widening.  Selects, no branches: a diffuse ray's signs
+   are random. */
 RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis, RTRI__REAL d,
                                      RTRI__REAL delta)
 {
-    int neg = RTRI__MATH(copysign)(1, d) < 0; /* by the sign bit: -0 enters at the high end */
-    RTRI__REAL inv = 1 / d;
-    /* 1/d overflowed for a nonzero d: NaN skips this slab */
-    inv = ((RTRI__FN(rtri__bvh_abs)(inv) <= RTRI__REAL_MAX) | (d == 0)) ? inv : RTRI__MATH(nan)("");
+    /* by the sign bit: -0 enters at the high end */
+    size_t neg = RTRI__CAST(size_t, RTRI__MATH(copysign)(1, d) < 0);
+    RTRI__REAL inv = 1 / d, lo = br->org[axis] - delta, hi = br->org[axis] + delta;
+    /* 1/d overflowed for a nonzero d: NaN skips this slab (never, for
+       |d| >= 1/RTRI__REAL_MAX) */
+    if (!(RTRI__FN(rtri__bvh_abs)(inv) <= RTRI__REAL_MAX) && d != 0) inv = RTRI__MATH(nan)("");
     br->inv[axis] = inv;
-    br->onear[axis] = neg ? br->org[axis] - delta : br->org[axis] + delta;
-    br->ofar[axis] = neg ? br->org[axis] + delta : br->org[axis] - delta;
-    br->near_at[axis] = RTRI__CAST(size_t, 2 * axis + neg) * RTRI__BVH_WIDTH;
-    br->far_at[axis] = RTRI__CAST(size_t, 2 * axis + 1 - neg) * RTRI__BVH_WIDTH;
+    br->onear[axis] = neg ? lo : hi;
+    br->ofar[axis] = neg ? hi : lo;
+    br->near_at[axis] = (RTRI__CAST(size_t, 2 * axis) + neg) * RTRI__BVH_WIDTH;
+    br->far_at[axis] = (RTRI__CAST(size_t, 2 * axis + 1) - neg) * RTRI__BVH_WIDTH;
 }
 
 /* the box tests' ray; returns 0 for a NaN or infinite origin (a NaN or

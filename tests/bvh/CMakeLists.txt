@@ -3,6 +3,7 @@
 #   test_bvh_{f,d}         default flags (x86-64: SSE2, the portable C loops)
 #   test_bvh_native_{f,d}  -march=native (the AVX2 box and leaf tests here)
 #   test_bvh_nosimd_{f,d}  -march=native -DRTRI_NO_SIMD (portable, vectorized by the compiler)
+#   test_bvh_fma_{f,d}     -march=native -ffp-contract=fast (the filters under gcc's contraction)
 #   test_bvh_avx2_{f,d}    -mavx2 -mfma (x86-64 hosts): the AVX2 forms whatever native is
 #   test_bvh_avx512_{f,d}  -mavx512f -mavx512vl: the AVX-512 forms (double node in one
 #                          __m512d, mask compares); test_bvh_avx512f_{f,d}: -mavx512f
@@ -39,6 +40,13 @@ foreach(p f d)
   if(RTRI_NATIVE_FLAGS)
     rtri_bvh_test(test_bvh_native_${p} ${p} ${RTRI_NATIVE_FLAGS})
     rtri_bvh_test(test_bvh_nosimd_${p} ${p} ${RTRI_NATIVE_FLAGS} -DRTRI_NO_SIMD)
+    # gcc fusing a*b+c into FMAs wherever it likes (its GNU-mode default on
+    # such a target): the filters must stay conservative for any fusing, so
+    # the BVH still returns the batch's answers (both confirm with the same
+    # scalar test)
+    if(RTRI_HAS_NATIVE_CONTRACT)
+      rtri_bvh_test(test_bvh_fma_${p} ${p} ${RTRI_NATIVE_FLAGS} -ffp-contract=fast)
+    endif()
   endif()
   if(RTRI_ISA_TESTS)
     if(RTRI_HAS_AVX2_FLAGS)
