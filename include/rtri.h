@@ -3587,9 +3587,9 @@ typedef struct RTRI__TYPE(rtri__bvh_ray) {
     /* org moved by the ray's part of the box widening (see rtri__bvh_boxes)
        against dir (onear, for the planes entered) and along it (ofar) */
     RTRI__REAL onear[3], ofar[3];
-    /* where in bounds[][] the planes entered and left on each axis start
-       (row * RTRI__BVH_WIDTH: the low row for a positive dir) */
-    size_t near_at[3], far_at[3];
+    /* the rows of bounds[][] of the planes entered and left on each axis
+       (the low row for a positive dir) */
+    size_t near_row[3], far_row[3];
     RTRI__REAL tmin;
     RTRI__REAL org_reach; /* the largest |org| component */
 } RTRI__TYPE(rtri__bvh_ray);
@@ -3644,9 +3644,9 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node)
                                             const RTRI__TYPE(rtri__bvh_ray) *r,
                                             RTRI__REAL tfar, RTRI__REAL *tnear)
 {
-    const RTRI__REAL *nx = node->bounds[0] + r->near_at[0], *fx = node->bounds[0] + r->far_at[0];
-    const RTRI__REAL *ny = node->bounds[0] + r->near_at[1], *fy = node->bounds[0] + r->far_at[1];
-    const RTRI__REAL *nz = node->bounds[0] + r->near_at[2], *fz = node->bounds[0] + r->far_at[2];
+    const RTRI__REAL *nx = node->bounds[r->near_row[0]], *fx = node->bounds[r->far_row[0]];
+    const RTRI__REAL *ny = node->bounds[r->near_row[1]], *fy = node->bounds[r->far_row[1]];
+    const RTRI__REAL *nz = node->bounds[r->near_row[2]], *fz = node->bounds[r->far_row[2]];
     const RTRI__REAL ix = r->inv[0], iy = r->inv[1], iz = r->inv[2];
     /* the widened planes relative to org: the stored boxes carry the
        node's part of the widening, 16u reach (rtri__bvh_collapse), the ray
@@ -3935,8 +3935,8 @@ RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis,
     br->inv[axis] = inv;
     br->onear[axis] = neg ? lo : hi;
     br->ofar[axis] = neg ? hi : lo;
-    br->near_at[axis] = (RTRI__CAST(size_t, 2 * axis) + neg) * RTRI__BVH_WIDTH;
-    br->far_at[axis] = (RTRI__CAST(size_t, 2 * axis + 1) - neg) * RTRI__BVH_WIDTH;
+    br->near_row[axis] = RTRI__CAST(size_t, 2 * axis) + neg;
+    br->far_row[axis] = RTRI__CAST(size_t, 2 * axis + 1) - neg;
 }
 
 /* the box tests' ray; returns 0 for a NaN or infinite origin (a NaN or
@@ -4083,7 +4083,7 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
     if (!bvh || !ray || !RTRI__FN(rtri__wt_setup)(&wt, ray)) return RTRI_BVH_EARG;
     if (!(ray->tmin <= ray->tmax) || !RTRI__FN(rtri__finite3)(ray->org)) return RTRI_BVH_EARG;
     if (!bvh->nodes) return 0;
-    (void)RTRI__FN(rtri__bvh_ray_setup)(&br, ray); /* the origin is finite */
+    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, ray)) return RTRI_BVH_EARG; /* (checked above) */
     stack[sp++] = 0;
     while (sp) {
         uint32_t ref = stack[--sp];
