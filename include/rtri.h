@@ -3954,9 +3954,54 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br,
         RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br->org[0]), RTRI__FN(rtri__bvh_abs)(br->org[1])),
         RTRI__FN(rtri__bvh_abs)(br->org[2]));
     delta = br->org_reach * RTRI__FN(rtri__bvh_widen)();
+#if defined(RTRI__BVH_SIMD)
+    {
+        /* rtri__bvh_axis for the three axes in one register (a fourth,
+           unused lane divides 1 by 1): the same operations, so the same
+           bits; about 100 instructions fewer a ray (docs/bvh.md) */
+        RTRI__REAL inv[4], onear[4], ofar[4];
+        unsigned neg;
+        int a;
+#if RTRI__DOUBLE
+        const __m256d d = _mm256_setr_pd(ray->dir.x, ray->dir.y, ray->dir.z, 1.0);
+        const __m256d o = _mm256_setr_pd(ray->org.x, ray->org.y, ray->org.z, 0.0);
+        const __m256d w = _mm256_set1_pd(delta), lo = _mm256_sub_pd(o, w), hi = _mm256_add_pd(o, w);
+        __m256d q = _mm256_div_pd(_mm256_set1_pd(1.0), d);
+        __m256d ok = _mm256_or_pd(
+            _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), q), _mm256_set1_pd(RTRI__REAL_MAX), _CMP_LE_OQ),
+            _mm256_cmp_pd(d, _mm256_setzero_pd(), _CMP_EQ_OQ));
+        _mm256_storeu_pd(inv, _mm256_blendv_pd(_mm256_set1_pd(RTRI__MATH(nan)("")), q, ok));
+        /* blendv selects by the sign bit of dir, as copysign does (-0 too) */
+        _mm256_storeu_pd(onear, _mm256_blendv_pd(hi, lo, d));
+        _mm256_storeu_pd(ofar, _mm256_blendv_pd(lo, hi, d));
+        neg = RTRI__CAST(unsigned, _mm256_movemask_pd(d));
+#else
+        const __m128 d = _mm_setr_ps(ray->dir.x, ray->dir.y, ray->dir.z, 1.0f);
+        const __m128 o = _mm_setr_ps(ray->org.x, ray->org.y, ray->org.z, 0.0f);
+        const __m128 w = _mm_set1_ps(delta), lo = _mm_sub_ps(o, w), hi = _mm_add_ps(o, w);
+        __m128 q = _mm_div_ps(_mm_set1_ps(1.0f), d);
+        __m128 ok = _mm_or_ps(_mm_cmp_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), q), _mm_set1_ps(RTRI__REAL_MAX), _CMP_LE_OQ),
+                              _mm_cmp_ps(d, _mm_setzero_ps(), _CMP_EQ_OQ));
+        _mm_storeu_ps(inv, _mm_blendv_ps(_mm_set1_ps(RTRI__MATH(nan)("")), q, ok));
+        /* blendv selects by the sign bit of dir, as copysign does (-0 too) */
+        _mm_storeu_ps(onear, _mm_blendv_ps(hi, lo, d));
+        _mm_storeu_ps(ofar, _mm_blendv_ps(lo, hi, d));
+        neg = RTRI__CAST(unsigned, _mm_movemask_ps(d));
+#endif
+        for (a = 0; a < 3; a++) {
+            size_t bit = (neg >> a) & 1u;
+            br->inv[a] = inv[a];
+            br->onear[a] = onear[a];
+            br->ofar[a] = ofar[a];
+            br->near_row[a] = RTRI__CAST(size_t, 2 * a) + bit;
+            br->far_row[a] = RTRI__CAST(size_t, 2 * a + 1) - bit;
+        }
+    }
+#else
     RTRI__FN(rtri__bvh_axis)(br, 0, ray->dir.x, delta);
     RTRI__FN(rtri__bvh_axis)(br, 1, ray->dir.y, delta);
     RTRI__FN(rtri__bvh_axis)(br, 2, ray->dir.z, delta);
+#endif
     br->tmin = ray->tmin;
     return 1;
 }
