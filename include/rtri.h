@@ -422,7 +422,7 @@
             RTRI_TIE_BREAK; exact point in mesh (rtri_bvh_inside_*,
             rtri_inside_brute_*), rtri_bvh_crossings_*, rtri_mesh_check.
 */
-#if !defined(RTRI__REAL)
+#if !defined(RTRI__DOUBLE)
 /* ================= the public head, read once ================= */
 #ifndef RTRI_H
 #define RTRI_H
@@ -1403,69 +1403,14 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #endif
 #endif
 
-#define RTRI__REAL float
+/* the float pass, then the double pass: each defines its precision's macros
+   from RTRI__DOUBLE at its start and #undefs them at its end */
 #define RTRI__DOUBLE 0
-#define RTRI__FN(name) name##_f
-#define RTRI__TYPE(name) name##f
-#define RTRI__MATH(name) name##f
-#define RTRI__REAL_MAX FLT_MAX
-#define RTRI__REAL_INF HUGE_VALF
-#define RTRI__UNIT_ROUNDOFF (RTRI__CAST(double, FLT_EPSILON) * 0.5)
-#define RTRI__REAL_TINY (FLT_MIN * FLT_EPSILON) /* FLT_TRUE_MIN is C11 */
-#define RTRI__TO_REAL(x) RTRI__CAST(float, x)
-#define RTRI__TO_DOUBLE(x) RTRI__CAST(double, x)
-#define RTRI__BLOCK_LANES 16
-#define RTRI__DET_LO 1e-19f /* the scale guards: see "Scale" above rtri_moller */
-#define RTRI__DET_HI 1e19f
-#define RTRI__SCALE_EXP 16
 #include RTRI__SELF
-#undef RTRI__REAL
 #undef RTRI__DOUBLE
-#undef RTRI__FN
-#undef RTRI__TYPE
-#undef RTRI__MATH
-#undef RTRI__REAL_MAX
-#undef RTRI__REAL_INF
-#undef RTRI__UNIT_ROUNDOFF
-#undef RTRI__REAL_TINY
-#undef RTRI__TO_REAL
-#undef RTRI__TO_DOUBLE
-#undef RTRI__BLOCK_LANES
-#undef RTRI__DET_LO
-#undef RTRI__DET_HI
-#undef RTRI__SCALE_EXP
-
-#define RTRI__REAL double
 #define RTRI__DOUBLE 1
-#define RTRI__FN(name) name##_d
-#define RTRI__TYPE(name) name##d
-#define RTRI__MATH(name) name
-#define RTRI__REAL_MAX DBL_MAX
-#define RTRI__REAL_INF HUGE_VAL
-#define RTRI__UNIT_ROUNDOFF RTRI__UNIT_ROUNDOFF_D
-#define RTRI__REAL_TINY (DBL_MIN * DBL_EPSILON)
-#define RTRI__TO_REAL(x) (x)
-#define RTRI__TO_DOUBLE(x) (x)
-#define RTRI__BLOCK_LANES 8
-#define RTRI__DET_LO 1e-150
-#define RTRI__DET_HI 1e150
-#define RTRI__SCALE_EXP 128
 #include RTRI__SELF
-#undef RTRI__REAL
 #undef RTRI__DOUBLE
-#undef RTRI__FN
-#undef RTRI__TYPE
-#undef RTRI__MATH
-#undef RTRI__REAL_MAX
-#undef RTRI__REAL_INF
-#undef RTRI__UNIT_ROUNDOFF
-#undef RTRI__REAL_TINY
-#undef RTRI__TO_REAL
-#undef RTRI__TO_DOUBLE
-#undef RTRI__BLOCK_LANES
-#undef RTRI__DET_LO
-#undef RTRI__DET_HI
-#undef RTRI__SCALE_EXP
 
 /* no private macro outlives the header (tests/compile checks the list) */
 #undef RTRI__API
@@ -1504,6 +1449,39 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 
 #elif !defined(RTRI__OP)
 /* ====== one precision: RTRI__REAL, RTRI__FN(name), RTRI__TYPE(name) ====== */
+
+/* the pass macros of this precision (docs/design.md has the table) */
+#if !RTRI__DOUBLE
+#define RTRI__REAL float
+#define RTRI__FN(name) name##_f
+#define RTRI__TYPE(name) name##f
+#define RTRI__MATH(name) name##f
+#define RTRI__REAL_MAX FLT_MAX
+#define RTRI__REAL_INF HUGE_VALF
+#define RTRI__UNIT_ROUNDOFF (RTRI__CAST(double, FLT_EPSILON) * 0.5)
+#define RTRI__REAL_TINY (FLT_MIN * FLT_EPSILON) /* FLT_TRUE_MIN is C11 */
+#define RTRI__TO_REAL(x) RTRI__CAST(float, x)
+#define RTRI__TO_DOUBLE(x) RTRI__CAST(double, x)
+#define RTRI__BLOCK_LANES 16
+#define RTRI__DET_LO 1e-19f /* the scale guards: see "Scale" above rtri_moller */
+#define RTRI__DET_HI 1e19f
+#define RTRI__SCALE_EXP 16
+#else
+#define RTRI__REAL double
+#define RTRI__FN(name) name##_d
+#define RTRI__TYPE(name) name##d
+#define RTRI__MATH(name) name
+#define RTRI__REAL_MAX DBL_MAX
+#define RTRI__REAL_INF HUGE_VAL
+#define RTRI__UNIT_ROUNDOFF RTRI__UNIT_ROUNDOFF_D
+#define RTRI__REAL_TINY (DBL_MIN * DBL_EPSILON)
+#define RTRI__TO_REAL(x) (x) /* no cast: g++ -Wuseless-cast */
+#define RTRI__TO_DOUBLE(x) (x)
+#define RTRI__BLOCK_LANES 8
+#define RTRI__DET_LO 1e-150
+#define RTRI__DET_HI 1e150
+#define RTRI__SCALE_EXP 128
+#endif
 
 typedef struct RTRI__TYPE(rtri_vec3) {
     RTRI__REAL x, y, z;
@@ -4118,13 +4096,6 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__BVH_LABS
 #undef RTRI__BVH_LNEG
 
-#undef RTRI__REAL
-#undef RTRI__FN
-#undef RTRI__TYPE
-#undef RTRI__REAL_MAX
-#undef RTRI__REAL_INF
-#undef RTRI__UNIT_ROUNDOFF
-#undef RTRI__REAL_TINY
 #endif
 #endif /* RTRI_NO_BVH */
 #undef RTRI__BLOCK_MASK
@@ -4188,6 +4159,21 @@ inline RTRI__REAL hit_distance(const RTRI__TYPE(rtri_ray) &ray, const RTRI__TYPE
 }
 } /* namespace rtri */
 #endif /* RTRI_HAS_GLM */
+
+#undef RTRI__REAL
+#undef RTRI__FN
+#undef RTRI__TYPE
+#undef RTRI__MATH
+#undef RTRI__REAL_MAX
+#undef RTRI__REAL_INF
+#undef RTRI__UNIT_ROUNDOFF
+#undef RTRI__REAL_TINY
+#undef RTRI__TO_REAL
+#undef RTRI__TO_DOUBLE
+#undef RTRI__BLOCK_LANES
+#undef RTRI__DET_LO
+#undef RTRI__DET_HI
+#undef RTRI__SCALE_EXP
 
 #else
 /* ====== the block tests of one precision over one lane backend:

@@ -200,6 +200,17 @@ foreach(cc ${COMPILERS})
       string(REPLACE "|" ";" gl "${g}")
       run_job("${cxx} GLM config ${g}" ${OUT}/glmc ${cxx} ${tflags} -std=c++11 ${strict_cxx} ${gl} ${inc} ${C}/glm_config.cpp -o ${OUT}/glmc)
     endforeach()
+    # the GLM overloads on the SIMD lane paths too (the BVH section once
+    # #undef'd the pass macros before them: RTRI_GLM with AVX2 did not compile)
+    string(REPLACE ";" "|" glm_isas "${NATIVE}")
+    if(isa_cfgs)
+      list(APPEND glm_isas "-mavx2|-mfma" "-mavx512f|-mavx512vl")
+    endif()
+    foreach(i ${glm_isas})
+      string(REPLACE "|" ";" fl "${i}")
+      run_job("${cxx} GLM config -DRTRI_GLM ${i}" NONE ${cxx} ${tflags} -std=c++11 ${strict_cxx} -O2 ${fl} -DRTRI_GLM
+              -DEXPECT_GLM ${inc} -c ${C}/glm_config.cpp -o ${OUT}/glmi.o)
+    endforeach()
   endif()
   run_job("${cxx} GLM config none" ${OUT}/glmc ${cxx} ${tflags} -std=c++11 ${strict_cxx} ${inc} ${C}/glm_config.cpp -o ${OUT}/glmc)
   # RTRI_MALLOC/RTRI_FREE: a counting allocator, balanced; one without the other is an error
