@@ -10,7 +10,7 @@
 #                          cpu_gate: SKIPPED where the CPU lacks the instructions
 # Each also traces one tree from four threads where pthreads exist.
 # fuzz_bvh_replay runs the seed corpus (and saved crash inputs) through the
-# libFuzzer target; tests/bvh/run_fuzz_bvh.sh fuzzes (CI does, bounded).
+# libFuzzer target; `tests/fuzz/run_fuzz.sh bvh` fuzzes (CI does, bounded).
 find_package(Threads)
 check_c_compiler_flag(-ffp-contract=off RTRI_BVH_HAS_FP_CONTRACT)
 function(rtri_bvh_test name precision)

@@ -1,7 +1,7 @@
 # Fuzzing (issue 3).  fuzz_replay runs the seed corpus (and saved crash
 # inputs) through the fuzz target in every build, with no fuzzing time; the
 # libFuzzer binary itself needs clang: target rtri_fuzz when the C compiler
-# is clang, otherwise use tests/fuzz/run_fuzz.sh (builds it with clang).
+# is clang, otherwise use `tests/fuzz/run_fuzz.sh rtri` (builds it with clang).
 file(GLOB RTRI_FUZZ_CORPUS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*)
 add_executable(fuzz_replay fuzz_rtri.c)
 target_compile_definitions(fuzz_replay PRIVATE RTRI_FUZZ_REPLAY)
@@ -21,5 +21,5 @@ if(CMAKE_C_COMPILER_ID MATCHES "Clang")
   target_compile_options(rtri_fuzz PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
   target_link_options(rtri_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 else()
-  message(STATUS "rtri fuzz: C compiler is not clang: build the libFuzzer target with tests/fuzz/run_fuzz.sh")
+  message(STATUS "rtri fuzz: C compiler is not clang: build the libFuzzer target with tests/fuzz/run_fuzz.sh rtri")
 endif()
