@@ -3,8 +3,8 @@
    prepare() builds the BVH (its time is reported as prepare time); run()
    casts one ray at a time.  Embree 3 (Debian's 3.13) and Embree 4 are both
    supported; compiled when CMake finds either (RB_HAVE_EMBREE; cmake/
-   rtri_embree.cmake, RTRI_EMBREE_MAJOR picks the header and the
-   rtcIntersect1 signature). */
+   rtri_embree.cmake; tools/embree_ray.h picks the header and the
+   rtcIntersect1 signature by RTRI_EMBREE_MAJOR). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,7 +12,7 @@
 #include "bench.h"
 
 #ifdef RB_HAVE_EMBREE
-#include "embree_ray.h" /* tools/: the Embree header and rtri_embree_rayhit */
+#include "embree_ray.h" /* tools/: the Embree header, device, scene and ray helpers */
 
 typedef struct rb_embree {
     RTCDevice dev;
@@ -47,14 +47,11 @@ static void *rb_embree_build(const rb_scene *s, int robust)
     size_t i, k;
     if (!e) return NULL;
     if (s->ntris > 0xFFFFFFFFu / 3) { free(e); return NULL; }
-    e->dev = rtcNewDevice(NULL);
+    e->dev = rtri_embree_device(NULL);
     if (!e->dev) {
-        fprintf(stderr, "embree: rtcNewDevice failed (error %d)\n", (int)rtcGetDeviceError(NULL));
         free(e);
         return NULL;
     }
-    e->scene = rtcNewScene(e->dev);
-    if (robust) rtcSetSceneFlags(e->scene, RTC_SCENE_FLAG_ROBUST);
     g = rtcNewGeometry(e->dev, RTC_GEOMETRY_TYPE_TRIANGLE);
     /* a 16-byte vertex stride: Embree may load 16 bytes of the last vertex */
     vb = (float *)rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 4 * sizeof(float),
@@ -76,11 +73,8 @@ static void *rb_embree_build(const rb_scene *s, int robust)
         for (k = 0; k < 12; k++) vb[12 * i + k] = ok && k % 4 != 3 ? s->tf[9 * i + k / 4 * 3 + k % 4] : 0.0f;
         for (k = 0; k < 3; k++) ib[3 * i + k] = (unsigned)(3 * i + k);
     }
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(e->scene, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(e->scene);
-    if (rtcGetDeviceError(e->dev) != RTC_ERROR_NONE) {
+    e->scene = rtri_embree_scene(e->dev, g, robust);
+    if (!e->scene) {
         fprintf(stderr, "embree: scene build failed\n");
         rb_embree_release(e);
         return NULL;
@@ -94,41 +88,25 @@ static void rb_embree_run(const rb_scene *s, const void *prep, size_t r0, size_t
 {
     const rb_embree *e = (const rb_embree *)prep;
     size_t r;
-#if RTRI_EMBREE_MAJOR >= 4
-    /* Embree 4: per-call arguments replace the context; the defaults (all
-       features, as its manual advises on the CPU, incoherent rays, no
-       filter) are what Embree 3's rtcInitIntersectContext gave */
-    struct RTCIntersectArguments args;
-    rtcInitIntersectArguments(&args);
-#else
-    struct RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-#endif
+    rtri_embree_args args;
+    rtri_embree_args_init(&args);
     for (r = r0; r < r1; r++) {
         const float *q = s->rf + 6 * r;
-        struct RTCRayHit rh;
         float t0 = s->tint ? (float)s->tint[2 * r] : 0.0f, t1 = s->tint ? (float)s->tint[2 * r + 1] : (float)HUGE_VAL;
-        if (!rb_embree_ray_ok(q) || !(t0 >= 0 && t0 <= t1)) { /* a ray Embree cannot take: a miss, as for rtri */
-            out[r].prim = RB_MISS;
-            out[r].t = HUGE_VAL;
-            continue;
-        }
-        rtri_embree_rayhit(&rh, q, q + 3, s->tint ? (float)s->tint[2 * r] : 0.0f,
-                           s->tint ? (float)s->tint[2 * r + 1] : (float)HUGE_VAL);
-#if RTRI_EMBREE_MAJOR >= 4
-        rtcIntersect1(e->scene, &rh, &args);
-#else
-        rtcIntersect1(e->scene, &ctx, &rh);
-#endif
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
-            out[r].prim = RB_MISS;
-            out[r].t = HUGE_VAL;
+        float t, u, v;
+        unsigned prim;
+        /* a ray Embree cannot take is a miss, as for rtri */
+        if (rb_embree_ray_ok(q) && t0 >= 0 && t0 <= t1 &&
+            rtri_embree_closest(e->scene, &args, q, q + 3, t0, t1, &t, &u, &v, &prim)) {
+            out[r].prim = prim;
+            out[r].t = (double)t;
         } else {
-            out[r].prim = rh.hit.primID;
-            out[r].t = (double)rh.ray.tfar;
+            out[r].prim = RB_MISS;
+            out[r].t = HUGE_VAL;
         }
     }
 }
+
 #endif
 
 /* 1 with the version when Embree was built in, else 0 and why not.  The

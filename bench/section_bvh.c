@@ -73,7 +73,7 @@ typedef struct { RTCScene scene; } rb_emb;
 static int rb_emb_device(void)
 {
     if (rb_emb_dev) return 1;
-    rb_emb_dev = rtcNewDevice("threads=1");
+    rb_emb_dev = rtri_embree_device("threads=1");
     if (!rb_emb_dev) return 0;
     rtcSetDeviceMemoryMonitorFunction(rb_emb_dev, rb_emb_monitor, NULL);
     return 1;
@@ -88,17 +88,11 @@ static void *rb_emb_build(const float *vpad, size_t nverts, const unsigned *tri,
     RTCGeometry g;
     long long before = rb_emb_live;
     if (!e || !rb_emb_device()) { free(e); return NULL; }
-    e->scene = rtcNewScene(rb_emb_dev);
-    if (robust) rtcSetSceneFlags(e->scene, RTC_SCENE_FLAG_ROBUST);
     g = rtcNewGeometry(rb_emb_dev, RTC_GEOMETRY_TYPE_TRIANGLE);
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vpad, 0, 3 * sizeof(float), nverts);
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, tri, 0, 3 * sizeof(unsigned), ntris);
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(e->scene, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(e->scene);
-    if (rtcGetDeviceError(rb_emb_dev) != RTC_ERROR_NONE) {
-        rtcReleaseScene(e->scene);
+    e->scene = rtri_embree_scene(rb_emb_dev, g, robust);
+    if (!e->scene) {
         free(e);
         return NULL;
     }
@@ -116,44 +110,25 @@ static void rb_emb_trace(const void *p, const rb_rayset *set, size_t r0, size_t 
 {
     const rb_emb *e = (const rb_emb *)p;
     size_t r;
-#if RTRI_EMBREE_MAJOR >= 4
-    struct RTCIntersectArguments args;
-    struct RTCOccludedArguments oargs;
-    rtcInitIntersectArguments(&args);
-    rtcInitOccludedArguments(&oargs);
-#else
-    struct RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-#endif
+    rtri_embree_args args;
+    rtri_embree_args_init(&args);
     for (r = r0; r < r1; r++) {
-        const float *q = set->rf + 6 * r;
-        struct RTCRayHit rh;
-        rtri_embree_rayhit(&rh, q, q + 3, (float)set->tmin[r], (float)set->tmax[r]);
+        const float *q = set->rf + 6 * r, t0 = (float)set->tmin[r], t1 = (float)set->tmax[r];
+        float t, u, v;
+        unsigned prim;
         out[r].u = out[r].v = 0;
-        if (any) {
-#if RTRI_EMBREE_MAJOR >= 4
-            rtcOccluded1(e->scene, &rh.ray, &oargs);
-#else
-            rtcOccluded1(e->scene, &ctx, &rh.ray);
-#endif
-            /* occluded: tfar is set to -inf; which triangle is not reported */
-            out[r].prim = rh.ray.tfar < 0 ? 0 : RB_MISS;
-            out[r].t = rh.ray.tfar < 0 ? NAN : HUGE_VAL;
-            continue;
-        }
-#if RTRI_EMBREE_MAJOR >= 4
-        rtcIntersect1(e->scene, &rh, &args);
-#else
-        rtcIntersect1(e->scene, &ctx, &rh);
-#endif
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+        if (any) { /* which triangle occludes is not reported */
+            int hit = rtri_embree_occluded(e->scene, &args, q, q + 3, t0, t1);
+            out[r].prim = hit ? 0 : RB_MISS;
+            out[r].t = hit ? NAN : HUGE_VAL;
+        } else if (rtri_embree_closest(e->scene, &args, q, q + 3, t0, t1, &t, &u, &v, &prim)) {
+            out[r].prim = prim;
+            out[r].t = (double)t;
+            out[r].u = (double)u;
+            out[r].v = (double)v;
+        } else {
             out[r].prim = RB_MISS;
             out[r].t = HUGE_VAL;
-        } else {
-            out[r].prim = rh.hit.primID;
-            out[r].t = (double)rh.ray.tfar;
-            out[r].u = (double)rh.hit.u;
-            out[r].v = (double)rh.hit.v;
         }
     }
 }

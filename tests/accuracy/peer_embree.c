@@ -5,7 +5,7 @@
    context), mask = -1, tnear/tfar = the interval, flags = 0, geomID, instID
    (and Embree 4.3's instPrimID) = RTC_INVALID_GEOMETRY_ID before the call.
    RTRI_EMBREE_MAJOR (cmake/rtri_embree.cmake) says which Embree. */
-#include "embree_ray.h" /* tools/: the Embree header and rtri_embree_rayhit */
+#include "embree_ray.h" /* tools/: the Embree header, device, scene and ray helpers */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,11 +23,8 @@ static struct {
 static RTCDevice acc__device(void)
 {
     if (!acc__dev) {
-        acc__dev = rtcNewDevice("threads=1");
-        if (!acc__dev) {
-            fprintf(stderr, "embree: rtcNewDevice failed (error %d)\n", (int)rtcGetDeviceError(NULL));
-            exit(2);
-        }
+        acc__dev = rtri_embree_device("threads=1");
+        if (!acc__dev) exit(2);
     }
     return acc__dev;
 }
@@ -35,12 +32,9 @@ static RTCDevice acc__device(void)
 static int acc__cast(RTCScene scene, const float org[3], const float dir[3], float tmin, float tmax,
                      float *t, float *u, float *v)
 {
-#if RTRI_EMBREE_MAJOR >= 4
-    struct RTCIntersectArguments args;
-#else
-    struct RTCIntersectContext ctx;
-#endif
-    struct RTCRayHit rh;
+    rtri_embree_args args;
+    float tu, tv;
+    unsigned prim;
     int k;
     /* Embree's precondition (asserted in its kernels): |org|, |dir| <= 1.844e18
        (FLT_LARGE) and tnear, tfar not NaN.  Rays outside it are not passed:
@@ -52,21 +46,10 @@ static int acc__cast(RTCScene scene, const float org[3], const float dir[3], flo
        behind the origin are missed), a negative tfar is not passed */
     if (tmin < 0) tmin = 0;
     if (tmax < 0) return 0;
-#if RTRI_EMBREE_MAJOR >= 4
-    rtcInitIntersectArguments(&args);
-#else
-    rtcInitIntersectContext(&ctx);
-#endif
-    rtri_embree_rayhit(&rh, org, dir, tmin, tmax);
-#if RTRI_EMBREE_MAJOR >= 4
-    rtcIntersect1(scene, &rh, &args);
-#else
-    rtcIntersect1(scene, &ctx, &rh);
-#endif
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return 0;
-    *t = rh.ray.tfar;
-    if (u) *u = rh.hit.u;
-    if (v) *v = rh.hit.v;
+    rtri_embree_args_init(&args);
+    if (!rtri_embree_closest(scene, &args, org, dir, tmin, tmax, t, &tu, &tv, &prim)) return 0;
+    if (u) *u = tu;
+    if (v) *v = tv;
     return 1;
 }
 
@@ -122,8 +105,6 @@ acc_embree_mesh *acc_embree_mesh_new(const float *pos, unsigned nverts, const un
     float *vb;
     unsigned *ib, i;
     if (!m) return NULL;
-    m->scene = rtcNewScene(dev);
-    if (robust) rtcSetSceneFlags(m->scene, RTC_SCENE_FLAG_ROBUST);
     g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
     vb = (float *)rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                           4 * sizeof(float), nverts);
@@ -136,10 +117,11 @@ acc_embree_mesh *acc_embree_mesh_new(const float *pos, unsigned nverts, const un
         vb[4 * i + 3] = 0;
     }
     for (i = 0; i < 3 * ntris; i++) ib[i] = tri[i];
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(m->scene, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(m->scene);
+    m->scene = rtri_embree_scene(dev, g, robust);
+    if (!m->scene) {
+        fprintf(stderr, "embree: scene build failed\n");
+        exit(2);
+    }
     return m;
 }
 
