@@ -10,7 +10,7 @@
                        sphere, tmax = the light's distance); the hit points are
                        used in pixel order, cycling when fewer than R x R hit
      rb_rays_leak      rays aimed at vertices and edge points of a closed mesh
-                       (as tests/accuracy/leaks.h explains): a miss is a leak
+                       (tools/leak_rays.h): a miss is a leak
 
    The mesh: float vertices (3 per vertex, shared exactly by the triangles
    that use them) and 3 unsigned indices per triangle.  Private to the bench. */
@@ -18,9 +18,11 @@
 #define RTRI_BENCH_RAYS_H
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "bench.h"
+#include "../tools/leak_rays.h"
 
 typedef struct rb_mesh_view {
     const float *v;      /* 3 per vertex */
@@ -216,109 +218,34 @@ static size_t rb_rays_bounce(const rb_mesh_view *m, const rb_rayset *prim, const
     return nh;
 }
 
-typedef struct { unsigned long long key; size_t tri; } rb_rays_edge;
-static int rb_rays_edge_cmp(const void *x, const void *y)
-{
-    const rb_rays_edge *a = (const rb_rays_edge *)x, *b = (const rb_rays_edge *)y;
-    if (a->key != b->key) return a->key < b->key ? -1 : 1;
-    return a->tri < b->tri ? -1 : a->tri > b->tri;
-}
-
-/* leak rays (the mesh must be closed): every vertex (every k-th past
-   cap) and one point of every edge (likewise) whose triangles all face the
-   origin, O = target + 2 L n (L: mean edge length at a vertex, the length of
-   an edge; n: mean unit normal of its triangles), dir = target - O, tmax
-   1.001: the exact ray crosses one of those triangles at t within rounding
-   of 1, so a miss is a leak */
+/* leak rays (the mesh must be closed; tools/leak_rays.h makes each ray and
+   says why a miss is a leak): every vertex that qualifies (every k-th past
+   cap) and one point of every edge shared by two triangles (likewise, if it
+   qualifies), tmax 1.001 */
 static void rb_rays_leak(const rb_mesh_view *m, size_t cap, unsigned long long seed, rb_rayset *s)
 {
-    size_t nv = m->nverts, nt = m->ntris, i, n = 0, nvt = 0, ne = 0, stride;
-    double *vn = (double *)calloc(3 * (nv ? nv : 1), sizeof(double)), *vl = (double *)calloc(nv ? nv : 1, sizeof(double));
-    double *vmin = (double *)rb_alloc(nv ? nv : 1, sizeof(double));
-    unsigned *vc = (unsigned *)calloc(nv ? nv : 1, sizeof(unsigned));
-    rb_rays_edge *e = (rb_rays_edge *)rb_alloc(3 * (nt ? nt : 1), sizeof *e);
+    size_t nv = m->nverts, i, n = 0, nvt = 0, stride;
+    double *pos = (double *)rb_alloc(3 * (nv ? nv : 1), sizeof(double)), t[3], o[3], d[3], nn[3];
+    rtri_leak_mesh lm;
     rb_rng g;
-    int k, c;
-    if (!vn || !vl || !vc) { fprintf(stderr, "rtri_bench: out of memory\n"); exit(2); }
+    for (i = 0; i < 3 * nv; i++) pos[i] = (double)m->v[i];
+    if (!rtri_leak_init(&lm, pos, nv, m->tri, m->ntris, 1)) { fprintf(stderr, "rtri_bench: out of memory\n"); exit(2); }
     g.s = seed * 0x9E3779B97F4A7C15ull + 0x1EA6;
-    for (i = 0; i < nt; i++) {
-        double nn[3];
-        rb_rays_normal(m, i, nn);
-        for (c = 0; c < 3; c++) {
-            unsigned a = m->tri[3 * i + (size_t)c], b = m->tri[3 * i + (size_t)(c + 1) % 3];
-            const float *pa = m->v + 3 * (size_t)a, *pb = m->v + 3 * (size_t)b;
-            double l = sqrt(((double)pb[0] - pa[0]) * ((double)pb[0] - pa[0]) + ((double)pb[1] - pa[1]) * ((double)pb[1] - pa[1]) +
-                            ((double)pb[2] - pa[2]) * ((double)pb[2] - pa[2]));
-            for (k = 0; k < 3; k++) vn[3 * (size_t)a + (size_t)k] += nn[k];
-            vl[a] += l; /* each edge at a counted by its two triangles, as is every other */
-            vc[a]++;
-            e[3 * i + (size_t)c].key = (unsigned long long)(a < b ? a : b) << 32 | (a < b ? b : a);
-            e[3 * i + (size_t)c].tri = i;
-        }
-    }
-    for (i = 0; i < nv; i++) {
-        rb_rays_unit(vn + 3 * i);
-        vmin[i] = vc[i] ? 1 : -1;
-    }
-    for (i = 0; i < nt; i++) {
-        double nn[3];
-        rb_rays_normal(m, i, nn);
-        for (c = 0; c < 3; c++) {
-            unsigned a = m->tri[3 * i + (size_t)c];
-            double d = rb_rays_dot(nn, vn + 3 * (size_t)a);
-            if (d < vmin[a]) vmin[a] = d;
-        }
-    }
-    for (i = 0; i < nv; i++) nvt += vmin[i] >= 0.25;
-    qsort(e, 3 * nt, sizeof *e, rb_rays_edge_cmp);
-    for (i = 0; i + 1 < 3 * nt; i++) ne += e[i].key == e[i + 1].key && (i + 2 >= 3 * nt || e[i + 2].key != e[i].key) &&
-                                          (i == 0 || e[i - 1].key != e[i].key);
-    rb_rays_alloc(s, "leak", (nvt < cap ? nvt : cap) + (ne < cap ? ne : cap), 0);
+    for (i = 0; i < nv; i++) nvt += rtri_leak_vertex(&lm, i, t, o, d) == 1;
+    rb_rays_alloc(s, "leak", (nvt < cap ? nvt : cap) + (lm.nedges < cap ? lm.nedges : cap), 0);
     stride = nvt > cap ? (nvt + cap - 1) / cap : 1;
     for (i = 0, nvt = 0; i < nv && n < s->n; i++) {
-        const float *p = m->v + 3 * i;
-        double t[3], o[3], d[3], L = vc[i] ? vl[i] / vc[i] : 0;
-        if (!(vmin[i] >= 0.25) || nvt++ % stride) continue;
-        for (k = 0; k < 3; k++) {
-            t[k] = p[k];
-            o[k] = (double)(float)(t[k] + 2 * L * vn[3 * i + (size_t)k]);
-            d[k] = t[k] - o[k];
-        }
+        if (rtri_leak_vertex(&lm, i, t, o, d) != 1 || nvt++ % stride) continue;
         rb_rays_set(s, n++, o, d, 0, 1.001);
     }
-    stride = ne > cap ? (ne + cap - 1) / cap : 1;
-    for (i = 0, ne = 0; i + 1 < 3 * nt && n < s->n; i++) {
-        double n1[3], n2[3], nn[3], o[3], d[3], L;
-        float t[3], sp;
-        unsigned a, b;
-        const float *pa, *pb;
-        if (!(e[i].key == e[i + 1].key && (i + 2 >= 3 * nt || e[i + 2].key != e[i].key) &&
-              (i == 0 || e[i - 1].key != e[i].key)))
-            continue;
-        if (ne++ % stride) continue;
-        rb_rays_normal(m, e[i].tri, n1);
-        rb_rays_normal(m, e[i + 1].tri, n2);
-        for (k = 0; k < 3; k++) nn[k] = n1[k] + n2[k];
-        rb_rays_unit(nn);
-        if (rb_rays_dot(n1, nn) < 0.25 || rb_rays_dot(n2, nn) < 0.25) continue;
-        a = (unsigned)(e[i].key >> 32);
-        b = (unsigned)(e[i].key & 0xFFFFFFFFu);
-        pa = m->v + 3 * (size_t)a;
-        pb = m->v + 3 * (size_t)b;
-        sp = (float)(0.05 + 0.9 * rb_uni(&g));
-        L = 0;
-        for (k = 0; k < 3; k++) {
-            t[k] = pa[k] + sp * (pb[k] - pa[k]); /* in float: within rounding of the edge */
-            L += ((double)pb[k] - pa[k]) * ((double)pb[k] - pa[k]);
-        }
-        L = sqrt(L);
-        for (k = 0; k < 3; k++) {
-            o[k] = (double)(float)(t[k] + 2 * L * nn[k]);
-            d[k] = (double)t[k] - o[k];
-        }
+    stride = lm.nedges > cap ? (lm.nedges + cap - 1) / cap : 1;
+    for (i = 0; i < lm.nedges && n < s->n; i++) {
+        if (i % stride || !rtri_leak_edge_normal(&lm, i, nn)) continue;
+        rtri_leak_edge_ray(&lm, i, nn, (double)(float)(0.05 + 0.9 * rb_uni(&g)), t, o, d);
         rb_rays_set(s, n++, o, d, 0, 1.001);
     }
     s->n = n;
-    free(vn); free(vl); free(vmin); free(vc); free(e);
+    rtri_leak_free(&lm);
+    free(pos);
 }
 #endif

@@ -26,15 +26,8 @@
 #include "rtri.h"
 #include "bench.h"
 #include "rays.h"
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include "../tools/mesh.h"
 #include "../tools/gen_mesh.h"
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 int rb_mesh_get(rtri_mesh *m, const char *path); /* main.c: a file or gen:KIND */
 

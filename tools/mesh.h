@@ -172,6 +172,13 @@ static inline int rtri_mesh__finish(rtri_mesh *m, rtri_mesh__buf *pos,
 
 /* ---- OBJ ---- */
 
+/* gcc 12 draws a false -Wmaybe-uninitialized from this parser (idx[], set
+   before use) when it is inlined at -O3 into some callers: silenced here,
+   for every file that includes this header */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 static inline int rtri_mesh__obj(rtri_mesh *m, char *text, size_t size,
                                  const char *name)
 {
@@ -279,6 +286,9 @@ done:
     free(tri.p);
     return ok;
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 /* ---- PLY ---- */
 

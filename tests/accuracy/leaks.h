@@ -8,21 +8,10 @@
    bunny: targets on their boundary are skipped).  Positions are rounded to the working precision once; every
    triangle refers to them by index, so neighbours share vertices bit for bit.
 
-   Targets: every vertex, and one point A + s (B - A) (s in [0.05, 0.95],
-   computed in the working precision, so within rounding of the edge) on
-   every edge.  The ray comes from O = target + 2 L n, L the mean edge length
-   around the target and n the mean unit normal of the triangles around it,
-   and has dir = target - O (rounded).  Only targets whose triangles all face
-   O (dot(n_i, n) >= 0.25) and whose neighbourhood is a disc (every edge
-   used by exactly two triangles, in opposite directions) are used.
-
-   Why a hit is certain: seen from O, the triangles around a vertex (or the
-   two triangles of an edge) all face O, so their projections from O cover a
-   neighbourhood of the target's direction whose angular size is about the
-   size of the triangles over 2 L; the ray's direction differs from the
-   target's by a few roundings, far less.  So the exact ray crosses one of
-   those triangles at t within a few roundings of 1.  A ray that misses all
-   of them (tmax = 1.001, hits "at or before the target") is a leak.
+   The rays: tools/leak_rays.h (which also says why each must hit): every
+   vertex, and one point on every edge (every 2nd on a large mesh), each
+   tested against the triangles around its target with tmax = 1.001; a ray
+   that misses all of them is a leak.
    The icospheres are convex: every target is also shot at from the centre
    (inside), where the same triangles all face away from the origin.
    rtri_watertight_f/_d must have zero leaks. */
@@ -34,17 +23,9 @@
 #include <string.h>
 #include "families.h"
 #include "routines.h"
-/* tools/mesh.h draws a false -Wmaybe-uninitialized from gcc 12 at
-   -O3 when inlined here (idx[2] in the OBJ face parser); reported to its owner */
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include "mesh.h"
 #include "gen_mesh.h"
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "leak_rays.h"
 
 typedef struct {
     char name[64];
@@ -56,31 +37,11 @@ typedef struct {
     double center[3];
 } acc_mesh;
 
-typedef struct { unsigned a, b, t; } acc_halfedge;
-
-static int acc__he_cmp(const void *x, const void *y)
-{
-    const acc_halfedge *p = (const acc_halfedge *)x, *q = (const acc_halfedge *)y;
-    unsigned pa = p->a < p->b ? p->a : p->b, pb = p->a < p->b ? p->b : p->a;
-    unsigned qa = q->a < q->b ? q->a : q->b, qb = q->a < q->b ? q->b : q->a;
-    if (pa != qa) return pa < qa ? -1 : 1;
-    if (pb != qb) return pb < qb ? -1 : 1;
-    return p->t < q->t ? -1 : p->t > q->t;
-}
-
 static void *acc__alloc(size_t n, size_t size)
 {
     void *p = calloc(n ? n : 1, size);
     if (!p) { fprintf(stderr, "rtri_accuracy: out of memory\n"); exit(2); }
     return p;
-}
-
-/* 0 when two half-edges are the same edge, whatever their directions */
-static int acc__he_cmp_edge(const acc_halfedge *p, const acc_halfedge *q)
-{
-    unsigned pa = p->a < p->b ? p->a : p->b, pb = p->a < p->b ? p->b : p->a;
-    unsigned qa = q->a < q->b ? q->a : q->b, qb = q->a < q->b ? q->b : q->a;
-    return pa != qa || pb != qb;
 }
 
 /* ---- generated meshes (tools/gen_mesh.h): icospheres and a torus ---- */
@@ -130,17 +91,6 @@ static void acc_transform(acc_mesh *m, unsigned long long seed, int is_float)
     }
 }
 
-
-static void acc__normal(const acc_mesh *m, unsigned t, double n[3])
-{
-    const double *a = &m->pos[3 * m->tri[3 * t]], *b = &m->pos[3 * m->tri[3 * t + 1]],
-                 *c = &m->pos[3 * m->tri[3 * t + 2]];
-    double e1[3], e2[3];
-    int k;
-    for (k = 0; k < 3; k++) { e1[k] = b[k] - a[k]; e2[k] = c[k] - a[k]; }
-    rtri_acc__cross(e1, e2, n);
-    rtri_acc__normalize(n);
-}
 
 /* leak counts of one mesh, per routine */
 typedef struct {
@@ -218,11 +168,9 @@ static void acc__center_ray(const acc_mesh *m, const double target[3], const uns
 static void acc_leaks_mesh(acc_mesh *m, int is_float, unsigned long long seed, int edge_stride,
                            acc_leak_row *row)
 {
-    acc_halfedge *he = (acc_halfedge *)acc__alloc((size_t)m->nt * 3, sizeof *he);
-    unsigned *vstart = (unsigned *)acc__alloc((size_t)m->nv + 1, sizeof(unsigned));
-    unsigned *vtris = (unsigned *)acc__alloc((size_t)m->nt * 3, sizeof(unsigned));
-    unsigned char *bad = (unsigned char *)acc__alloc(m->nv, 1); /* vertex not interior */
-    unsigned i, j, nhe = m->nt * 3, ngroup;
+    rtri_leak_mesh lm;
+    unsigned *ring = (unsigned *)acc__alloc((size_t)m->nt * 3, sizeof(unsigned));
+    size_t i, j;
     rtri_acc__rng r;
 #ifdef RTRI_ACC_HAVE_EMBREE
     acc_embree_mesh *em[2] = {NULL, NULL};
@@ -235,93 +183,39 @@ static void acc_leaks_mesh(acc_mesh *m, int is_float, unsigned long long seed, i
         row->embree_done = 1;
     }
 #endif
+    if (!rtri_leak_init(&lm, m->pos, m->nv, m->tri, m->nt, is_float)) {
+        fprintf(stderr, "rtri_accuracy: out of memory\n");
+        exit(2);
+    }
     r.s = seed ^ 0x5851F42D4C957F2Dull;
     memset(row->leaks, 0, sizeof row->leaks);
     snprintf(row->mesh, sizeof row->mesh, "%s", m->name);
     row->is_float = is_float;
-    for (i = 0; i < m->nt; i++)
-        for (j = 0; j < 3; j++) {
-            he[3 * i + j].a = m->tri[3 * i + j];
-            he[3 * i + j].b = m->tri[3 * i + (j + 1) % 3];
-            he[3 * i + j].t = i;
-        }
-    qsort(he, nhe, sizeof *he, acc__he_cmp);
-    /* an edge is good when exactly two half-edges, in opposite directions */
-    for (i = 0; i < nhe; i += ngroup) {
-        ngroup = 1;
-        while (i + ngroup < nhe && !acc__he_cmp_edge(&he[i], &he[i + ngroup])) ngroup++;
-        if (ngroup != 2 || he[i].a != he[i + 1].b) { bad[he[i].a] = 1; bad[he[i].b] = 1; }
-    }
-    /* triangles around each vertex */
-    for (i = 0; i < m->nt * 3; i++) vstart[m->tri[i] + 1]++;
-    for (i = 0; i < m->nv; i++) vstart[i + 1] += vstart[i];
-    {
-        unsigned *fill = (unsigned *)acc__alloc((size_t)m->nv, sizeof(unsigned));
-        for (i = 0; i < m->nt * 3; i++) vtris[vstart[m->tri[i]] + fill[m->tri[i]]++] = i / 3;
-        free(fill);
-    }
+    row->skipped += (long)lm.nbad_edges; /* boundary, non-manifold */
     /* vertex targets */
     for (i = 0; i < m->nv; i++) {
-        unsigned nr = vstart[i + 1] - vstart[i], *ring = &vtris[vstart[i]];
-        double n[3] = {0, 0, 0}, ni[3], L = 0, org[3], dir[3], minc = 1;
-        const double *v = &m->pos[3 * i];
-        int k;
-        if (nr == 0) continue; /* unused vertex */
-        if (bad[i] || nr < 3) { row->skipped++; continue; }
-        for (j = 0; j < nr; j++) {
-            acc__normal(m, ring[j], ni);
-            for (k = 0; k < 3; k++) n[k] += ni[k];
-            for (k = 0; k < 3; k++) {
-                unsigned w = m->tri[3 * ring[j] + k];
-                double dx = m->pos[3 * w] - v[0], dy = m->pos[3 * w + 1] - v[1], dz = m->pos[3 * w + 2] - v[2];
-                L += sqrt(dx * dx + dy * dy + dz * dz) / (2.0 * nr); /* each neighbour counted twice */
-            }
-        }
-        rtri_acc__normalize(n);
-        for (j = 0; j < nr; j++) {
-            double cs;
-            acc__normal(m, ring[j], ni);
-            cs = rtri_acc__dot(ni, n);
-            if (cs < minc) minc = cs;
-        }
-        if (!(minc >= 0.25)) { row->skipped++; continue; }
-        for (k = 0; k < 3; k++) org[k] = rtri_acc__R(is_float, v[k] + 2 * L * n[k]);
-        for (k = 0; k < 3; k++) dir[k] = rtri_acc__R(is_float, v[k] - org[k]);
+        double v[3], org[3], dir[3];
+        size_t r0 = lm.ring_start[i], nr = lm.ring_start[i + 1] - r0;
+        int ok = rtri_leak_vertex(&lm, i, v, org, dir);
+        if (ok == 0) continue; /* unused vertex */
+        if (ok < 0) { row->skipped++; continue; }
+        for (j = 0; j < nr; j++) ring[j] = (unsigned)RTRI_LEAK_TRI(lm.ring[r0 + j]);
         row->vrays++;
-        acc__local_ray(m, org, dir, ring, nr, is_float, row);
-        acc__center_ray(m, v, ring, nr, is_float, row, EMB);
+        acc__local_ray(m, org, dir, ring, (unsigned)nr, is_float, row);
+        acc__center_ray(m, v, ring, (unsigned)nr, is_float, row, EMB);
 #ifdef RTRI_ACC_HAVE_EMBREE
         if (is_float) acc__embree_ray(em, org, dir, row);
 #endif
     }
-    /* edge targets: one point on every edge_stride-th good edge */
-    for (i = 0, j = 0; i < nhe; i += ngroup) {
-        unsigned pair[2], a, b;
-        double n1[3], n2[3], n[3], p[3], org[3], dir[3], s, L;
-        const double *A, *B;
-        int k;
-        ngroup = 1;
-        while (i + ngroup < nhe && !acc__he_cmp_edge(&he[i], &he[i + ngroup])) ngroup++;
-        if (ngroup != 2 || he[i].a != he[i + 1].b) { row->skipped++; continue; } /* boundary, non-manifold */
-        if (j++ % (unsigned)edge_stride) continue;
-        a = he[i].a; b = he[i].b;
-        pair[0] = he[i].t; pair[1] = he[i + 1].t;
-        if (bad[a] || bad[b]) { row->skipped++; continue; } /* next to a boundary */
-        acc__normal(m, pair[0], n1);
-        acc__normal(m, pair[1], n2);
-        for (k = 0; k < 3; k++) n[k] = n1[k] + n2[k];
-        rtri_acc__normalize(n);
-        if (!(rtri_acc__dot(n1, n) >= 0.25 && rtri_acc__dot(n2, n) >= 0.25)) { row->skipped++; continue; }
-        A = &m->pos[3 * a]; B = &m->pos[3 * b];
-        s = rtri_acc__R(is_float, rtri_acc__range(&r, 0.05, 0.95));
-        L = 0;
-        for (k = 0; k < 3; k++) {
-            p[k] = rtri_acc__R(is_float, A[k] + rtri_acc__R(is_float, s * rtri_acc__R(is_float, B[k] - A[k])));
-            L += (B[k] - A[k]) * (B[k] - A[k]);
-        }
-        L = sqrt(L);
-        for (k = 0; k < 3; k++) org[k] = rtri_acc__R(is_float, p[k] + 2 * L * n[k]);
-        for (k = 0; k < 3; k++) dir[k] = rtri_acc__R(is_float, p[k] - org[k]);
+    /* edge targets: one point on every edge_stride-th edge */
+    for (i = 0; i < lm.nedges; i++) {
+        unsigned pair[2];
+        double n[3], p[3], org[3], dir[3];
+        if (i % (unsigned)edge_stride) continue;
+        if (!rtri_leak_edge_normal(&lm, i, n)) { row->skipped++; continue; }
+        rtri_leak_edge_ray(&lm, i, n, rtri_acc__range(&r, 0.05, 0.95), p, org, dir);
+        pair[0] = (unsigned)lm.edges[i].t[0];
+        pair[1] = (unsigned)lm.edges[i].t[1];
         row->erays++;
         acc__local_ray(m, org, dir, pair, 2, is_float, row);
         acc__center_ray(m, p, pair, 2, is_float, row, EMB);
@@ -333,10 +227,8 @@ static void acc_leaks_mesh(acc_mesh *m, int is_float, unsigned long long seed, i
     acc_embree_mesh_free(em[0]);
     acc_embree_mesh_free(em[1]);
 #endif
-    free(he);
-    free(vstart);
-    free(vtris);
-    free(bad);
+    rtri_leak_free(&lm);
+    free(ring);
 }
 
 static void acc_mesh_free(acc_mesh *m)
@@ -421,7 +313,7 @@ static void acc_leaks_table(FILE *f, int markdown)
     if (markdown) {
         fprintf(f, "\n## Leaks on closed and open meshes\n\n");
         fprintf(f, "Rays aimed exactly at vertices and at points on edges, from the side all "
-                   "triangles around the target face (tests/accuracy/leaks.h explains why each "
+                   "triangles around the target face (tools/leak_rays.h explains why each "
                    "must hit); a leak is a ray that hits none of them at or before the target. "
                    "Embree is tested on the whole mesh (one scene, tfar = 1.001).  "
                    "rtri_watertight must have 0.\n\n");

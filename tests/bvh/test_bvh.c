@@ -15,6 +15,7 @@
 #include "rtri_test.h"
 #include "../../tools/mesh.h"
 #include "../../tools/gen_mesh.h"
+#include "../../tools/leak_rays.h"
 #if defined(RTRI_TEST_THREADS)
 #include <pthread.h>
 #endif
@@ -267,85 +268,23 @@ static void check_mesh(const mesh *m, size_t n, unsigned long long seed)
 }
 
 /* the unit normal of triangle t, in double */
-static void face_normal(const mesh *m, size_t t, double n[3])
-{
-    vec3 a = vertex(m, m->idx[3 * t]), b = vertex(m, m->idx[3 * t + 1]), c = vertex(m, m->idx[3 * t + 2]);
-    double e1[3] = {(double)b.x - (double)a.x, (double)b.y - (double)a.y, (double)b.z - (double)a.z};
-    double e2[3] = {(double)c.x - (double)a.x, (double)c.y - (double)a.y, (double)c.z - (double)a.z};
-    double len;
-    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (len > 0) { n[0] /= len; n[1] /= len; n[2] /= len; }
-}
-
-/* Leak rays, as the accuracy suite's leak test makes them: a target (a
-   vertex, or a point within rounding of an edge), the mean unit normal n of
-   the triangles around it (all of which must face along n: dot >= 0.25),
-   the origin 2 L along n (L the mean length of the edges at the target)
-   and dir = target - origin, rounded.  Seen from there the triangles around
-   the target cover a neighbourhood of its direction far wider than the
-   rounding of dir, so the exact ray crosses one of them: a miss is a leak.
+/* Leak rays (tools/leak_rays.h, as the accuracy suite's leak test makes
+   them): at a random vertex, or at a random point of a random edge.
    Returns 0 when the target does not qualify. */
-static int leak_ray(const mesh *m, const size_t *fan, const size_t *fan_start, int on_edge,
-                    rtri_test_rng *g, ray_t *ray)
+static int leak_ray(const rtri_leak_mesh *lm, int on_edge, rtri_test_rng *g, ray_t *ray)
 {
-    double target[3], n[3] = {0, 0, 0}, L = 0, o[3];
-    size_t faces[64], nf = 0, k;
-    int a;
+    double target[3], o[3], d[3], n[3];
     if (!on_edge) {
-        size_t v = (size_t)(rtri_test_next(g) % m->nverts);
-        vec3 p = vertex(m, v);
-        target[0] = (double)p.x; target[1] = (double)p.y; target[2] = (double)p.z;
-        for (k = fan_start[v]; k < fan_start[v + 1] && nf < 64; k++) faces[nf++] = fan[k];
+        if (rtri_leak_vertex(lm, (size_t)(rtri_test_next(g) % lm->nverts), target, o, d) != 1) return 0;
     } else {
-        /* an edge of triangle t and the triangle across it (the other face
-           around both endpoints) */
-        size_t t = (size_t)(rtri_test_next(g) % m->ntris), ea, eb, j, l;
-        int e = (int)(rtri_test_next(g) % 3);
-        real s = (real)uniform(g, 0.05, 0.95);
-        vec3 p, q;
-        ea = m->idx[3 * t + (size_t)e];
-        eb = m->idx[3 * t + (size_t)(e + 1) % 3];
-        p = vertex(m, ea);
-        q = vertex(m, eb);
-        /* the point in the working precision, within rounding of the edge */
-        target[0] = (double)(p.x + s * (q.x - p.x));
-        target[1] = (double)(p.y + s * (q.y - p.y));
-        target[2] = (double)(p.z + s * (q.z - p.z));
-        faces[nf++] = t;
-        for (j = fan_start[ea]; j < fan_start[ea + 1]; j++)
-            for (l = fan_start[eb]; l < fan_start[eb + 1]; l++)
-                if (fan[j] == fan[l] && fan[j] != t && nf < 64) faces[nf++] = fan[j];
-        if (nf != 2) return 0;
+        size_t e;
+        if (!lm->nedges) return 0;
+        e = (size_t)(rtri_test_next(g) % lm->nedges);
+        if (!rtri_leak_edge_normal(lm, e, n)) return 0;
+        rtri_leak_edge_ray(lm, e, n, uniform(g, 0.05, 0.95), target, o, d);
     }
-    if (!nf) return 0;
-    for (k = 0; k < nf; k++) {
-        double fn[3];
-        int c;
-        face_normal(m, faces[k], fn);
-        for (a = 0; a < 3; a++) n[a] += fn[a];
-        for (c = 0; c < 3; c++) {
-            vec3 p = vertex(m, m->idx[3 * faces[k] + (size_t)c]);
-            double d = sqrt(((double)p.x - target[0]) * ((double)p.x - target[0]) +
-                            ((double)p.y - target[1]) * ((double)p.y - target[1]) +
-                            ((double)p.z - target[2]) * ((double)p.z - target[2]));
-            L += d / (double)(3 * nf);
-        }
-    }
-    {
-        double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        if (!(len > 0)) return 0;
-        for (a = 0; a < 3; a++) n[a] /= len;
-    }
-    for (k = 0; k < nf; k++) {
-        double fn[3];
-        face_normal(m, faces[k], fn);
-        if (fn[0] * n[0] + fn[1] * n[1] + fn[2] * n[2] < 0.25) return 0;
-    }
-    for (a = 0; a < 3; a++) o[a] = target[a] + 2 * L * n[a];
-    *ray = make_ray(o, target);
+    *ray = P(rtri_ray)(P(rtri_vec3)((real)o[0], (real)o[1], (real)o[2]),
+                       P(rtri_vec3)((real)d[0], (real)d[1], (real)d[2]));
     return 1;
 }
 
@@ -355,19 +294,20 @@ static void check_leaks(const mesh *m, size_t n, unsigned long long seed)
 {
     bvh_t bvh;
     long leaks[2] = {0, 0}, shot[2] = {0, 0};
-    size_t *fan = (size_t *)malloc(3 * m->ntris * sizeof *fan);
-    size_t *fan_start = (size_t *)calloc(m->nverts + 2, sizeof *fan_start);
-    size_t i, t;
+    double *pos = (double *)malloc((3 * m->nverts + 1) * sizeof *pos);
+    rtri_leak_mesh lm;
+    size_t i;
     int f;
-    /* the triangles around each vertex, CSR */
-    for (i = 0; i < 3 * m->ntris; i++) fan_start[m->idx[i] + 2]++;
-    for (i = 2; i < m->nverts + 2; i++) fan_start[i] += fan_start[i - 1];
-    for (t = 0; t < m->ntris; t++)
-        for (f = 0; f < 3; f++) fan[fan_start[m->idx[3 * t + (size_t)f] + 1]++] = t;
+    for (i = 0; i < 3 * m->nverts; i++) pos[i] = (double)m->pos[i];
+    if (!rtri_leak_init(&lm, pos, m->nverts, m->idx, m->ntris, sizeof(real) == sizeof(float))) {
+        CHECK(0, "%s: out of memory", m->name);
+        free(pos);
+        return;
+    }
     if (P(rtri_bvh_build)(&bvh, m->pos, m->nverts, 0, m->idx, 0, m->ntris, 0)) {
         CHECK(0, "%s: build failed", m->name);
-        free(fan);
-        free(fan_start);
+        rtri_leak_free(&lm);
+        free(pos);
         return;
     }
     for (f = 0; f < 2; f++) {
@@ -377,7 +317,7 @@ static void check_leaks(const mesh *m, size_t n, unsigned long long seed)
             ray_t ray;
             hit_t h;
             size_t idx;
-            if (!leak_ray(m, fan, fan_start, f, &g, &ray)) continue;
+            if (!leak_ray(&lm, f, &g, &ray)) continue;
             shot[f]++;
             if (!P(rtri_bvh_intersect)(&bvh, &ray, 0, &h, &idx)) leaks[f]++;
         }
@@ -389,8 +329,8 @@ static void check_leaks(const mesh *m, size_t n, unsigned long long seed)
     printf("  leaks, %s (%s): %ld of %ld vertex-aimed, %ld of %ld edge-aimed\n", m->name, PRECISION,
            leaks[0], shot[0], leaks[1], shot[1]);
     P(rtri_bvh_free)(&bvh);
-    free(fan);
-    free(fan_start);
+    rtri_leak_free(&lm);
+    free(pos);
 }
 
 /* a flat square grid of 2 n^2 triangles in the plane z = 0 */
