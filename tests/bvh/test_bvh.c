@@ -578,6 +578,9 @@ int main(void)
 {
     rtri_mesh gm;
     mesh sphere, torus, box, grid, copies, twice, huge, tiny, spot;
+#if !defined(RTRI_TEST_PRECISION_f)
+    mesh vast, minute;
+#endif
     int have_spot = 0;
     printf("test_bvh (%s)\n", PRECISION);
     check_small_and_bad_input();
@@ -597,6 +600,13 @@ int main(void)
     twice = repeated(&sphere, 2, "icosphere twice (duplicates)");
     huge = scaled(&sphere, 1e30, "icosphere x1e30");
     tiny = scaled(&sphere, 1e-30, "icosphere x1e-30");
+#if !defined(RTRI_TEST_PRECISION_f)
+    /* beyond the scale rescue's exponent range (+-128): the scalar test
+       reruns such a triangle on the scene scaled by a power of two, and the
+       leaf's plane test must leave those lanes to it */
+    vast = scaled(&sphere, 1e150, "icosphere x1e150");
+    minute = scaled(&sphere, 1e-150, "icosphere x1e-150");
+#endif
 #if defined(RTRI_TEST_SPOT)
     if (rtri_mesh_load(&gm, RTRI_TEST_SPOT)) {
         spot = mesh_from(&gm, "spot");
@@ -614,6 +624,10 @@ int main(void)
     check_mesh(&twice, 300, 6);
     check_mesh(&huge, 300, 7);
     check_mesh(&tiny, 300, 8);
+#if !defined(RTRI_TEST_PRECISION_f)
+    check_mesh(&vast, 300, 15);
+    check_mesh(&minute, 300, 16);
+#endif
     if (have_spot) check_mesh(&spot, 500, 9);
 
     check_leaks(&sphere, 20000, 11);
@@ -634,6 +648,10 @@ int main(void)
     mesh_free(&twice);
     mesh_free(&huge);
     mesh_free(&tiny);
+#if !defined(RTRI_TEST_PRECISION_f)
+    mesh_free(&vast);
+    mesh_free(&minute);
+#endif
     if (have_spot) mesh_free(&spot);
     return rtri_test_summary("test_bvh");
 }
