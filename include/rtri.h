@@ -441,7 +441,7 @@
             rtri_bvh_refit_*; a BVH build without the binary tree (about
             2.5x fewer instructions).
 */
-#if !defined(RTRI__REAL)
+#if !defined(RTRI__DOUBLE)
 /* ================= the public head, read once ================= */
 #ifndef RTRI_H
 #define RTRI_H
@@ -1429,69 +1429,14 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #endif
 #endif
 
-#define RTRI__REAL float
+/* the float pass, then the double pass: each defines its precision's macros
+   from RTRI__DOUBLE at its start and #undefs them at its end */
 #define RTRI__DOUBLE 0
-#define RTRI__FN(name) name##_f
-#define RTRI__TYPE(name) name##f
-#define RTRI__MATH(name) name##f
-#define RTRI__REAL_MAX FLT_MAX
-#define RTRI__REAL_INF HUGE_VALF
-#define RTRI__UNIT_ROUNDOFF (RTRI__CAST(double, FLT_EPSILON) * 0.5)
-#define RTRI__REAL_TINY (FLT_MIN * FLT_EPSILON) /* FLT_TRUE_MIN is C11 */
-#define RTRI__TO_REAL(x) RTRI__CAST(float, x)
-#define RTRI__TO_DOUBLE(x) RTRI__CAST(double, x)
-#define RTRI__BLOCK_LANES 16
-#define RTRI__DET_LO 1e-19f /* the scale guards: see "Scale" above rtri_moller */
-#define RTRI__DET_HI 1e19f
-#define RTRI__SCALE_EXP 16
 #include RTRI__SELF
-#undef RTRI__REAL
 #undef RTRI__DOUBLE
-#undef RTRI__FN
-#undef RTRI__TYPE
-#undef RTRI__MATH
-#undef RTRI__REAL_MAX
-#undef RTRI__REAL_INF
-#undef RTRI__UNIT_ROUNDOFF
-#undef RTRI__REAL_TINY
-#undef RTRI__TO_REAL
-#undef RTRI__TO_DOUBLE
-#undef RTRI__BLOCK_LANES
-#undef RTRI__DET_LO
-#undef RTRI__DET_HI
-#undef RTRI__SCALE_EXP
-
-#define RTRI__REAL double
 #define RTRI__DOUBLE 1
-#define RTRI__FN(name) name##_d
-#define RTRI__TYPE(name) name##d
-#define RTRI__MATH(name) name
-#define RTRI__REAL_MAX DBL_MAX
-#define RTRI__REAL_INF HUGE_VAL
-#define RTRI__UNIT_ROUNDOFF RTRI__UNIT_ROUNDOFF_D
-#define RTRI__REAL_TINY (DBL_MIN * DBL_EPSILON)
-#define RTRI__TO_REAL(x) (x)
-#define RTRI__TO_DOUBLE(x) (x)
-#define RTRI__BLOCK_LANES 8
-#define RTRI__DET_LO 1e-150
-#define RTRI__DET_HI 1e150
-#define RTRI__SCALE_EXP 128
 #include RTRI__SELF
-#undef RTRI__REAL
 #undef RTRI__DOUBLE
-#undef RTRI__FN
-#undef RTRI__TYPE
-#undef RTRI__MATH
-#undef RTRI__REAL_MAX
-#undef RTRI__REAL_INF
-#undef RTRI__UNIT_ROUNDOFF
-#undef RTRI__REAL_TINY
-#undef RTRI__TO_REAL
-#undef RTRI__TO_DOUBLE
-#undef RTRI__BLOCK_LANES
-#undef RTRI__DET_LO
-#undef RTRI__DET_HI
-#undef RTRI__SCALE_EXP
 
 /* no private macro outlives the header (tests/compile checks the list) */
 #undef RTRI__API
@@ -1532,6 +1477,39 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 
 #elif !defined(RTRI__OP)
 /* ====== one precision: RTRI__REAL, RTRI__FN(name), RTRI__TYPE(name) ====== */
+
+/* the pass macros of this precision (docs/design.md has the table) */
+#if !RTRI__DOUBLE
+#define RTRI__REAL float
+#define RTRI__FN(name) name##_f
+#define RTRI__TYPE(name) name##f
+#define RTRI__MATH(name) name##f
+#define RTRI__REAL_MAX FLT_MAX
+#define RTRI__REAL_INF HUGE_VALF
+#define RTRI__UNIT_ROUNDOFF (RTRI__CAST(double, FLT_EPSILON) * 0.5)
+#define RTRI__REAL_TINY (FLT_MIN * FLT_EPSILON) /* FLT_TRUE_MIN is C11 */
+#define RTRI__TO_REAL(x) RTRI__CAST(float, x)
+#define RTRI__TO_DOUBLE(x) RTRI__CAST(double, x)
+#define RTRI__BLOCK_LANES 16
+#define RTRI__DET_LO 1e-19f /* the scale guards: see "Scale" above rtri_moller */
+#define RTRI__DET_HI 1e19f
+#define RTRI__SCALE_EXP 16
+#else
+#define RTRI__REAL double
+#define RTRI__FN(name) name##_d
+#define RTRI__TYPE(name) name##d
+#define RTRI__MATH(name) name
+#define RTRI__REAL_MAX DBL_MAX
+#define RTRI__REAL_INF HUGE_VAL
+#define RTRI__UNIT_ROUNDOFF RTRI__UNIT_ROUNDOFF_D
+#define RTRI__REAL_TINY (DBL_MIN * DBL_EPSILON)
+#define RTRI__TO_REAL(x) (x) /* no cast: g++ -Wuseless-cast */
+#define RTRI__TO_DOUBLE(x) (x)
+#define RTRI__BLOCK_LANES 8
+#define RTRI__DET_LO 1e-150
+#define RTRI__DET_HI 1e150
+#define RTRI__SCALE_EXP 128
+#endif
 
 typedef struct RTRI__TYPE(rtri_vec3) {
     RTRI__REAL x, y, z;
@@ -3097,6 +3075,8 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 /* max and |x| of numbers (no NaN rule needed where these are used) */
 RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_max)(RTRI__REAL a, RTRI__REAL b) { return a > b ? a : b; }
 RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_abs)(RTRI__REAL a) { return a < 0 ? -a : a; }
+/* the box test's margin per unit of coordinate magnitude (see rtri__bvh_boxes) */
+RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_widen)(void) { return RTRI__TO_REAL(16.0 * RTRI__UNIT_ROUNDOFF); }
 
 /* ------------------------------------------------------------------------
    BVH: one ray against a whole mesh
@@ -3785,6 +3765,20 @@ RTRI__API size_t RTRI__FN(rtri__bvh_new_node)(RTRI__TYPE(rtri__bvh_builder) *bld
     return bld->nwide++;
 }
 
+/* slot k of a node gets the box [lo, hi] widened by the node's part of the
+   box test's margin, 16u reach (an exact product: a power of two; reach
+   set first), each end rounded outward (see rtri__bvh_boxes) */
+RTRI__API void RTRI__FN(rtri__bvh_set_box)(RTRI__TYPE(rtri__bvh_node) *node, int k,
+                                       const RTRI__REAL *lo, const RTRI__REAL *hi)
+{
+    RTRI__REAL widen = node->reach * RTRI__FN(rtri__bvh_widen)();
+    int a;
+    for (a = 0; a < 3; a++) {
+        node->bounds[2 * a][k] = RTRI__MATH(nextafter)(lo[a] - widen, -RTRI__REAL_INF);
+        node->bounds[2 * a + 1][k] = RTRI__MATH(nextafter)(hi[a] + widen, RTRI__REAL_INF);
+    }
+}
+
 /* Makes wide node w over the n (1 or 2) ranges given: opens the child of
    largest area that is not a leaf until eight children or only leaves
    remain (the ranges split as they are opened), then numbers the children
@@ -3816,8 +3810,8 @@ RTRI__API int RTRI__FN(rtri__bvh_build_wide)(RTRI__TYPE(rtri__bvh_builder) *bld,
     node = bld->wide + w;
     for (k = 0; k < RTRI__BVH_WIDTH; k++) {
         for (a = 0; a < 3; a++) {
-            node->bounds[2 * a][k] = k < nk ? kids[k].box.lo[a] : RTRI__REAL_INF;
-            node->bounds[2 * a + 1][k] = k < nk ? kids[k].box.hi[a] : -RTRI__REAL_INF;
+            node->bounds[2 * a][k] = RTRI__REAL_INF;
+            node->bounds[2 * a + 1][k] = -RTRI__REAL_INF;
         }
         node->child[k] = 0;
     }
@@ -3827,6 +3821,7 @@ RTRI__API int RTRI__FN(rtri__bvh_build_wide)(RTRI__TYPE(rtri__bvh_builder) *bld,
     for (k = 0; k < nk; k++)
         for (a = 0; a < 3; a++)
             node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(kids[k].box.lo[a]), RTRI__FN(rtri__bvh_abs)(kids[k].box.hi[a])));
+    for (k = 0; k < nk; k++) RTRI__FN(rtri__bvh_set_box)(node, k, kids[k].box.lo, kids[k].box.hi);
     for (k = 0; k < nk; k++) {
         const RTRI__TYPE(rtri__bvh_range) *c = kids + k;
         if (!c->leaf && RTRI__FN(rtri__bvh_split)(bld, c, sides, sides + 1)) {
@@ -4005,6 +4000,35 @@ RTRI__API void RTRI__FN(rtri__bvh_refit_leaf)(RTRI__TYPE(rtri_bvh) *bvh, size_t 
     }
 }
 
+/* Refits node j and everything below it from the leaves' new vertices,
+   depth first (the stored boxes are widened by each node's own reach, so
+   a parent needs its children's plain boxes); [lo, hi]: the plain box of
+   everything below.  The depth is the tree's, bounded (RTRI__BVH_STACK). */
+RTRI__API void RTRI__FN(rtri__bvh_refit_node)(RTRI__TYPE(rtri_bvh) *bvh, size_t j, const RTRI__REAL *verts,
+                                          size_t vs, const unsigned *idx, size_t is,
+                                          RTRI__REAL *lo, RTRI__REAL *hi)
+{
+    RTRI__TYPE(rtri__bvh_node) *node = bvh->nodes + j;
+    RTRI__REAL clo[RTRI__BVH_WIDTH][3], chi[RTRI__BVH_WIDTH][3];
+    int k, a;
+    RTRI__FN(rtri__bvh_box_empty)(lo, hi);
+    node->reach = 0;
+    for (k = 0; k < RTRI__BVH_WIDTH; k++) {
+        uint32_t c = node->child[k];
+        if (!((node->used >> k) & 1u)) continue;
+        if (c & RTRI__BVH_LEAF)
+            RTRI__FN(rtri__bvh_refit_leaf)(bvh, (c & ~RTRI__BVH_LEAF) >> 3, (c & 7u) + 1, verts, vs, idx, is,
+                                          clo[k], chi[k]);
+        else
+            RTRI__FN(rtri__bvh_refit_node)(bvh, c, verts, vs, idx, is, clo[k], chi[k]);
+        RTRI__FN(rtri__bvh_box_grow)(lo, hi, clo[k], chi[k]);
+        for (a = 0; a < 3; a++)
+            node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(clo[k][a]), RTRI__FN(rtri__bvh_abs)(chi[k][a])));
+    }
+    for (k = 0; k < RTRI__BVH_WIDTH; k++)
+        if ((node->used >> k) & 1u) RTRI__FN(rtri__bvh_set_box)(node, k, clo[k], chi[k]);
+}
+
 RTRI__API int RTRI__FN(rtri_bvh_refit)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL *verts,
                                     size_t nverts, size_t vstride, const unsigned *idx,
                                     size_t istride)
@@ -4012,7 +4036,7 @@ RTRI__API int RTRI__FN(rtri_bvh_refit)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
     size_t vs = vstride ? vstride : 3 * sizeof(RTRI__REAL);
     size_t is = istride ? istride : 3 * sizeof(unsigned);
     size_t i, j;
-    int k, a, pass;
+    int k;
     if (!bvh) return RTRI_BVH_EARG;
     if ((bvh->ntris && !verts) || vs < 3 * sizeof(RTRI__REAL) || vs % sizeof(RTRI__REAL) ||
         is < 3 * sizeof(unsigned) || is % sizeof(unsigned))
@@ -4028,61 +4052,33 @@ RTRI__API int RTRI__FN(rtri_bvh_refit)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
             }
         }
     }
-    /* pass 0: every kept triangle's new vertices finite, before anything
-       is written (a non-finite box would open every node above it);
-       pass 1: the leaves re-read and the boxes rebuilt from the bottom:
-       a node's children lie after it in the array */
-    for (pass = 0; pass < 2; pass++) {
-        for (j = bvh->nnodes; j-- > 0;) {
-            RTRI__TYPE(rtri__bvh_node) *node = bvh->nodes + j;
-            for (k = 0; k < RTRI__BVH_WIDTH; k++) {
-                uint32_t c = node->child[k];
-                RTRI__REAL lo[3], hi[3];
-                if (!((node->used >> k) & 1u)) continue;
-                if (c & RTRI__BVH_LEAF) {
-                    size_t l = (c & ~RTRI__BVH_LEAF) >> 3, count = (c & 7u) + 1, lane;
-                    if (pass == 0) {
-                        for (lane = 0; lane < count; lane++) {
-                            size_t t = bvh->index[l * RTRI__BVH_LANES + lane];
-                            int m;
-                            for (m = 0; m < 3; m++) {
-                                const RTRI__REAL *v = RTRI__FN(rtri__bvh_vertex)(
-                                    verts, vs, RTRI__FN(rtri__bvh_corner)(idx, is, t, m));
-                                if (!(RTRI__FN(rtri__finite)(v[0]) && RTRI__FN(rtri__finite)(v[1]) &&
-                                      RTRI__FN(rtri__finite)(v[2]))) {
-                                    bvh->bad = t;
-                                    return RTRI_BVH_EARG;
-                                }
-                            }
-                        }
-                        continue;
+    /* every kept triangle's new vertices finite, before anything is
+       written (a non-finite box would open every node above it) */
+    for (j = 0; j < bvh->nnodes; j++) {
+        const RTRI__TYPE(rtri__bvh_node) *node = bvh->nodes + j;
+        for (k = 0; k < RTRI__BVH_WIDTH; k++) {
+            uint32_t c = node->child[k];
+            size_t l, count, lane;
+            if (!((node->used >> k) & 1u) || !(c & RTRI__BVH_LEAF)) continue;
+            l = (c & ~RTRI__BVH_LEAF) >> 3;
+            count = (c & 7u) + 1;
+            for (lane = 0; lane < count; lane++) {
+                size_t t = bvh->index[l * RTRI__BVH_LANES + lane];
+                int m;
+                for (m = 0; m < 3; m++) {
+                    const RTRI__REAL *v = RTRI__FN(rtri__bvh_vertex)(verts, vs, RTRI__FN(rtri__bvh_corner)(idx, is, t, m));
+                    if (!(RTRI__FN(rtri__finite)(v[0]) && RTRI__FN(rtri__finite)(v[1]) &&
+                          RTRI__FN(rtri__finite)(v[2]))) {
+                        bvh->bad = t;
+                        return RTRI_BVH_EARG;
                     }
-                    RTRI__FN(rtri__bvh_refit_leaf)(bvh, l, count, verts, vs, idx, is, lo, hi);
-                } else {
-                    const RTRI__TYPE(rtri__bvh_node) *cn = bvh->nodes + c;
-                    int m;
-                    if (pass == 0) continue;
-                    RTRI__FN(rtri__bvh_box_empty)(lo, hi);
-                    for (m = 0; m < RTRI__BVH_WIDTH; m++) {
-                        if (!((cn->used >> m) & 1u)) continue;
-                        for (a = 0; a < 3; a++) {
-                            lo[a] = cn->bounds[2 * a][m] < lo[a] ? cn->bounds[2 * a][m] : lo[a];
-                            hi[a] = cn->bounds[2 * a + 1][m] > hi[a] ? cn->bounds[2 * a + 1][m] : hi[a];
-                        }
-                    }
-                }
-                for (a = 0; a < 3; a++) {
-                    node->bounds[2 * a][k] = lo[a];
-                    node->bounds[2 * a + 1][k] = hi[a];
                 }
             }
-            if (pass == 0) continue;
-            node->reach = 0;
-            for (k = 0; k < RTRI__BVH_WIDTH; k++)
-                if ((node->used >> k) & 1u)
-                    for (a = 0; a < 3; a++)
-                        node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(node->bounds[2 * a][k]), RTRI__FN(rtri__bvh_abs)(node->bounds[2 * a + 1][k])));
         }
+    }
+    if (bvh->nnodes) {
+        RTRI__REAL lo[3], hi[3];
+        RTRI__FN(rtri__bvh_refit_node)(bvh, 0, verts, vs, idx, is, lo, hi);
     }
     return RTRI_BVH_OK;
 }
@@ -4091,8 +4087,12 @@ RTRI__API int RTRI__FN(rtri_bvh_refit)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
 typedef struct RTRI__TYPE(rtri__bvh_ray) {
     RTRI__REAL org[3];
     RTRI__REAL inv[3]; /* 1/dir; NaN where |dir| is below 1/RTRI__REAL_MAX (see below) */
-    RTRI__REAL step[3]; /* +1 or -1: the sign of dir (of -0 too) */
-    int near_row[3], far_row[3]; /* rows of bounds[] met first and last per axis */
+    /* org moved by the ray's part of the box widening (see rtri__bvh_boxes)
+       against dir (onear, for the planes entered) and along it (ofar) */
+    RTRI__REAL onear[3], ofar[3];
+    /* the rows of bounds[][] of the planes entered and left on each axis
+       (the low row for a positive dir) */
+    size_t near_row[3], far_row[3];
     RTRI__REAL tmin;
     RTRI__REAL org_reach; /* the largest |org| component */
 } RTRI__TYPE(rtri__bvh_ray);
@@ -4128,7 +4128,10 @@ RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_cull_beyond)(RTRI__REAL t)
      is what makes it watertight).  Each box is widened by
      delta = 16u * M, M the largest |bound - org| over the box's six planes,
      which bounds that for every triangle inside (twice the 8u, for the
-     roundings of delta and of the widened planes themselves).
+     roundings of the widened planes themselves).  M <= reach + |org|: the
+     build widens the stored boxes by 16u reach (rounded outward), the ray
+     moves its origin by 16u |org| (an exact product, a power of two) toward
+     each plane it tests.
    - Parameter (Ize, "Robust BVH Ray Traversal", JCGT 2013): the entry and
      exit parameters (plane - org) * inv are each within gamma(3) of exact;
      raising the exit by rtri__bvh_raise keeps entry <= exit whenever the
@@ -4139,23 +4142,21 @@ RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_cull_beyond)(RTRI__REAL t)
    so small that 1/dir overflows has inv = NaN, which skips that slab:
    conservative.  Returns the mask of children entered; tnear[k] their
    entry parameters. */
-RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_widen)(void) { return RTRI__TO_REAL(16.0 * RTRI__UNIT_ROUNDOFF); }
 
-RTRI__API unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
-                                         const RTRI__TYPE(rtri__bvh_ray) *r,
-                                         RTRI__REAL tfar, RTRI__REAL *tnear)
+RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
+                                            const RTRI__TYPE(rtri__bvh_ray) *r,
+                                            RTRI__REAL tfar, RTRI__REAL *tnear)
 {
     const RTRI__REAL *nx = node->bounds[r->near_row[0]], *fx = node->bounds[r->far_row[0]];
     const RTRI__REAL *ny = node->bounds[r->near_row[1]], *fy = node->bounds[r->far_row[1]];
     const RTRI__REAL *nz = node->bounds[r->near_row[2]], *fz = node->bounds[r->far_row[2]];
     const RTRI__REAL ix = r->inv[0], iy = r->inv[1], iz = r->inv[2];
-    /* the widening: M <= reach + |org|, for all eight boxes at once */
-    const RTRI__REAL delta = (node->reach + r->org_reach) * RTRI__FN(rtri__bvh_widen)();
-    /* the widened planes, relative to org: near - (org + delta s) and
-       far - (org - delta s), s the sign of dir */
-    const RTRI__REAL onx = r->org[0] + delta * r->step[0], ofx = r->org[0] - delta * r->step[0];
-    const RTRI__REAL ony = r->org[1] + delta * r->step[1], ofy = r->org[1] - delta * r->step[1];
-    const RTRI__REAL onz = r->org[2] + delta * r->step[2], ofz = r->org[2] - delta * r->step[2];
+    /* the widened planes relative to org: the stored boxes carry the
+       node's part of the widening, 16u reach (rtri__bvh_collapse), the ray
+       adds 16u |org|: together 16u (reach + |org|) >= 16u M */
+    const RTRI__REAL onx = r->onear[0], ofx = r->ofar[0];
+    const RTRI__REAL ony = r->onear[1], ofy = r->ofar[1];
+    const RTRI__REAL onz = r->onear[2], ofz = r->ofar[2];
     unsigned mask = 0;
     int k;
 #if defined(RTRI__BVH_SIMD)
@@ -4205,13 +4206,29 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *n
 }
 
 /* Which lanes of a leaf may hit: the watertight test's edge functions in
-   the leaf's own precision with a bound on their rounding error, as the
-   batch's filter; it never drops a triangle whose exact edge signs the
-   scalar test can accept (the bound: see rtri__pmask_wt). */
+   the leaf's own precision with a bound on their rounding error; it never
+   drops a triangle whose exact edge signs the scalar test can accept.  The
+   bound is in terms of the sheared coordinates, which are small for the
+   triangles near the ray.  a, b, c (vertex - origin) are the scalar's
+   bits, and so is x = a - sx c unless one of the two fuses it into an FMA
+   (gcc may, in either): the two then differ by d <= u |sx c| +
+   1.01 u (|x_s| + |x_l|) <= 1.02 u C + 2.03 u s, C = max |c|, s = max
+   |x|, |y| of the lane (|sx|, |sy| <= 1 + 2u, |x_s| <= s + d).  The
+   scalar's exact edge and the lane's exact edge differ by <= 4 s d + 2 d^2
+   <= 4.08 u C s + 8.12 u s^2 + 2.08 u^2 C^2 + (u^2 s^2, u^2 C s terms),
+   and the lane's rounding adds <= 4.02 u s^2: the constants 13, 5 and 5
+   below cover that (with room for the u^2 terms) and the
+   bound's own 5 roundings; 16 subnormal steps cover products that
+   underflow (an overflow makes the bound inf, a NaN the edges uncertain:
+   the lane passes).  For a camera 3 mesh radii away from triangles 1/150
+   of a radius wide, the batch's 80 u m^2 (m = max |a|,|b|,|c|) was as
+   large as the edge functions (docs/bvh.md). */
 RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                const RTRI__TYPE(rtri__wtray) *r)
 {
-    const RTRI__REAL gam = RTRI__TO_REAL(80.0 * RTRI__UNIT_ROUNDOFF);
+    const RTRI__REAL gam_ss = RTRI__TO_REAL(13.0 * RTRI__UNIT_ROUNDOFF);
+    const RTRI__REAL gam_cs = RTRI__TO_REAL(5.0 * RTRI__UNIT_ROUNDOFF);
+    const RTRI__REAL gam_cc = RTRI__TO_REAL(5.0 * RTRI__UNIT_ROUNDOFF * RTRI__UNIT_ROUNDOFF);
     const RTRI__REAL tiny = 16 * RTRI__REAL_TINY;
     const RTRI__REAL *X0 = leaf->v[r->kx], *Y0 = leaf->v[r->ky], *Z0 = leaf->v[r->kz];
     const RTRI__REAL *X1 = leaf->v[3 + r->kx], *Y1 = leaf->v[3 + r->ky], *Z1 = leaf->v[3 + r->kz];
@@ -4232,14 +4249,18 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     RTRI__BVH_L e0 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x2, y1), RTRI__BVH_LMUL(y2, x1));
     RTRI__BVH_L e1 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x0, y2), RTRI__BVH_LMUL(y0, x2));
     RTRI__BVH_L e2 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x1, y0), RTRI__BVH_LMUL(y1, x0));
-    RTRI__BVH_L m = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(a0), RTRI__BVH_LABS(b0)),
-                                   RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(a1)));
+    RTRI__BVH_L cm = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(c1)), RTRI__BVH_LABS(c2));
+    RTRI__BVH_L sh = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(x0), RTRI__BVH_LABS(y0)),
+                                    RTRI__BVH_LMAX(RTRI__BVH_LABS(x1), RTRI__BVH_LABS(y1)));
     RTRI__BVH_L bound, nbound;
     RTRI__BVH_M pos, neg;
-    m = RTRI__BVH_LMAX(m, RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(b1), RTRI__BVH_LABS(c1)),
-                                         RTRI__BVH_LMAX(RTRI__BVH_LABS(a2), RTRI__BVH_LABS(b2))));
-    m = RTRI__BVH_LMAX(m, RTRI__BVH_LABS(c2));
-    bound = RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam), m), m), RTRI__BVH_LSET(tiny));
+    sh = RTRI__BVH_LMAX(sh, RTRI__BVH_LMAX(RTRI__BVH_LABS(x2), RTRI__BVH_LABS(y2)));
+    /* s (gam_ss s + gam_cs C) + gam_cc C C + tiny */
+    bound = RTRI__BVH_LADD(
+        RTRI__BVH_LADD(RTRI__BVH_LMUL(sh, RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_ss), sh),
+                                                         RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_cs), cm))),
+                       RTRI__BVH_LMUL(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_cc), cm), cm)),
+        RTRI__BVH_LSET(tiny));
     nbound = RTRI__BVH_LNEG(bound);
     pos = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LGT(e0, bound), RTRI__BVH_LGT(e1, bound)), RTRI__BVH_LGT(e2, bound));
     neg = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LLT(e0, nbound), RTRI__BVH_LLT(e1, nbound)), RTRI__BVH_LLT(e2, nbound));
@@ -4257,16 +4278,15 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
         RTRI__REAL x1 = a1 - sx * c1, y1 = b1 - sy * c1;
         RTRI__REAL x2 = a2 - sx * c2, y2 = b2 - sy * c2;
         RTRI__REAL e0 = x2 * y1 - y2 * x1, e1 = x0 * y2 - y0 * x2, e2 = x1 * y0 - y1 * x0;
-        RTRI__REAL m = a0 < 0 ? -a0 : a0, g, bound;
-        g = b0 < 0 ? -b0 : b0; m = g > m ? g : m;
-        g = c0 < 0 ? -c0 : c0; m = g > m ? g : m;
-        g = a1 < 0 ? -a1 : a1; m = g > m ? g : m;
-        g = b1 < 0 ? -b1 : b1; m = g > m ? g : m;
-        g = c1 < 0 ? -c1 : c1; m = g > m ? g : m;
-        g = a2 < 0 ? -a2 : a2; m = g > m ? g : m;
-        g = b2 < 0 ? -b2 : b2; m = g > m ? g : m;
-        g = c2 < 0 ? -c2 : c2; m = g > m ? g : m;
-        bound = gam * m * m + tiny;
+        RTRI__REAL cm = c0 < 0 ? -c0 : c0, g, bound, sh = x0 < 0 ? -x0 : x0;
+        g = c1 < 0 ? -c1 : c1; cm = g > cm ? g : cm;
+        g = c2 < 0 ? -c2 : c2; cm = g > cm ? g : cm;
+        g = y0 < 0 ? -y0 : y0; sh = g > sh ? g : sh;
+        g = x1 < 0 ? -x1 : x1; sh = g > sh ? g : sh;
+        g = y1 < 0 ? -y1 : y1; sh = g > sh ? g : sh;
+        g = x2 < 0 ? -x2 : x2; sh = g > sh ? g : sh;
+        g = y2 < 0 ? -y2 : y2; sh = g > sh ? g : sh;
+        bound = sh * (gam_ss * sh + gam_cs * cm) + gam_cc * cm * cm + tiny;
         pass[k] = !(((e0 > bound) | (e1 > bound) | (e2 > bound)) &
                     ((e0 < -bound) | (e1 < -bound) | (e2 < -bound)));
     }
@@ -4274,6 +4294,98 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
     return mask;
 #endif
 }
+
+#if defined(RTRI__BVH_SIMD)
+/* Which of the filter's lanes can pass the watertight test's hit path, by
+   the t it reports: rtri__plane_t for four lanes at once in AVX doubles
+   (float vertices convert to double exactly), the same operations in the
+   same order, so without contraction each lane's t and dt are the
+   scalar's bits.  The scalar accepts only t_s - dt_s > tmin and t_s < tmax,
+   where |t_s - t_exact| <= dt_s; these t_v, dt_v bound t_exact the same
+   way whichever products gcc fuses into FMAs, in either code.  So a lane
+   with t_v + dt_v <= tmin is surely rejected, under any contraction:
+   t_exact <= tmin < t_s - dt_s is impossible.  NaN keeps a lane (the
+   scalar decides), and so does |den_v| <= dden_v.  (Dropping lanes beyond
+   tmax as well needs a bound on dt_s, and cost more than it saved.)
+   What this saves: a diffuse or shadow ray's origin lies just off the
+   triangle it leaves, whose 2D test passes at t < tmin; the scalar test
+   went as far as t to reject it (docs/bvh.md). */
+#if RTRI__DOUBLE
+#define RTRI__BVH_PLOAD(p) _mm256_loadu_pd(p)
+#else
+#define RTRI__BVH_PLOAD(p) _mm256_cvtps_pd(_mm_loadu_ps(p))
+#endif
+RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                              const RTRI__TYPE(rtri__wtray) *r,
+                                              const RTRI__TYPE(rtri_ray) *ray)
+{
+    const __m256d absmask = _mm256_set1_pd(-0.0);
+    const __m256d ox = _mm256_set1_pd(RTRI__TO_DOUBLE(r->ox));
+    const __m256d oy = _mm256_set1_pd(RTRI__TO_DOUBLE(r->oy));
+    const __m256d oz = _mm256_set1_pd(RTRI__TO_DOUBLE(r->oz));
+    const __m256d dx = _mm256_set1_pd(RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kx)));
+    const __m256d dy = _mm256_set1_pd(RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->ky)));
+    const __m256d dz = _mm256_set1_pd(RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kz)));
+    __m256d p0x = RTRI__BVH_PLOAD(leaf->v[r->kx]), p0y = RTRI__BVH_PLOAD(leaf->v[r->ky]);
+    __m256d p0z = RTRI__BVH_PLOAD(leaf->v[r->kz]);
+    __m256d f1x = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + r->kx]), p0x);
+    __m256d f1y = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + r->ky]), p0y);
+    __m256d f1z = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + r->kz]), p0z);
+    __m256d f2x = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + r->kx]), p0x);
+    __m256d f2y = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + r->ky]), p0y);
+    __m256d f2z = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + r->kz]), p0z);
+    __m256d qx = _mm256_sub_pd(p0x, ox), qy = _mm256_sub_pd(p0y, oy), qz = _mm256_sub_pd(p0z, oz);
+    /* rtri__plane_t, line by line */
+    __m256d yz = _mm256_mul_pd(f1y, f2z), zy = _mm256_mul_pd(f1z, f2y);
+    __m256d zx = _mm256_mul_pd(f1z, f2x), xz = _mm256_mul_pd(f1x, f2z);
+    __m256d xy = _mm256_mul_pd(f1x, f2y), yx = _mm256_mul_pd(f1y, f2x);
+    __m256d nx = _mm256_sub_pd(yz, zy), ny = _mm256_sub_pd(zx, xz), nz = _mm256_sub_pd(xy, yx);
+    __m256d bx = _mm256_add_pd(_mm256_add_pd(_mm256_andnot_pd(absmask, yz), _mm256_andnot_pd(absmask, zy)),
+                               _mm256_andnot_pd(absmask, nx));
+    __m256d by = _mm256_add_pd(_mm256_add_pd(_mm256_andnot_pd(absmask, zx), _mm256_andnot_pd(absmask, xz)),
+                               _mm256_andnot_pd(absmask, ny));
+    __m256d bz = _mm256_add_pd(_mm256_add_pd(_mm256_andnot_pd(absmask, xy), _mm256_andnot_pd(absmask, yx)),
+                               _mm256_andnot_pd(absmask, nz));
+    __m256d num = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(nx, qx), _mm256_mul_pd(ny, qy)), _mm256_mul_pd(nz, qz));
+    __m256d den = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(nx, dx), _mm256_mul_pd(ny, dy)), _mm256_mul_pd(nz, dz));
+    __m256d dnum = _mm256_mul_pd(
+        _mm256_set1_pd(RTRI__GAMMA(9)),
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(bx, _mm256_andnot_pd(absmask, qx)),
+                                    _mm256_mul_pd(by, _mm256_andnot_pd(absmask, qy))),
+                      _mm256_mul_pd(bz, _mm256_andnot_pd(absmask, qz))));
+    __m256d dden = _mm256_mul_pd(
+        _mm256_set1_pd(RTRI__GAMMA(8)),
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(bx, _mm256_andnot_pd(absmask, dx)),
+                                    _mm256_mul_pd(by, _mm256_andnot_pd(absmask, dy))),
+                      _mm256_mul_pd(bz, _mm256_andnot_pd(absmask, dz))));
+    __m256d aden = _mm256_andnot_pd(absmask, den);
+    __m256d t = _mm256_div_pd(num, den), at = _mm256_andnot_pd(absmask, t);
+    __m256d dt = _mm256_add_pd(
+        _mm256_mul_pd(_mm256_div_pd(_mm256_add_pd(dnum, _mm256_mul_pd(at, dden)), _mm256_sub_pd(aden, dden)),
+                      _mm256_set1_pd(1.0 + RTRI__GAMMA(2))),
+        _mm256_mul_pd(_mm256_set1_pd(RTRI__UNIT_ROUNDOFF_D), at));
+    __m256d before = _mm256_cmp_pd(_mm256_add_pd(t, dt), _mm256_set1_pd(RTRI__TO_DOUBLE(ray->tmin)), _CMP_LE_OQ);
+    __m256d drop = _mm256_and_pd(_mm256_cmp_pd(aden, dden, _CMP_GT_OQ), before);
+    unsigned mask = ~RTRI__CAST(unsigned, _mm256_movemask_pd(drop)) & 15u;
+#if RTRI__DOUBLE
+    {
+        /* the scalar test's scale rescue (rtri__wt_wide) reruns a lane on the
+           scene scaled by a power of two when the largest |coordinate| of
+           its vertices and org has a binary exponent beyond
+           +-RTRI__SCALE_EXP: such a lane is the scalar's to decide */
+        __m256d m = _mm256_max_pd(_mm256_max_pd(_mm256_andnot_pd(absmask, ox), _mm256_andnot_pd(absmask, oy)),
+                                  _mm256_andnot_pd(absmask, oz));
+        int i;
+        for (i = 0; i < 9; i++) m = _mm256_max_pd(m, _mm256_andnot_pd(absmask, _mm256_loadu_pd(leaf->v[i])));
+        mask |= RTRI__CAST(unsigned, _mm256_movemask_pd(_mm256_or_pd(
+            _mm256_cmp_pd(m, _mm256_set1_pd(ldexp(1.0, -RTRI__SCALE_EXP - 1)), _CMP_LT_OQ),
+            _mm256_cmp_pd(m, _mm256_set1_pd(ldexp(1.0, RTRI__SCALE_EXP)), _CMP_GE_OQ))));
+    }
+#endif
+    return mask;
+}
+#undef RTRI__BVH_PLOAD
+#endif
 
 /* The leaf: the lanes the filter keeps, each by the scalar watertight
    test; the closest hit, ties at equal t to the lowest input index (the
@@ -4288,6 +4400,9 @@ RTRI__API int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint32_t
     const size_t *index = bvh->index + block * RTRI__BVH_LANES;
     unsigned mask = RTRI__FN(rtri__bvh_leaf_filter)(leaf, wt) & ((1u << count) - 1u);
     size_t k;
+#if defined(RTRI__BVH_SIMD)
+    if (mask) mask &= RTRI__FN(rtri__bvh_leaf_plane)(leaf, wt, test);
+#endif
     for (k = 0; mask; k++, mask >>= 1) {
         RTRI__TYPE(rtri_hit) h;
         RTRI__TYPE(rtri_vec3) a, b, c;
@@ -4308,17 +4423,90 @@ RTRI__API int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint32_t
     return 0;
 }
 
-/* the box tests' view of one axis of the ray direction d */
-RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis, RTRI__REAL d)
+/* the box tests' view of one axis of the ray direction d; delta: the
+   ray's part of the widening.  Selects, no branches: a diffuse ray's signs
+   are random. */
+RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis, RTRI__REAL d,
+                                     RTRI__REAL delta)
 {
-    int neg = RTRI__MATH(copysign)(1, d) < 0; /* by the sign bit: -0 enters at the high end */
-    RTRI__REAL inv = 1 / d;
-    /* 1/d overflowed for a nonzero d: NaN skips this slab */
-    inv = ((RTRI__FN(rtri__bvh_abs)(inv) <= RTRI__REAL_MAX) | (d == 0)) ? inv : RTRI__MATH(nan)("");
+    /* by the sign bit: -0 enters at the high end */
+    size_t neg = RTRI__CAST(size_t, RTRI__MATH(copysign)(1, d) < 0);
+    RTRI__REAL inv = 1 / d, lo = br->org[axis] - delta, hi = br->org[axis] + delta;
+    /* 1/d overflowed for a nonzero d: NaN skips this slab (never, for
+       |d| >= 1/RTRI__REAL_MAX) */
+    if (!(RTRI__FN(rtri__bvh_abs)(inv) <= RTRI__REAL_MAX) && d != 0) inv = RTRI__MATH(nan)("");
     br->inv[axis] = inv;
-    br->step[axis] = neg ? -1 : 1;
-    br->near_row[axis] = 2 * axis + neg;
-    br->far_row[axis] = 2 * axis + 1 - neg;
+    br->onear[axis] = neg ? lo : hi;
+    br->ofar[axis] = neg ? hi : lo;
+    br->near_row[axis] = RTRI__CAST(size_t, 2 * axis) + neg;
+    br->far_row[axis] = RTRI__CAST(size_t, 2 * axis + 1) - neg;
+}
+
+/* the box tests' ray; returns 0 for a NaN or infinite origin (a NaN or
+   infinite dir the caller's rtri__wt_setup refused) */
+RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br,
+                                         const RTRI__TYPE(rtri_ray) *ray)
+{
+    RTRI__REAL delta;
+    br->org[0] = ray->org.x;
+    br->org[1] = ray->org.y;
+    br->org[2] = ray->org.z;
+    if (!((br->org[0] - br->org[0]) + (br->org[1] - br->org[1]) + (br->org[2] - br->org[2]) == 0))
+        return 0;
+    br->org_reach = RTRI__FN(rtri__bvh_max)(
+        RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br->org[0]), RTRI__FN(rtri__bvh_abs)(br->org[1])),
+        RTRI__FN(rtri__bvh_abs)(br->org[2]));
+    delta = br->org_reach * RTRI__FN(rtri__bvh_widen)();
+#if defined(RTRI__BVH_SIMD)
+    {
+        /* rtri__bvh_axis for the three axes in one register (a fourth,
+           unused lane divides 1 by 1): the same operations, so the same
+           bits; about 100 instructions fewer a ray (docs/bvh.md) */
+        RTRI__REAL inv[4], onear[4], ofar[4];
+        unsigned neg;
+        int a;
+#if RTRI__DOUBLE
+        const __m256d d = _mm256_setr_pd(ray->dir.x, ray->dir.y, ray->dir.z, 1.0);
+        const __m256d o = _mm256_setr_pd(ray->org.x, ray->org.y, ray->org.z, 0.0);
+        const __m256d w = _mm256_set1_pd(delta), lo = _mm256_sub_pd(o, w), hi = _mm256_add_pd(o, w);
+        __m256d q = _mm256_div_pd(_mm256_set1_pd(1.0), d);
+        __m256d ok = _mm256_or_pd(
+            _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), q), _mm256_set1_pd(RTRI__REAL_MAX), _CMP_LE_OQ),
+            _mm256_cmp_pd(d, _mm256_setzero_pd(), _CMP_EQ_OQ));
+        _mm256_storeu_pd(inv, _mm256_blendv_pd(_mm256_set1_pd(RTRI__MATH(nan)("")), q, ok));
+        /* blendv selects by the sign bit of dir, as copysign does (-0 too) */
+        _mm256_storeu_pd(onear, _mm256_blendv_pd(hi, lo, d));
+        _mm256_storeu_pd(ofar, _mm256_blendv_pd(lo, hi, d));
+        neg = RTRI__CAST(unsigned, _mm256_movemask_pd(d));
+#else
+        const __m128 d = _mm_setr_ps(ray->dir.x, ray->dir.y, ray->dir.z, 1.0f);
+        const __m128 o = _mm_setr_ps(ray->org.x, ray->org.y, ray->org.z, 0.0f);
+        const __m128 w = _mm_set1_ps(delta), lo = _mm_sub_ps(o, w), hi = _mm_add_ps(o, w);
+        __m128 q = _mm_div_ps(_mm_set1_ps(1.0f), d);
+        __m128 ok = _mm_or_ps(_mm_cmp_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), q), _mm_set1_ps(RTRI__REAL_MAX), _CMP_LE_OQ),
+                              _mm_cmp_ps(d, _mm_setzero_ps(), _CMP_EQ_OQ));
+        _mm_storeu_ps(inv, _mm_blendv_ps(_mm_set1_ps(RTRI__MATH(nan)("")), q, ok));
+        /* blendv selects by the sign bit of dir, as copysign does (-0 too) */
+        _mm_storeu_ps(onear, _mm_blendv_ps(hi, lo, d));
+        _mm_storeu_ps(ofar, _mm_blendv_ps(lo, hi, d));
+        neg = RTRI__CAST(unsigned, _mm_movemask_ps(d));
+#endif
+        for (a = 0; a < 3; a++) {
+            size_t bit = (neg >> a) & 1u;
+            br->inv[a] = inv[a];
+            br->onear[a] = onear[a];
+            br->ofar[a] = ofar[a];
+            br->near_row[a] = RTRI__CAST(size_t, 2 * a) + bit;
+            br->far_row[a] = RTRI__CAST(size_t, 2 * a + 1) - bit;
+        }
+    }
+#else
+    RTRI__FN(rtri__bvh_axis)(br, 0, ray->dir.x, delta);
+    RTRI__FN(rtri__bvh_axis)(br, 1, ray->dir.y, delta);
+    RTRI__FN(rtri__bvh_axis)(br, 2, ray->dir.z, delta);
+#endif
+    br->tmin = ray->tmin;
+    return 1;
 }
 
 RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
@@ -4337,17 +4525,8 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
     if (!bvh || !ray || !hit || !bvh->nodes) return 0;
     if (!RTRI__FN(rtri__wt_setup)(&wt, ray)) return 0;
     if (!(ray->tmin <= ray->tmax)) return 0; /* also NaN */
-    br.org[0] = ray->org.x;
-    br.org[1] = ray->org.y;
-    br.org[2] = ray->org.z;
     /* NaN or infinite origin: a miss (the direction was checked above) */
-    if (!((br.org[0] - br.org[0]) + (br.org[1] - br.org[1]) + (br.org[2] - br.org[2]) == 0)) return 0;
-    br.org_reach = RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br.org[0]), RTRI__FN(rtri__bvh_abs)(br.org[1])),
-                                 RTRI__FN(rtri__bvh_abs)(br.org[2]));
-    RTRI__FN(rtri__bvh_axis)(&br, 0, ray->dir.x);
-    RTRI__FN(rtri__bvh_axis)(&br, 1, ray->dir.y);
-    RTRI__FN(rtri__bvh_axis)(&br, 2, ray->dir.z);
-    br.tmin = ray->tmin;
+    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, ray)) return 0;
     test = *ray;
     best.t = best.u = best.v = 0;
     best.front = 0;
@@ -4452,15 +4631,7 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
     if (!bvh || !ray || !RTRI__FN(rtri__wt_setup)(&wt, ray)) return RTRI_BVH_EARG;
     if (!(ray->tmin <= ray->tmax) || !RTRI__FN(rtri__finite3)(ray->org)) return RTRI_BVH_EARG;
     if (!bvh->nodes) return 0;
-    br.org[0] = ray->org.x;
-    br.org[1] = ray->org.y;
-    br.org[2] = ray->org.z;
-    br.org_reach = RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br.org[0]), RTRI__FN(rtri__bvh_abs)(br.org[1])),
-                                 RTRI__FN(rtri__bvh_abs)(br.org[2]));
-    RTRI__FN(rtri__bvh_axis)(&br, 0, ray->dir.x);
-    RTRI__FN(rtri__bvh_axis)(&br, 1, ray->dir.y);
-    RTRI__FN(rtri__bvh_axis)(&br, 2, ray->dir.z);
-    br.tmin = ray->tmin;
+    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, ray)) return RTRI_BVH_EARG; /* (checked above) */
     stack[sp++] = 0;
     while (sp) {
         uint32_t ref = stack[--sp];
@@ -4639,13 +4810,6 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__BVH_LABS
 #undef RTRI__BVH_LNEG
 
-#undef RTRI__REAL
-#undef RTRI__FN
-#undef RTRI__TYPE
-#undef RTRI__REAL_MAX
-#undef RTRI__REAL_INF
-#undef RTRI__UNIT_ROUNDOFF
-#undef RTRI__REAL_TINY
 #endif
 #endif /* RTRI_NO_BVH */
 #undef RTRI__BLOCK_MASK
@@ -4709,6 +4873,21 @@ inline RTRI__REAL hit_distance(const RTRI__TYPE(rtri_ray) &ray, const RTRI__TYPE
 }
 } /* namespace rtri */
 #endif /* RTRI_HAS_GLM */
+
+#undef RTRI__REAL
+#undef RTRI__FN
+#undef RTRI__TYPE
+#undef RTRI__MATH
+#undef RTRI__REAL_MAX
+#undef RTRI__REAL_INF
+#undef RTRI__UNIT_ROUNDOFF
+#undef RTRI__REAL_TINY
+#undef RTRI__TO_REAL
+#undef RTRI__TO_DOUBLE
+#undef RTRI__BLOCK_LANES
+#undef RTRI__DET_LO
+#undef RTRI__DET_HI
+#undef RTRI__SCALE_EXP
 
 #else
 /* ====== the block tests of one precision over one lane backend:
