@@ -978,17 +978,19 @@ RTRI__API double rtri__max3d(double a, double b, double c)
     return m > c ? m : c;
 }
 
+/* axis 0, 1, 2: the ray p + t e_axis; 3, 4, 5: p - t e_(axis - 3) */
 RTRI__API int rtri__cross_bbox_d(const double p[3], int axis, const double a[3],
                                 const double b[3], const double c[3])
 {
-    int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    int k = axis % 3, i = (k + 1) % 3, j = (k + 2) % 3;
     if (p[i] < rtri__min3d(a[i], b[i], c[i]) || p[i] > rtri__max3d(a[i], b[i], c[i]))
         return 0;
     if (p[j] < rtri__min3d(a[j], b[j], c[j]) || p[j] > rtri__max3d(a[j], b[j], c[j]))
         return 0;
-    /* the whole triangle behind p along the axis: no crossing at t > 0, and
+    /* the whole triangle behind p along the ray: no crossing at t > 0, and
        p is not on it */
-    if (p[axis] > rtri__max3d(a[axis], b[axis], c[axis])) return 0;
+    if (axis < 3 ? p[k] > rtri__max3d(a[k], b[k], c[k]) : p[k] < rtri__min3d(a[k], b[k], c[k]))
+        return 0;
     return 1;
 }
 
@@ -1056,40 +1058,61 @@ RTRI__API int rtri__on_triangle_d(const double p[3], const double a[3],
    oriented cycle, i.e. the winding number.  The tie rule depends only on
    an edge's endpoints, so the triangles sharing an edge or a vertex decide
    it alike. */
-/* *tie is set when the ray meets the triangle's closed projection on an edge
-   or a vertex (the perturbation decided; p not on the triangle) */
-RTRI__API int rtri__cross_axis_tie_d(const double p[3], int axis, const double a[3],
-                                     const double b[3], const double c[3], int *tie)
+/* The ray p + t e_k (neg 0) or p - t e_k (neg 1), t > 0, against a
+   triangle whose 2D box along k holds p and which is not wholly behind p;
+   ahead: wholly beyond p along the ray (then any crossing is at t > 0 and
+   p is not on it: no orient3d).  Along -e_k the plane is ahead when p is on
+   the other side of it, and the facing flips: both negate the sign.
+   *tie is set when the ray meets the triangle's closed projection on an
+   edge or a vertex (the perturbation decided; p not on the triangle). */
+RTRI__API int rtri__cross_core_d(const double p[3], int k, int neg, int ahead,
+                                 const double a[3], const double b[3], const double c[3],
+                                 int *tie)
 {
-    int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    int e0, e1, e2, s0, s1, s2, o;
-    if (!rtri__cross_bbox_d(p, axis, a, b, c)) return 0;
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    int e0, e1, e2, s0, s1, s2, o = 0;
     e0 = rtri__orient2d(b[i], b[j], c[i], c[j], p[i], p[j]); /* edge b -> c */
     e1 = rtri__orient2d(c[i], c[j], a[i], a[j], p[i], p[j]); /* edge c -> a */
     e2 = rtri__orient2d(a[i], a[j], b[i], b[j], p[i], p[j]); /* edge a -> b */
     if (e0 != 0 && e1 != 0 && e2 != 0) {
         /* strictly inside or outside the projection: no tie */
         if (e0 != e1 || e1 != e2) return 0;
+        s0 = neg ? -e0 : e0;
+        if (ahead) return s0;
         o = rtri__orient3d(a, b, c, p);
         if (o == 0) return RTRI_ON_SURFACE;
-        return o == e0 ? e0 : 0;
+        return o == s0 ? s0 : 0;
     }
     /* two signs opposite: outside the closed projection */
     if ((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0)) return 0;
-    o = rtri__orient3d(a, b, c, p);
-    if (o == 0) {
-        /* in the closed projection and in the plane: on the triangle when
-           the projection has area (some e != 0); otherwise ask the other
-           axes */
-        if (e0 != 0 || e1 != 0 || e2 != 0) return RTRI_ON_SURFACE;
+    if (e0 == 0 && e1 == 0 && e2 == 0) {
+        /* the projection is a segment or a point through p: the perturbed
+           ray misses the triangle; p may lie on it (ask the other axes) */
+        if (ahead || rtri__orient3d(a, b, c, p) != 0) return 0;
         return rtri__on_triangle_d(p, a, b, c) ? RTRI_ON_SURFACE : 0;
     }
+    /* in the closed projection, which has area, and in the plane: on the
+       triangle */
+    if (!ahead && (o = rtri__orient3d(a, b, c, p)) == 0) return RTRI_ON_SURFACE;
     *tie = 1;
     s0 = e0 != 0 ? e0 : rtri__tie_sign(b[i], b[j], c[i], c[j]);
     s1 = e1 != 0 ? e1 : rtri__tie_sign(c[i], c[j], a[i], a[j]);
     s2 = e2 != 0 ? e2 : rtri__tie_sign(a[i], a[j], b[i], b[j]);
     if (s0 == 0 || s0 != s1 || s1 != s2) return 0;
-    return o == s0 ? s0 : 0;
+    s0 = neg ? -s0 : s0;
+    return ahead || o == s0 ? s0 : 0;
+}
+
+/* axis as rtri__cross_bbox_d's */
+RTRI__API int rtri__cross_axis_tie_d(const double p[3], int axis, const double a[3],
+                                     const double b[3], const double c[3], int *tie)
+{
+    int k = axis % 3, neg = axis >= 3;
+    if (!rtri__cross_bbox_d(p, axis, a, b, c)) return 0;
+    return rtri__cross_core_d(p, k, neg,
+                              neg ? p[k] > rtri__max3d(a[k], b[k], c[k])
+                                  : p[k] < rtri__min3d(a[k], b[k], c[k]),
+                              a, b, c, tie);
 }
 
 RTRI__API int rtri__cross_axis_d(const double p[3], int axis, const double a[3],
@@ -3980,30 +4003,57 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
     return count;
 }
 
-/* The children of a node whose (exact, unwidened) box the ray p + t e_axis,
-   t >= 0, meets: p inside the box's slab on the two other axes, and not
-   beyond its far end.  Exact comparisons: a box that holds p on its face
-   is kept; an empty slot ([+inf, -inf]) never is. */
+/* The children of a node whose (exact, unwidened) box the ray along axis
+   (0..5, as rtri__cross_bbox_d's) from p meets: p inside the box's slab on
+   the two other axes, and not beyond its far end.  Exact comparisons: a
+   box that holds p on its face is kept; an empty slot ([+inf, -inf]) never
+   is. */
 RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
                                                   const RTRI__REAL *p, int axis)
 {
-    const int i = axis == 2 ? 0 : axis + 1, j = axis == 0 ? 2 : axis - 1;
+    const int k = axis % 3, i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;
     const RTRI__REAL *ilo = node->bounds[2 * i], *ihi = node->bounds[2 * i + 1];
     const RTRI__REAL *jlo = node->bounds[2 * j], *jhi = node->bounds[2 * j + 1];
-    const RTRI__REAL *ahi = node->bounds[2 * axis + 1];
-    const RTRI__REAL pi = p[i], pj = p[j], pa = p[axis];
-    int in[RTRI__BVH_WIDTH], k;
+    const RTRI__REAL pi = p[i], pj = p[j];
+    /* along -e_k the far end is the low one: compare -p with -lo (exact) */
+    const RTRI__REAL *far = node->bounds[2 * k + (axis < 3)];
+    const RTRI__REAL pa = axis < 3 ? p[k] : -p[k];
+    const RTRI__REAL sg = axis < 3 ? 1 : -1;
+    int in[RTRI__BVH_WIDTH], n;
     unsigned mask = 0;
-    for (k = 0; k < RTRI__BVH_WIDTH; k++)
-        in[k] = (ilo[k] <= pi) + (pi <= ihi[k]) + (jlo[k] <= pj) + (pj <= jhi[k]) + (pa <= ahi[k]) == 5;
-    for (k = 0; k < RTRI__BVH_WIDTH; k++) mask |= RTRI__CAST(unsigned, in[k]) << k;
+    for (n = 0; n < RTRI__BVH_WIDTH; n++)
+        in[n] = (ilo[n] <= pi) + (pi <= ihi[n]) + (jlo[n] <= pj) + (pj <= jhi[n]) +
+                (pa <= sg * far[n]) == 5;
+    for (n = 0; n < RTRI__BVH_WIDTH; n++) mask |= RTRI__CAST(unsigned, in[n]) << n;
     return mask & node->used;
 }
 
-/* The exact crossings of the ray p + t e_axis, t > 0, through the BVH:
-   rtri__cross_axis_d on every triangle of every leaf the exact box test
-   lets through.  Returns 1/0 (parity), RTRI_ON_SURFACE, RTRI_INSIDE_EINPUT,
-   or with retry -2 at the first tie (the caller tries the next axis). */
+/* The lanes of a leaf block that rtri__cross_bbox_d along axis keeps, in
+   the leaf's own precision (comparisons are exact in any precision) */
+RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                                  const RTRI__REAL *p, int axis)
+{
+    const int k = axis % 3, i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;
+    const RTRI__REAL pi = p[i], pj = p[j], pa = axis < 3 ? p[k] : -p[k];
+    const RTRI__REAL sg = axis < 3 ? 1 : -1;
+    int in[RTRI__BVH_LANES], n;
+    unsigned mask = 0;
+    for (n = 0; n < RTRI__BVH_LANES; n++) {
+        RTRI__REAL i0 = leaf->v[i][n], i1 = leaf->v[3 + i][n], i2 = leaf->v[6 + i][n];
+        RTRI__REAL j0 = leaf->v[j][n], j1 = leaf->v[3 + j][n], j2 = leaf->v[6 + j][n];
+        RTRI__REAL a0 = sg * leaf->v[k][n], a1 = sg * leaf->v[3 + k][n], a2 = sg * leaf->v[6 + k][n];
+        in[n] = ((i0 >= pi) | (i1 >= pi) | (i2 >= pi)) & ((i0 <= pi) | (i1 <= pi) | (i2 <= pi)) &
+                ((j0 >= pj) | (j1 >= pj) | (j2 >= pj)) & ((j0 <= pj) | (j1 <= pj) | (j2 <= pj)) &
+                ((a0 >= pa) | (a1 >= pa) | (a2 >= pa));
+    }
+    for (n = 0; n < RTRI__BVH_LANES; n++) mask |= RTRI__CAST(unsigned, in[n]) << n;
+    return mask;
+}
+
+/* The exact crossings of the ray from p along axis (0..5) through the BVH:
+   rtri__cross_core_d on every triangle of every leaf the exact box tests
+   let through.  Returns 1/0 (parity), RTRI_ON_SURFACE, RTRI_INSIDE_EINPUT,
+   or with retry -2 at the first tie (the caller tries another axis). */
 RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
                                               const RTRI__REAL p[3], int axis, int retry,
                                               int *winding)
@@ -4011,6 +4061,7 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
     uint32_t stack[RTRI__BVH_STACK];
     size_t sp = 0;
     double pd[3];
+    const int k = axis % 3, neg = axis >= 3;
     int count = 0, w = 0, tie = 0;
     if (winding) *winding = 0;
     if (!bvh || !p) return RTRI_INSIDE_EINPUT;
@@ -4026,24 +4077,29 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
         uint32_t ref = stack[--sp];
         for (;;) {
             unsigned mask;
-            int k;
+            int n;
             if (ref & RTRI__BVH_LEAF) {
                 size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
                 const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
-                for (j = 0; j < count1; j++) {
+                unsigned lanes = RTRI__FN(rtri__bvh_axis_lanes)(leaf, p, axis) &
+                                 ((1u << count1) - 1u);
+                for (j = 0; lanes; j++, lanes >>= 1) {
                     double a[3], b[3], c[3];
                     int r;
+                    if (!(lanes & 1u)) continue;
                     a[0] = RTRI__TO_DOUBLE(leaf->v[0][j]); a[1] = RTRI__TO_DOUBLE(leaf->v[1][j]);
                     a[2] = RTRI__TO_DOUBLE(leaf->v[2][j]); b[0] = RTRI__TO_DOUBLE(leaf->v[3][j]);
                     b[1] = RTRI__TO_DOUBLE(leaf->v[4][j]); b[2] = RTRI__TO_DOUBLE(leaf->v[5][j]);
                     c[0] = RTRI__TO_DOUBLE(leaf->v[6][j]); c[1] = RTRI__TO_DOUBLE(leaf->v[7][j]);
                     c[2] = RTRI__TO_DOUBLE(leaf->v[8][j]);
-                    r = rtri__cross_axis_tie_d(pd, axis, a, b, c, &tie);
+                    r = rtri__cross_core_d(pd, k, neg,
+                                           neg ? pd[k] > rtri__max3d(a[k], b[k], c[k])
+                                               : pd[k] < rtri__min3d(a[k], b[k], c[k]),
+                                           a, b, c, &tie);
                     if (r == RTRI_ON_SURFACE) return RTRI_ON_SURFACE;
                     /* the ray meets an edge or a vertex: correct by the tie
-                       rule, but exact zeros are the slow path of the
-                       predicates, and rays through vertices tend to meet
-                       many (a fan, collinear features): another axis */
+                       rule, but rays through vertices tend to meet many (a
+                       fan, collinear features): another axis */
                     if (tie && retry) return -2;
                     if (r) {
                         count++;
@@ -4054,28 +4110,57 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
             }
             mask = RTRI__FN(rtri__bvh_axis_boxes)(bvh->nodes + ref, p, axis);
             if (!mask) break;
-            k = rtri__bvh_lowest_bit(mask);
+            n = rtri__bvh_lowest_bit(mask);
             mask &= mask - 1;
             while (mask) {
-                int j = rtri__bvh_lowest_bit(mask);
+                int m = rtri__bvh_lowest_bit(mask);
                 mask &= mask - 1;
-                stack[sp++] = bvh->nodes[ref].child[j];
+                stack[sp++] = bvh->nodes[ref].child[m];
             }
-            ref = bvh->nodes[ref].child[k];
+            ref = bvh->nodes[ref].child[n];
         }
     }
     if (winding) *winding = w;
     return count & 1;
 }
 
-/* +x, then +y, then +z (the last decides its ties by the rule): every
-   axis gives the exact answer, the first without a tie is the fastest */
+/* The ray leaves the tree's box soonest along the axis direction to its
+   nearest face, and meets the fewest boxes and triangles there; a point
+   outside the box is outside the mesh.  Every direction gives the exact
+   answer (the last one tried decides its ties by the rule). */
 RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL p[3],
                                          int *winding)
 {
-    int axis, r = 0;
-    for (axis = 0; axis < 3; axis++) {
-        r = RTRI__FN(rtri__bvh_inside_axis)(bvh, p, axis, axis < 2, winding);
+    RTRI__REAL lo[3], hi[3], d[6];
+    double pd[3];
+    int order[6], a, n, r = 0;
+    if (winding) *winding = 0;
+    if (!bvh || !p) return RTRI_INSIDE_EINPUT;
+    pd[0] = RTRI__TO_DOUBLE(p[0]);
+    pd[1] = RTRI__TO_DOUBLE(p[1]);
+    pd[2] = RTRI__TO_DOUBLE(p[2]);
+    if (!rtri__exact_finite3(pd) || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
+    if (!bvh->nodes) return 0;
+    for (a = 0; a < 3; a++) {
+        const RTRI__REAL *l = bvh->nodes[0].bounds[2 * a], *h = bvh->nodes[0].bounds[2 * a + 1];
+        lo[a] = l[0];
+        hi[a] = h[0];
+        for (n = 1; n < RTRI__BVH_WIDTH; n++) {
+            lo[a] = l[n] < lo[a] ? l[n] : lo[a];
+            hi[a] = h[n] > hi[a] ? h[n] : hi[a];
+        }
+        /* exact: p strictly outside the box on this axis */
+        if (p[a] < lo[a] || p[a] > hi[a]) return 0;
+        d[a] = hi[a] - p[a];
+        d[3 + a] = p[a] - lo[a];
+    }
+    for (a = 0; a < 6; a++) {
+        order[a] = a;
+        for (n = a; n > 0 && d[order[n - 1]] > d[a]; n--) order[n] = order[n - 1];
+        order[n] = a;
+    }
+    for (a = 0; a < 3; a++) {
+        r = RTRI__FN(rtri__bvh_inside_axis)(bvh, p, order[a], a < 2, winding);
         if (r != -2) break;
     }
     return r;
