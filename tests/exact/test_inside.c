@@ -738,7 +738,7 @@ static void run_mesh(const mesh *m, size_t per_family)
             float pf[3];
             double pfd[3];
             long wref = 0, wref_f = 0;
-            int want = ref_query(&R, p, &wref), want_f, got, w = 0, ax = qs[f][i].axis;
+            int want = ref_query(&R, p, &wref), want_f, got, w = 0, ax = qs[f][i].axis, dv;
             size_t c;
             if (want < 0) continue;
             cnt[want]++;
@@ -859,12 +859,20 @@ static void run_mesh(const mesh *m, size_t per_family)
                                    o[1], o[2], d[0], d[1], d[2], gc, gw, xc, xw);
                     }
             }
-            got = rtri__brute_d(m->v, m->nv, m->t, m->nt, p, ax, &c, &w);
-            if (got != want || (want != 2 && w != wref)) {
-                if (err_axis < 3)
-                    printf("  d axis %d %s: (%.17g, %.17g, %.17g): got %d (w %d), want %d (w %ld)\n",
-                           ax, fam_name[f], p[0], p[1], p[2], got, w, want, wref);
-                err_axis++;
+            /* the aimed axis in both directions (3 + ax: -e_ax), and the BVH
+               along each of the six directions without the retry, so every
+               tie takes the rule */
+            for (dv = 0; dv < 8; dv++) {
+                int dir = dv < 2 ? ax + 3 * dv : dv - 2;
+                got = dv < 2 ? rtri__brute_d(m->v, m->nv, m->t, m->nt, p, dir, &c, &w)
+                            : rtri__bvh_inside_axis_d(&bvh_d, p, dir, 0, &w);
+                if (got != want || (want != 2 && w != wref)) {
+                    if (err_axis < 3)
+                        printf("  d %s dir %d %s: (%.17g, %.17g, %.17g): got %d (w %d), want %d (w %ld)\n",
+                               dv < 2 ? "brute" : "bvh", dir, fam_name[f], p[0], p[1], p[2], got, w,
+                               want, wref);
+                    err_axis++;
+                }
             }
             round_to_float(p, pf, pfd);
             if (pfd[0] == p[0] && pfd[1] == p[1] && pfd[2] == p[2]) {
@@ -893,10 +901,20 @@ static void run_mesh(const mesh *m, size_t per_family)
                 err_bvh_f++;
             }
             if (rtri_bvh_inside_f(&bvh_f, pf) != want_f) err_bvh_f++;
+            for (dv = 0; dv < 6; dv++) {
+                got = rtri__bvh_inside_axis_f(&bvh_f, pf, dv, 0, &w);
+                if (got != want_f || (want_f != 2 && w != wref_f)) {
+                    if (err_bvh_f < 3)
+                        printf("  bvh f dir %d %s: (%.9g, %.9g, %.9g): got %d (w %d), want %d (w %ld)\n",
+                               dv, fam_name[f], (double)pf[0], (double)pf[1], (double)pf[2], got, w,
+                               want_f, wref_f);
+                    err_bvh_f++;
+                }
+            }
             if (rtri_inside_brute_d(m->v, m->nv, m->t, m->nt, p) != want) err_d++;
         }
         printf("  %-28s %5zu queries (in %ld, out %ld, on %ld; float %ld): errors brute d %ld, "
-               "d along the aimed axis %ld, f %ld; bvh d %ld, f %ld\n"
+               "d along the aimed axis both ways and the BVH along all six %ld, f %ld; bvh d %ld, f %ld\n"
                "    crossings: errors %ld (rays to a face: %ld; to a vertex: %ld, count off by 2 "
                "on %ld, float parity off on %ld, not asserted; skipped: %ld rays through an edge, "
                "%ld with a crossing within 1e-9 of the origin)\n"

@@ -58,32 +58,35 @@ static void test_shared_edge(double zero)
     double sq[12] = {zero, zero, zero, 1, zero, zero, 1, 1, zero, zero, 1, zero};
     unsigned t[6] = {0, 1, 2, 0, 2, 3}, tf[6] = {0, 2, 1, 0, 3, 2};
     double pts[5][2] = {{0.5, 0.5}, {0.25, 0.25}, {0.75, 0.75}, {0.5, zero}, {1, 0.5}};
-    int axis, k, flip;
-    for (axis = 0; axis < 3; axis++)
+    int dir, k, flip;
+    /* dir 0..2: the ray along +axis, the square ahead at "z" = 0 from -2;
+       3..5: along -axis from +2, where the facing flips */
+    for (dir = 0; dir < 6; dir++)
         for (flip = 0; flip < 2; flip++)
             for (k = 0; k < 5; k++) {
-                double v[12], p[3], q[3] = {pts[k][0], pts[k][1], -2.0};
+                int axis = dir % 3, sg = dir < 3 ? 1 : -1;
+                double v[12], p[3], q[3] = {pts[k][0], pts[k][1], -2.0 * sg};
                 int c, w, on;
                 place(v, sq, 4, axis);
                 place(p, q, 1, axis);
-                cross_all(v, flip ? tf : t, 2, p, axis, &c, &w, &on);
+                cross_all(v, flip ? tf : t, 2, p, dir, &c, &w, &on);
                 /* the interior diagonal: exactly one; an outer edge point:
                    one or none would both be fine for an open square, but a
                    lone square's boundary point (0.5, 0) and (1, 0.5) must
                    give the same answer as the perturbed point: either way
                    at most one, and the winding matches the facing */
-                if (k < 3) CHECK(c == 1 && on == 0, "shared edge axis %d flip %d point %d: %d crossings", axis, flip, k, c);
-                else CHECK(c <= 1 && on == 0, "outer edge axis %d point %d: %d crossings", axis, k, c);
-                if (c == 1) CHECK(w == (flip ? -1 : 1), "winding %d", w);
+                if (k < 3) CHECK(c == 1 && on == 0, "shared edge dir %d flip %d point %d: %d crossings", dir, flip, k, c);
+                else CHECK(c <= 1 && on == 0, "outer edge dir %d point %d: %d crossings", dir, k, c);
+                if (c == 1) CHECK(w == sg * (flip ? -1 : 1), "winding %d, dir %d", w, dir);
                 /* behind the square: nothing; on it: on-surface */
-                q[2] = 2.0;
+                q[2] = 2.0 * sg;
                 place(p, q, 1, axis);
-                cross_all(v, flip ? tf : t, 2, p, axis, &c, &w, &on);
-                CHECK(c == 0 && on == 0, "behind: %d crossings", c);
+                cross_all(v, flip ? tf : t, 2, p, dir, &c, &w, &on);
+                CHECK(c == 0 && on == 0, "behind: %d crossings, dir %d", c, dir);
                 q[2] = zero;
                 place(p, q, 1, axis);
-                cross_all(v, flip ? tf : t, 2, p, axis, &c, &w, &on);
-                CHECK(on >= 1, "on the square: on = %d", on);
+                cross_all(v, flip ? tf : t, 2, p, dir, &c, &w, &on);
+                CHECK(on >= 1, "on the square: on = %d, dir %d", on, dir);
             }
 }
 
@@ -168,7 +171,7 @@ static void test_degenerate(void)
     double v[12] = {0, 0, 0, 1, 1, 0, 2, 2, 0, 0, 0, 0};
     double p[3] = {1, 1, -1}, q[3] = {1, 1, 0}, r[3] = {0.5, 0.5, 0};
     int axis;
-    for (axis = 0; axis < 3; axis++) {
+    for (axis = 0; axis < 6; axis++) {
         CHECK(rtri__cross_axis_d(p, axis, v, v + 3, v + 6) == 0, "collinear crossed, axis %d", axis);
         CHECK(rtri__cross_axis_d(q, axis, v, v + 3, v + 6) == RTRI_ON_SURFACE, "on collinear, axis %d", axis);
         CHECK(rtri__cross_axis_d(r, axis, v, v + 3, v + 9) == RTRI_ON_SURFACE, "on repeated, axis %d", axis);
@@ -186,7 +189,15 @@ static void test_box_inside(void)
                                     2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
     float bf[24];
     int x, y, z, i;
+#ifndef RTRI_NO_BVH
+    rtri_bvhd bd;
+    rtri_bvhf bf_;
+#endif
     for (i = 0; i < 24; i++) bf[i] = (float)bv[i];
+#ifndef RTRI_NO_BVH
+    CHECK(rtri_bvh_build_d(&bd, bv, 8, 0, bt, 0, 12, 0) == 0 && rtri_bvh_build_f(&bf_, bf, 8, 0, bt, 0, 12, 0) == 0,
+          "box BVH build");
+#endif
     for (x = -1; x <= 3; x++)
         for (y = -1; y <= 3; y++)
             for (z = -1; z <= 3; z++) {
@@ -198,13 +209,29 @@ static void test_box_inside(void)
                 CHECK(rtri_inside_brute_d(bv, 8, bt, 12, p) == want, "box (%d,%d,%d)", x, y, z);
                 CHECK(rtri_winding_brute_f(bf, 8, bt, 12, pf, &w) == want && (want == 2 || w == want),
                       "box f (%d,%d,%d)", x, y, z);
-                for (a = 0; a < 3; a++) {
+                for (a = 0; a < 6; a++) {
                     size_t c;
                     int ww = 0;
-                    CHECK(rtri__brute_d(bv, 8, bt, 12, p, a, &c, &ww) == want,
-                          "box axis %d (%d,%d,%d)", a, x, y, z);
+                    CHECK(rtri__brute_d(bv, 8, bt, 12, p, a, &c, &ww) == want && (want == 2 || ww == want),
+                          "box dir %d (%d,%d,%d)", a, x, y, z);
+#ifndef RTRI_NO_BVH
+                    /* the BVH along each direction, every tie by the rule */
+                    CHECK(rtri__bvh_inside_axis_d(&bd, p, a, 0, &ww) == want && (want == 2 || ww == want),
+                          "box bvh d dir %d (%d,%d,%d)", a, x, y, z);
+                    CHECK(rtri__bvh_inside_axis_f(&bf_, pf, a, 0, &ww) == want && (want == 2 || ww == want),
+                          "box bvh f dir %d (%d,%d,%d)", a, x, y, z);
+#endif
                 }
+#ifndef RTRI_NO_BVH
+                CHECK(rtri_bvh_winding_d(&bd, p, &w) == want && (want == 2 || w == want),
+                      "box bvh d (%d,%d,%d)", x, y, z);
+                CHECK(rtri_bvh_inside_f(&bf_, pf) == want, "box bvh f (%d,%d,%d)", x, y, z);
+#endif
             }
+#ifndef RTRI_NO_BVH
+    rtri_bvh_free_d(&bd);
+    rtri_bvh_free_f(&bf_);
+#endif
     /* bad input */
     {
         double p[3] = {1, 1, 1}, pn[3] = {1, (double)NAN, 1};
