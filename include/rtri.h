@@ -1363,6 +1363,12 @@ RTRI__API int rtri_mesh_check(const unsigned *idx, size_t istride, size_t ntris,
 #else
 #define RTRI_BATCH_PATH "portable"
 #endif
+/* SSE2, every x86-64's baseline: the inside queries' box filters */
+#if !defined(RTRI_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64) || \
+                               (defined(_M_IX86_FP) && _M_IX86_FP >= 2))
+#include <emmintrin.h>
+#define RTRI__SSE2
+#endif
 /* ---- BVH (the section of each precision pass below) ---- */
 #ifndef RTRI_NO_BVH
 #include <string.h>
@@ -1514,6 +1520,7 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__BVH_SAH_DEPTH
 #undef RTRI__BVH_STACK
 #undef RTRI__SIMD_NEON
+#undef RTRI__SSE2
 #undef RTRI__EXACT_FMA
 #undef RTRI__O2_BOUND
 #undef RTRI__O3_BOUND
@@ -4003,51 +4010,112 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
     return count;
 }
 
+/* The inside queries' box filters, four floats or two doubles a step:
+   comparisons only, exact in any precision */
+#if defined(RTRI__SSE2) && RTRI__DOUBLE
+#define RTRI__IN_V __m128d
+#define RTRI__IN_STEP 2
+#define RTRI__IN_LOAD _mm_loadu_pd
+#define RTRI__IN_SET _mm_set1_pd
+#define RTRI__IN_LE _mm_cmple_pd
+#define RTRI__IN_LT _mm_cmplt_pd
+#define RTRI__IN_AND _mm_and_pd
+#define RTRI__IN_MIN _mm_min_pd
+#define RTRI__IN_MAX _mm_max_pd
+#define RTRI__IN_MASK _mm_movemask_pd
+#elif defined(RTRI__SSE2)
+#define RTRI__IN_V __m128
+#define RTRI__IN_STEP 4
+#define RTRI__IN_LOAD _mm_loadu_ps
+#define RTRI__IN_SET _mm_set1_ps
+#define RTRI__IN_LE _mm_cmple_ps
+#define RTRI__IN_LT _mm_cmplt_ps
+#define RTRI__IN_AND _mm_and_ps
+#define RTRI__IN_MIN _mm_min_ps
+#define RTRI__IN_MAX _mm_max_ps
+#define RTRI__IN_MASK _mm_movemask_ps
+#endif
+
 /* The children of a node whose (exact, unwidened) box the ray along axis
    (0..5, as rtri__cross_bbox_d's) from p meets: p inside the box's slab on
-   the two other axes, and not beyond its far end.  Exact comparisons: a
-   box that holds p on its face is kept; an empty slot ([+inf, -inf]) never
-   is. */
+   the two other axes, and not beyond its far end (the high one along
+   +e_k, the low one along -e_k).  A box that holds p on its face is kept;
+   an empty slot ([+inf, -inf]) never is. */
 RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
                                                   const RTRI__REAL *p, int axis)
 {
     const int k = axis % 3, i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;
     const RTRI__REAL *ilo = node->bounds[2 * i], *ihi = node->bounds[2 * i + 1];
     const RTRI__REAL *jlo = node->bounds[2 * j], *jhi = node->bounds[2 * j + 1];
-    const RTRI__REAL pi = p[i], pj = p[j];
-    /* along -e_k the far end is the low one: compare -p with -lo (exact) */
     const RTRI__REAL *far = node->bounds[2 * k + (axis < 3)];
-    const RTRI__REAL pa = axis < 3 ? p[k] : -p[k];
-    const RTRI__REAL sg = axis < 3 ? 1 : -1;
-    int in[RTRI__BVH_WIDTH], n;
     unsigned mask = 0;
+    int n;
+#if defined(RTRI__IN_V)
+    const RTRI__IN_V vi = RTRI__IN_SET(p[i]), vj = RTRI__IN_SET(p[j]), vk = RTRI__IN_SET(p[k]);
+    for (n = 0; n < RTRI__BVH_WIDTH; n += RTRI__IN_STEP) {
+        RTRI__IN_V f = RTRI__IN_LOAD(far + n);
+        RTRI__IN_V in = RTRI__IN_AND(RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(ilo + n), vi),
+                                                  RTRI__IN_LE(vi, RTRI__IN_LOAD(ihi + n))),
+                                     RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(jlo + n), vj),
+                                                  RTRI__IN_LE(vj, RTRI__IN_LOAD(jhi + n))));
+        in = RTRI__IN_AND(in, axis < 3 ? RTRI__IN_LE(vk, f) : RTRI__IN_LE(f, vk));
+        mask |= RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
+    }
+#else
+    const RTRI__REAL pi = p[i], pj = p[j], pk = p[k];
+    int in[RTRI__BVH_WIDTH];
     for (n = 0; n < RTRI__BVH_WIDTH; n++)
         in[n] = (ilo[n] <= pi) + (pi <= ihi[n]) + (jlo[n] <= pj) + (pj <= jhi[n]) +
-                (pa <= sg * far[n]) == 5;
+                (axis < 3 ? pk <= far[n] : far[n] <= pk) == 5;
     for (n = 0; n < RTRI__BVH_WIDTH; n++) mask |= RTRI__CAST(unsigned, in[n]) << n;
+#endif
     return mask & node->used;
 }
 
-/* The lanes of a leaf block that rtri__cross_bbox_d along axis keeps, in
-   the leaf's own precision (comparisons are exact in any precision) */
+/* The lanes of a leaf block that rtri__cross_bbox_d along axis keeps (bits
+   0..3), and (bits 4..7) those of them wholly ahead of p along the ray */
 RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                   const RTRI__REAL *p, int axis)
 {
     const int k = axis % 3, i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;
-    const RTRI__REAL pi = p[i], pj = p[j], pa = axis < 3 ? p[k] : -p[k];
-    const RTRI__REAL sg = axis < 3 ? 1 : -1;
-    int in[RTRI__BVH_LANES], n;
-    unsigned mask = 0;
+    unsigned mask = 0, ahead = 0;
+    int n;
+#if defined(RTRI__IN_V)
+    const RTRI__IN_V vi = RTRI__IN_SET(p[i]), vj = RTRI__IN_SET(p[j]), vk = RTRI__IN_SET(p[k]);
+    for (n = 0; n < RTRI__BVH_LANES; n += RTRI__IN_STEP) {
+        RTRI__IN_V i0 = RTRI__IN_LOAD(leaf->v[i] + n), i1 = RTRI__IN_LOAD(leaf->v[3 + i] + n);
+        RTRI__IN_V i2 = RTRI__IN_LOAD(leaf->v[6 + i] + n), j0 = RTRI__IN_LOAD(leaf->v[j] + n);
+        RTRI__IN_V j1 = RTRI__IN_LOAD(leaf->v[3 + j] + n), j2 = RTRI__IN_LOAD(leaf->v[6 + j] + n);
+        RTRI__IN_V k0 = RTRI__IN_LOAD(leaf->v[k] + n), k1 = RTRI__IN_LOAD(leaf->v[3 + k] + n);
+        RTRI__IN_V k2 = RTRI__IN_LOAD(leaf->v[6 + k] + n);
+        RTRI__IN_V klo = RTRI__IN_MIN(RTRI__IN_MIN(k0, k1), k2);
+        RTRI__IN_V khi = RTRI__IN_MAX(RTRI__IN_MAX(k0, k1), k2);
+        RTRI__IN_V in = RTRI__IN_AND(
+            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(i0, i1), i2), vi),
+                         RTRI__IN_LE(vi, RTRI__IN_MAX(RTRI__IN_MAX(i0, i1), i2))),
+            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(j0, j1), j2), vj),
+                         RTRI__IN_LE(vj, RTRI__IN_MAX(RTRI__IN_MAX(j0, j1), j2))));
+        in = RTRI__IN_AND(in, axis < 3 ? RTRI__IN_LE(vk, khi) : RTRI__IN_LE(klo, vk));
+        mask |= RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
+        ahead |= RTRI__CAST(unsigned, RTRI__IN_MASK(axis < 3 ? RTRI__IN_LT(vk, klo) : RTRI__IN_LT(khi, vk))) << n;
+    }
+#else
+    const RTRI__REAL pi = p[i], pj = p[j], pk = p[k];
     for (n = 0; n < RTRI__BVH_LANES; n++) {
         RTRI__REAL i0 = leaf->v[i][n], i1 = leaf->v[3 + i][n], i2 = leaf->v[6 + i][n];
         RTRI__REAL j0 = leaf->v[j][n], j1 = leaf->v[3 + j][n], j2 = leaf->v[6 + j][n];
-        RTRI__REAL a0 = sg * leaf->v[k][n], a1 = sg * leaf->v[3 + k][n], a2 = sg * leaf->v[6 + k][n];
-        in[n] = ((i0 >= pi) | (i1 >= pi) | (i2 >= pi)) & ((i0 <= pi) | (i1 <= pi) | (i2 <= pi)) &
-                ((j0 >= pj) | (j1 >= pj) | (j2 >= pj)) & ((j0 <= pj) | (j1 <= pj) | (j2 <= pj)) &
-                ((a0 >= pa) | (a1 >= pa) | (a2 >= pa));
+        RTRI__REAL k0 = leaf->v[k][n], k1 = leaf->v[3 + k][n], k2 = leaf->v[6 + k][n];
+        RTRI__REAL klo = k0 < k1 ? k0 : k1, khi = k0 > k1 ? k0 : k1;
+        klo = k2 < klo ? k2 : klo;
+        khi = k2 > khi ? k2 : khi;
+        if (((i0 >= pi) | (i1 >= pi) | (i2 >= pi)) & ((i0 <= pi) | (i1 <= pi) | (i2 <= pi)) &
+            ((j0 >= pj) | (j1 >= pj) | (j2 >= pj)) & ((j0 <= pj) | (j1 <= pj) | (j2 <= pj)) &
+            (axis < 3 ? pk <= khi : klo <= pk))
+            mask |= 1u << n;
+        if (axis < 3 ? pk < klo : khi < pk) ahead |= 1u << n;
     }
-    for (n = 0; n < RTRI__BVH_LANES; n++) mask |= RTRI__CAST(unsigned, in[n]) << n;
-    return mask;
+#endif
+    return mask | (ahead & mask) << RTRI__BVH_LANES;
 }
 
 /* The exact crossings of the ray from p along axis (0..5) through the BVH:
@@ -4081,9 +4149,10 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
             if (ref & RTRI__BVH_LEAF) {
                 size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
                 const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
-                unsigned lanes = RTRI__FN(rtri__bvh_axis_lanes)(leaf, p, axis) &
-                                 ((1u << count1) - 1u);
-                for (j = 0; lanes; j++, lanes >>= 1) {
+                unsigned lanes = RTRI__FN(rtri__bvh_axis_lanes)(leaf, p, axis);
+                unsigned ahead = lanes >> RTRI__BVH_LANES;
+                lanes &= (1u << count1) - 1u;
+                for (j = 0; lanes; j++, lanes >>= 1, ahead >>= 1) {
                     double a[3], b[3], c[3];
                     int r;
                     if (!(lanes & 1u)) continue;
@@ -4092,10 +4161,7 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
                     b[1] = RTRI__TO_DOUBLE(leaf->v[4][j]); b[2] = RTRI__TO_DOUBLE(leaf->v[5][j]);
                     c[0] = RTRI__TO_DOUBLE(leaf->v[6][j]); c[1] = RTRI__TO_DOUBLE(leaf->v[7][j]);
                     c[2] = RTRI__TO_DOUBLE(leaf->v[8][j]);
-                    r = rtri__cross_core_d(pd, k, neg,
-                                           neg ? pd[k] > rtri__max3d(a[k], b[k], c[k])
-                                               : pd[k] < rtri__min3d(a[k], b[k], c[k]),
-                                           a, b, c, &tie);
+                    r = rtri__cross_core_d(pd, k, neg, RTRI__CAST(int, ahead & 1u), a, b, c, &tie);
                     if (r == RTRI_ON_SURFACE) return RTRI_ON_SURFACE;
                     /* the ray meets an edge or a vertex: correct by the tie
                        rule, but rays through vertices tend to meet many (a
@@ -4124,16 +4190,55 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
     return count & 1;
 }
 
+/* The tree's box on axis a: the root's children's boxes joined (an empty
+   slot's [+inf, -inf] changes nothing) */
+RTRI__API void RTRI__FN(rtri__bvh_root_box)(const RTRI__TYPE(rtri_bvh) *bvh, int a, RTRI__REAL *lo,
+                                            RTRI__REAL *hi)
+{
+    const RTRI__REAL *l = bvh->nodes[0].bounds[2 * a], *h = bvh->nodes[0].bounds[2 * a + 1];
+#if defined(RTRI__IN_V) && RTRI__DOUBLE
+    __m128d x = _mm_min_pd(_mm_min_pd(_mm_loadu_pd(l), _mm_loadu_pd(l + 2)),
+                           _mm_min_pd(_mm_loadu_pd(l + 4), _mm_loadu_pd(l + 6)));
+    __m128d y = _mm_max_pd(_mm_max_pd(_mm_loadu_pd(h), _mm_loadu_pd(h + 2)),
+                           _mm_max_pd(_mm_loadu_pd(h + 4), _mm_loadu_pd(h + 6)));
+    *lo = _mm_cvtsd_f64(_mm_min_pd(x, _mm_unpackhi_pd(x, x)));
+    *hi = _mm_cvtsd_f64(_mm_max_pd(y, _mm_unpackhi_pd(y, y)));
+#elif defined(RTRI__IN_V)
+    __m128 x = _mm_min_ps(_mm_loadu_ps(l), _mm_loadu_ps(l + 4));
+    __m128 y = _mm_max_ps(_mm_loadu_ps(h), _mm_loadu_ps(h + 4));
+    x = _mm_min_ps(x, _mm_shuffle_ps(x, x, _MM_SHUFFLE(1, 0, 3, 2)));
+    y = _mm_max_ps(y, _mm_shuffle_ps(y, y, _MM_SHUFFLE(1, 0, 3, 2)));
+    *lo = _mm_cvtss_f32(_mm_min_ps(x, _mm_shuffle_ps(x, x, _MM_SHUFFLE(2, 3, 0, 1))));
+    *hi = _mm_cvtss_f32(_mm_max_ps(y, _mm_shuffle_ps(y, y, _MM_SHUFFLE(2, 3, 0, 1))));
+#else
+    RTRI__REAL x[RTRI__BVH_WIDTH / 2], y[RTRI__BVH_WIDTH / 2];
+    int n, m;
+    for (n = 0; n < RTRI__BVH_WIDTH / 2; n++) {
+        x[n] = l[n] < l[n + RTRI__BVH_WIDTH / 2] ? l[n] : l[n + RTRI__BVH_WIDTH / 2];
+        y[n] = h[n] > h[n + RTRI__BVH_WIDTH / 2] ? h[n] : h[n + RTRI__BVH_WIDTH / 2];
+    }
+    for (m = RTRI__BVH_WIDTH / 4; m > 0; m /= 2)
+        for (n = 0; n < m; n++) {
+            x[n] = x[n] < x[n + m] ? x[n] : x[n + m];
+            y[n] = y[n] > y[n + m] ? y[n] : y[n + m];
+        }
+    *lo = x[0];
+    *hi = y[0];
+#endif
+}
+
 /* The ray leaves the tree's box soonest along the axis direction to its
    nearest face, and meets the fewest boxes and triangles there; a point
-   outside the box is outside the mesh.  Every direction gives the exact
-   answer (the last one tried decides its ties by the rule). */
+   outside the box is outside the mesh.  At a tie (the ray meets an edge or
+   a vertex) the nearest direction of another axis, then of the last one,
+   which decides its ties by the rule: every direction gives the exact
+   answer. */
 RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL p[3],
                                          int *winding)
 {
-    RTRI__REAL lo[3], hi[3], d[6];
+    RTRI__REAL d[3];
     double pd[3];
-    int order[6], a, n, r = 0;
+    int dir[3], a, n, r = 0;
     if (winding) *winding = 0;
     if (!bvh || !p) return RTRI_INSIDE_EINPUT;
     pd[0] = RTRI__TO_DOUBLE(p[0]);
@@ -4142,25 +4247,27 @@ RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const 
     if (!rtri__exact_finite3(pd) || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
     if (!bvh->nodes) return 0;
     for (a = 0; a < 3; a++) {
-        const RTRI__REAL *l = bvh->nodes[0].bounds[2 * a], *h = bvh->nodes[0].bounds[2 * a + 1];
-        lo[a] = l[0];
-        hi[a] = h[0];
-        for (n = 1; n < RTRI__BVH_WIDTH; n++) {
-            lo[a] = l[n] < lo[a] ? l[n] : lo[a];
-            hi[a] = h[n] > hi[a] ? h[n] : hi[a];
-        }
+        RTRI__REAL lo, hi;
+        RTRI__FN(rtri__bvh_root_box)(bvh, a, &lo, &hi);
         /* exact: p strictly outside the box on this axis */
-        if (p[a] < lo[a] || p[a] > hi[a]) return 0;
-        d[a] = hi[a] - p[a];
-        d[3 + a] = p[a] - lo[a];
+        if (p[a] < lo || p[a] > hi) return 0;
+        /* the nearer face of the axis (rounded distances: only a choice) */
+        dir[a] = hi - p[a] <= p[a] - lo ? a : a + 3;
+        d[a] = dir[a] < 3 ? hi - p[a] : p[a] - lo;
     }
-    for (a = 0; a < 6; a++) {
-        order[a] = a;
-        for (n = a; n > 0 && d[order[n - 1]] > d[a]; n--) order[n] = order[n - 1];
-        order[n] = a;
-    }
+    /* the axes by distance */
+    for (a = 0; a < 2; a++)
+        for (n = 2; n > a; n--)
+            if (d[n] < d[n - 1]) {
+                RTRI__REAL t = d[n];
+                int u = dir[n];
+                d[n] = d[n - 1];
+                d[n - 1] = t;
+                dir[n] = dir[n - 1];
+                dir[n - 1] = u;
+            }
     for (a = 0; a < 3; a++) {
-        r = RTRI__FN(rtri__bvh_inside_axis)(bvh, p, order[a], a < 2, winding);
+        r = RTRI__FN(rtri__bvh_inside_axis)(bvh, p, dir[a], a < 2, winding);
         if (r != -2) break;
     }
     return r;
@@ -4170,6 +4277,18 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 {
     return RTRI__FN(rtri_bvh_winding)(bvh, p, RTRI__CAST(int *, NULL));
 }
+#if defined(RTRI__IN_V)
+#undef RTRI__IN_V
+#undef RTRI__IN_STEP
+#undef RTRI__IN_LOAD
+#undef RTRI__IN_SET
+#undef RTRI__IN_LE
+#undef RTRI__IN_LT
+#undef RTRI__IN_AND
+#undef RTRI__IN_MIN
+#undef RTRI__IN_MAX
+#undef RTRI__IN_MASK
+#endif
 
 #if defined(RTRI__BVH_SIMD)
 #undef RTRI__BVH_SIMD
