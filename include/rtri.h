@@ -893,6 +893,25 @@ RTRI__API int rtri__orient2d(double ax, double ay, double bx, double by,
     return rtri__orient2d_exact(ax, ay, bx, by, cx, cy);
 }
 
+/* the signs of a triangle's three edge functions at p in the (i, j)
+   plane: rtri__orient2d(b, c, p), (c, a, p), (a, b, p), the differences to
+   p shared; each fast path is orient2d's own (same operations, same
+   bound), the exact one where it cannot decide */
+RTRI__KERNEL void rtri__edges2d(const double p[3], int i, int j, const double a[3],
+                                const double b[3], const double c[3], int e[3])
+{
+    double ai = a[i] - p[i], aj = a[j] - p[j], bi = b[i] - p[i], bj = b[j] - p[j];
+    double ci = c[i] - p[i], cj = c[j] - p[j];
+    double l0 = bi * cj, r0 = bj * ci, l1 = ci * aj, r1 = cj * ai, l2 = ai * bj, r2 = aj * bi;
+    double d0 = l0 - r0, d1 = l1 - r1, d2 = l2 - r2;
+    double g0 = RTRI__O2_BOUND * (fabs(l0) + fabs(r0)) + RTRI__TINY;
+    double g1 = RTRI__O2_BOUND * (fabs(l1) + fabs(r1)) + RTRI__TINY;
+    double g2 = RTRI__O2_BOUND * (fabs(l2) + fabs(r2)) + RTRI__TINY;
+    e[0] = d0 > g0 ? 1 : -d0 > g0 ? -1 : rtri__orient2d(b[i], b[j], c[i], c[j], p[i], p[j]);
+    e[1] = d1 > g1 ? 1 : -d1 > g1 ? -1 : rtri__orient2d(c[i], c[j], a[i], a[j], p[i], p[j]);
+    e[2] = d2 > g2 ? 1 : -d2 > g2 ? -1 : rtri__orient2d(a[i], a[j], b[i], b[j], p[i], p[j]);
+}
+
 /* ---- orient3d ---- */
 
 RTRI__API int rtri__orient3d_exact(const double *a, const double *b,
@@ -961,6 +980,11 @@ RTRI__API int rtri__orient3d(const double a[3], const double b[3],
                    (1.0 + fabs(adx) + fabs(ady) + fabs(adz)) * RTRI__TINY;
     if (det > bound) return 1;
     if (-det > bound) return -1;
+    /* all four in one axis-aligned plane (a CAD face, a box): exactly 0
+       without the expansion (x - y == 0 exactly iff x == y) */
+    if ((adx == 0 && bdx == 0 && cdx == 0) || (ady == 0 && bdy == 0 && cdy == 0) ||
+        (adz == 0 && bdz == 0 && cdz == 0))
+        return 0;
     return rtri__orient3d_exact(a, b, c, d);
 }
 
@@ -1011,15 +1035,13 @@ RTRI__API int rtri__tie_sign(double ui, double uj, double vi, double vj)
 RTRI__API int rtri__in_closed_proj_d(const double p[3], int k, const double a[3],
                                     const double b[3], const double c[3])
 {
-    int i = (k + 1) % 3, j = (k + 2) % 3, e0, e1, e2;
+    int i = (k + 1) % 3, j = (k + 2) % 3, e[3];
     if (p[i] < rtri__min3d(a[i], b[i], c[i]) || p[i] > rtri__max3d(a[i], b[i], c[i]))
         return 0;
     if (p[j] < rtri__min3d(a[j], b[j], c[j]) || p[j] > rtri__max3d(a[j], b[j], c[j]))
         return 0;
-    e0 = rtri__orient2d(b[i], b[j], c[i], c[j], p[i], p[j]);
-    e1 = rtri__orient2d(c[i], c[j], a[i], a[j], p[i], p[j]);
-    e2 = rtri__orient2d(a[i], a[j], b[i], b[j], p[i], p[j]);
-    return !((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0));
+    rtri__edges2d(p, i, j, a, b, c, e);
+    return !((e[0] < 0 || e[1] < 0 || e[2] < 0) && (e[0] > 0 || e[1] > 0 || e[2] > 0));
 }
 
 /* p on the closed triangle, exactly; also for zero-area triangles (then the
@@ -1065,15 +1087,16 @@ RTRI__API int rtri__on_triangle_d(const double p[3], const double a[3],
    the other side of it, and the facing flips: both negate the sign.
    *tie is set when the ray meets the triangle's closed projection on an
    edge or a vertex (the perturbation decided; p not on the triangle). */
-RTRI__API int rtri__cross_core_d(const double p[3], int k, int neg, int ahead,
-                                 const double a[3], const double b[3], const double c[3],
-                                 int *tie)
+RTRI__KERNEL int rtri__cross_core_d(const double p[3], int k, int neg, int ahead,
+                                    const double a[3], const double b[3], const double c[3],
+                                    int *tie)
 {
     int i = (k + 1) % 3, j = (k + 2) % 3;
-    int e0, e1, e2, s0, s1, s2, o = 0;
-    e0 = rtri__orient2d(b[i], b[j], c[i], c[j], p[i], p[j]); /* edge b -> c */
-    e1 = rtri__orient2d(c[i], c[j], a[i], a[j], p[i], p[j]); /* edge c -> a */
-    e2 = rtri__orient2d(a[i], a[j], b[i], b[j], p[i], p[j]); /* edge a -> b */
+    int e[3], e0, e1, e2, s0, s1, s2, o = 0;
+    rtri__edges2d(p, i, j, a, b, c, e); /* edges b -> c, c -> a, a -> b */
+    e0 = e[0];
+    e1 = e[1];
+    e2 = e[2];
     if (e0 != 0 && e1 != 0 && e2 != 0) {
         /* strictly inside or outside the projection: no tie */
         if (e0 != e1 || e1 != e2) return 0;
