@@ -1080,18 +1080,18 @@ RTRI__API int rtri__on_triangle_d(const double p[3], const double a[3],
    oriented cycle, i.e. the winding number.  The tie rule depends only on
    an edge's endpoints, so the triangles sharing an edge or a vertex decide
    it alike. */
-/* The ray p + t e_k (neg 0) or p - t e_k (neg 1), t > 0, against a
-   triangle whose 2D box along k holds p and which is not wholly behind p;
+/* The ray p + t e_k (neg 0) or p - t e_k (neg 1), t > 0, with i = k + 1
+   and j = k + 2 (mod 3), against a triangle whose 2D box along k holds p
+   and which is not wholly behind p;
    ahead: wholly beyond p along the ray (then any crossing is at t > 0 and
    p is not on it: no orient3d).  Along -e_k the plane is ahead when p is on
    the other side of it, and the facing flips: both negate the sign.
    *tie is set when the ray meets the triangle's closed projection on an
    edge or a vertex (the perturbation decided; p not on the triangle). */
-RTRI__KERNEL int rtri__cross_core_d(const double p[3], int k, int neg, int ahead,
+RTRI__KERNEL int rtri__cross_core_d(const double p[3], int i, int j, int neg, int ahead,
                                     const double a[3], const double b[3], const double c[3],
                                     int *tie)
 {
-    int i = (k + 1) % 3, j = (k + 2) % 3;
     int e[3], e0, e1, e2, s0, s1, s2, o = 0;
     rtri__edges2d(p, i, j, a, b, c, e); /* edges b -> c, c -> a, a -> b */
     e0 = e[0];
@@ -1132,7 +1132,7 @@ RTRI__API int rtri__cross_axis_tie_d(const double p[3], int axis, const double a
 {
     int k = axis % 3, neg = axis >= 3;
     if (!rtri__cross_bbox_d(p, axis, a, b, c)) return 0;
-    return rtri__cross_core_d(p, k, neg,
+    return rtri__cross_core_d(p, (k + 1) % 3, (k + 2) % 3, neg,
                               neg ? p[k] > rtri__max3d(a[k], b[k], c[k])
                                   : p[k] < rtri__min3d(a[k], b[k], c[k]),
                               a, b, c, tie);
@@ -4059,52 +4059,77 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
 #define RTRI__IN_MASK _mm_movemask_ps
 #endif
 
-/* The children of a node whose (exact, unwidened) box the ray along axis
-   (0..5, as rtri__cross_bbox_d's) from p meets: p inside the box's slab on
-   the two other axes, and not beyond its far end (the high one along
-   +e_k, the low one along -e_k).  A box that holds p on its face is kept;
-   an empty slot ([+inf, -inf]) never is. */
-RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
-                                                  const RTRI__REAL *p, int axis)
+/* The ray from p along axis (0..5, as rtri__cross_bbox_d's), set up once
+   per query: k its axis, i and j the other two, far the row of a node's
+   bounds that holds the boxes' far ends (the high one along +e_k, the low
+   one along -e_k) */
+typedef struct RTRI__TYPE(rtri__axis_ray) {
+    int k, i, j, neg, far;
+    RTRI__REAL pi, pj, pk;
+#if defined(RTRI__IN_V)
+    RTRI__IN_V vi, vj, vk;
+#endif
+} RTRI__TYPE(rtri__axis_ray);
+
+RTRI__API void RTRI__FN(rtri__axis_ray_setup)(RTRI__TYPE(rtri__axis_ray) *r, const RTRI__REAL *p,
+                                              int axis)
 {
-    const int k = axis % 3, i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;
-    const RTRI__REAL *ilo = node->bounds[2 * i], *ihi = node->bounds[2 * i + 1];
-    const RTRI__REAL *jlo = node->bounds[2 * j], *jhi = node->bounds[2 * j + 1];
-    const RTRI__REAL *far = node->bounds[2 * k + (axis < 3)];
+    r->k = axis % 3;
+    r->i = r->k == 2 ? 0 : r->k + 1;
+    r->j = r->k == 0 ? 2 : r->k - 1;
+    r->neg = axis >= 3;
+    r->far = 2 * r->k + !r->neg;
+    r->pi = p[r->i];
+    r->pj = p[r->j];
+    r->pk = p[r->k];
+#if defined(RTRI__IN_V)
+    r->vi = RTRI__IN_SET(r->pi);
+    r->vj = RTRI__IN_SET(r->pj);
+    r->vk = RTRI__IN_SET(r->pk);
+#endif
+}
+
+/* The children of a node whose (exact, unwidened) box the ray meets: p
+   inside the box's slab on the two other axes, and not beyond its far
+   end.  A box that holds p on its face is kept; an empty slot ([+inf,
+   -inf]) never is. */
+RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
+                                                  const RTRI__TYPE(rtri__axis_ray) *r)
+{
+    const RTRI__REAL *ilo = node->bounds[2 * r->i], *ihi = node->bounds[2 * r->i + 1];
+    const RTRI__REAL *jlo = node->bounds[2 * r->j], *jhi = node->bounds[2 * r->j + 1];
+    const RTRI__REAL *far = node->bounds[r->far];
     unsigned mask = 0;
     int n;
 #if defined(RTRI__IN_V)
-    const RTRI__IN_V vi = RTRI__IN_SET(p[i]), vj = RTRI__IN_SET(p[j]), vk = RTRI__IN_SET(p[k]);
     for (n = 0; n < RTRI__BVH_WIDTH; n += RTRI__IN_STEP) {
         RTRI__IN_V f = RTRI__IN_LOAD(far + n);
-        RTRI__IN_V in = RTRI__IN_AND(RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(ilo + n), vi),
-                                                  RTRI__IN_LE(vi, RTRI__IN_LOAD(ihi + n))),
-                                     RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(jlo + n), vj),
-                                                  RTRI__IN_LE(vj, RTRI__IN_LOAD(jhi + n))));
-        in = RTRI__IN_AND(in, axis < 3 ? RTRI__IN_LE(vk, f) : RTRI__IN_LE(f, vk));
+        RTRI__IN_V in = RTRI__IN_AND(RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(ilo + n), r->vi),
+                                                  RTRI__IN_LE(r->vi, RTRI__IN_LOAD(ihi + n))),
+                                     RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(jlo + n), r->vj),
+                                                  RTRI__IN_LE(r->vj, RTRI__IN_LOAD(jhi + n))));
+        in = RTRI__IN_AND(in, r->neg ? RTRI__IN_LE(f, r->vk) : RTRI__IN_LE(r->vk, f));
         mask |= RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
     }
 #else
-    const RTRI__REAL pi = p[i], pj = p[j], pk = p[k];
     int in[RTRI__BVH_WIDTH];
     for (n = 0; n < RTRI__BVH_WIDTH; n++)
-        in[n] = (ilo[n] <= pi) + (pi <= ihi[n]) + (jlo[n] <= pj) + (pj <= jhi[n]) +
-                (axis < 3 ? pk <= far[n] : far[n] <= pk) == 5;
+        in[n] = (ilo[n] <= r->pi) + (r->pi <= ihi[n]) + (jlo[n] <= r->pj) + (r->pj <= jhi[n]) +
+                (r->neg ? far[n] <= r->pk : r->pk <= far[n]) == 5;
     for (n = 0; n < RTRI__BVH_WIDTH; n++) mask |= RTRI__CAST(unsigned, in[n]) << n;
 #endif
     return mask & node->used;
 }
 
-/* The lanes of a leaf block that rtri__cross_bbox_d along axis keeps (bits
-   0..3), and (bits 4..7) those of them wholly ahead of p along the ray */
+/* The lanes of a leaf block that rtri__cross_bbox_d along the ray keeps
+   (bits 0..3), and (bits 4..7) those of them wholly ahead of p */
 RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
-                                                  const RTRI__REAL *p, int axis)
+                                                  const RTRI__TYPE(rtri__axis_ray) *r)
 {
-    const int k = axis % 3, i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;
+    const int i = r->i, j = r->j, k = r->k;
     unsigned mask = 0, ahead = 0;
     int n;
 #if defined(RTRI__IN_V)
-    const RTRI__IN_V vi = RTRI__IN_SET(p[i]), vj = RTRI__IN_SET(p[j]), vk = RTRI__IN_SET(p[k]);
     for (n = 0; n < RTRI__BVH_LANES; n += RTRI__IN_STEP) {
         RTRI__IN_V i0 = RTRI__IN_LOAD(leaf->v[i] + n), i1 = RTRI__IN_LOAD(leaf->v[3 + i] + n);
         RTRI__IN_V i2 = RTRI__IN_LOAD(leaf->v[6 + i] + n), j0 = RTRI__IN_LOAD(leaf->v[j] + n);
@@ -4114,16 +4139,16 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_lea
         RTRI__IN_V klo = RTRI__IN_MIN(RTRI__IN_MIN(k0, k1), k2);
         RTRI__IN_V khi = RTRI__IN_MAX(RTRI__IN_MAX(k0, k1), k2);
         RTRI__IN_V in = RTRI__IN_AND(
-            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(i0, i1), i2), vi),
-                         RTRI__IN_LE(vi, RTRI__IN_MAX(RTRI__IN_MAX(i0, i1), i2))),
-            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(j0, j1), j2), vj),
-                         RTRI__IN_LE(vj, RTRI__IN_MAX(RTRI__IN_MAX(j0, j1), j2))));
-        in = RTRI__IN_AND(in, axis < 3 ? RTRI__IN_LE(vk, khi) : RTRI__IN_LE(klo, vk));
+            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(i0, i1), i2), r->vi),
+                         RTRI__IN_LE(r->vi, RTRI__IN_MAX(RTRI__IN_MAX(i0, i1), i2))),
+            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(j0, j1), j2), r->vj),
+                         RTRI__IN_LE(r->vj, RTRI__IN_MAX(RTRI__IN_MAX(j0, j1), j2))));
+        in = RTRI__IN_AND(in, r->neg ? RTRI__IN_LE(klo, r->vk) : RTRI__IN_LE(r->vk, khi));
         mask |= RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
-        ahead |= RTRI__CAST(unsigned, RTRI__IN_MASK(axis < 3 ? RTRI__IN_LT(vk, klo) : RTRI__IN_LT(khi, vk))) << n;
+        ahead |= RTRI__CAST(unsigned, RTRI__IN_MASK(r->neg ? RTRI__IN_LT(khi, r->vk) : RTRI__IN_LT(r->vk, klo))) << n;
     }
 #else
-    const RTRI__REAL pi = p[i], pj = p[j], pk = p[k];
+    const RTRI__REAL pi = r->pi, pj = r->pj, pk = r->pk;
     for (n = 0; n < RTRI__BVH_LANES; n++) {
         RTRI__REAL i0 = leaf->v[i][n], i1 = leaf->v[3 + i][n], i2 = leaf->v[6 + i][n];
         RTRI__REAL j0 = leaf->v[j][n], j1 = leaf->v[3 + j][n], j2 = leaf->v[6 + j][n];
@@ -4133,9 +4158,9 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_lea
         khi = k2 > khi ? k2 : khi;
         if (((i0 >= pi) | (i1 >= pi) | (i2 >= pi)) & ((i0 <= pi) | (i1 <= pi) | (i2 <= pi)) &
             ((j0 >= pj) | (j1 >= pj) | (j2 >= pj)) & ((j0 <= pj) | (j1 <= pj) | (j2 <= pj)) &
-            (axis < 3 ? pk <= khi : klo <= pk))
+            (r->neg ? klo <= pk : pk <= khi))
             mask |= 1u << n;
-        if (axis < 3 ? pk < klo : khi < pk) ahead |= 1u << n;
+        if (r->neg ? khi < pk : pk < klo) ahead |= 1u << n;
     }
 #endif
     return mask | (ahead & mask) << RTRI__BVH_LANES;
@@ -4143,26 +4168,18 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_lea
 
 /* The exact crossings of the ray from p along axis (0..5) through the BVH:
    rtri__cross_core_d on every triangle of every leaf the exact box tests
-   let through.  Returns 1/0 (parity), RTRI_ON_SURFACE, RTRI_INSIDE_EINPUT,
-   or with retry -2 at the first tie (the caller tries another axis). */
-RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
-                                              const RTRI__REAL p[3], int axis, int retry,
-                                              int *winding)
+   let through; p finite (pd: p in double), the tree not empty and
+   finite.  Returns 1/0 (parity), RTRI_ON_SURFACE, or with retry -2 at the
+   first tie (the caller tries another axis). */
+RTRI__API int RTRI__FN(rtri__bvh_cross_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
+                                             const RTRI__REAL p[3], const double pd[3], int axis,
+                                             int retry, int *winding)
 {
     uint32_t stack[RTRI__BVH_STACK];
     size_t sp = 0;
-    double pd[3];
-    const int k = axis % 3, neg = axis >= 3;
+    RTRI__TYPE(rtri__axis_ray) ray;
     int count = 0, w = 0, tie = 0;
-    if (winding) *winding = 0;
-    if (!bvh || !p) return RTRI_INSIDE_EINPUT;
-    pd[0] = RTRI__TO_DOUBLE(p[0]);
-    pd[1] = RTRI__TO_DOUBLE(p[1]);
-    pd[2] = RTRI__TO_DOUBLE(p[2]);
-    /* a NaN or infinite point, or a mesh with a non-finite vertex (left out
-       of the tree: the answer would not be the mesh's) */
-    if (!rtri__exact_finite3(pd) || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
-    if (!bvh->nodes) return 0;
+    RTRI__FN(rtri__axis_ray_setup)(&ray, p, axis);
     stack[sp++] = 0;
     while (sp) {
         uint32_t ref = stack[--sp];
@@ -4172,7 +4189,7 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
             if (ref & RTRI__BVH_LEAF) {
                 size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
                 const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
-                unsigned lanes = RTRI__FN(rtri__bvh_axis_lanes)(leaf, p, axis);
+                unsigned lanes = RTRI__FN(rtri__bvh_axis_lanes)(leaf, &ray);
                 unsigned ahead = lanes >> RTRI__BVH_LANES;
                 lanes &= (1u << count1) - 1u;
                 for (j = 0; lanes; j++, lanes >>= 1, ahead >>= 1) {
@@ -4184,7 +4201,8 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
                     b[1] = RTRI__TO_DOUBLE(leaf->v[4][j]); b[2] = RTRI__TO_DOUBLE(leaf->v[5][j]);
                     c[0] = RTRI__TO_DOUBLE(leaf->v[6][j]); c[1] = RTRI__TO_DOUBLE(leaf->v[7][j]);
                     c[2] = RTRI__TO_DOUBLE(leaf->v[8][j]);
-                    r = rtri__cross_core_d(pd, k, neg, RTRI__CAST(int, ahead & 1u), a, b, c, &tie);
+                    r = rtri__cross_core_d(pd, ray.i, ray.j, ray.neg, RTRI__CAST(int, ahead & 1u), a, b, c,
+                                           &tie);
                     if (r == RTRI_ON_SURFACE) return RTRI_ON_SURFACE;
                     /* the ray meets an edge or a vertex: correct by the tie
                        rule, but rays through vertices tend to meet many (a
@@ -4197,7 +4215,7 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
                 }
                 break;
             }
-            mask = RTRI__FN(rtri__bvh_axis_boxes)(bvh->nodes + ref, p, axis);
+            mask = RTRI__FN(rtri__bvh_axis_boxes)(bvh->nodes + ref, &ray);
             if (!mask) break;
             n = rtri__bvh_lowest_bit(mask);
             mask &= mask - 1;
@@ -4211,6 +4229,24 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
     }
     if (winding) *winding = w;
     return count & 1;
+}
+
+/* rtri__bvh_cross_axis after the checks: RTRI_INSIDE_EINPUT for a NULL,
+   NaN or infinite point, or a mesh with a non-finite vertex (left out of
+   the tree: the answer would not be the mesh's) */
+RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
+                                              const RTRI__REAL p[3], int axis, int retry,
+                                              int *winding)
+{
+    double pd[3];
+    if (winding) *winding = 0;
+    if (!bvh || !p) return RTRI_INSIDE_EINPUT;
+    pd[0] = RTRI__TO_DOUBLE(p[0]);
+    pd[1] = RTRI__TO_DOUBLE(p[1]);
+    pd[2] = RTRI__TO_DOUBLE(p[2]);
+    if (!rtri__exact_finite3(pd) || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
+    if (!bvh->nodes) return 0;
+    return RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, axis, retry, winding);
 }
 
 /* The tree's box on axis a: the root's children's boxes joined (an empty
@@ -4261,37 +4297,39 @@ RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const 
 {
     RTRI__REAL d[3];
     double pd[3];
-    int dir[3], a, n, r = 0;
+    int dir[3], a, best = 0, r;
     if (winding) *winding = 0;
-    if (!bvh || !p) return RTRI_INSIDE_EINPUT;
-    pd[0] = RTRI__TO_DOUBLE(p[0]);
-    pd[1] = RTRI__TO_DOUBLE(p[1]);
-    pd[2] = RTRI__TO_DOUBLE(p[2]);
-    if (!rtri__exact_finite3(pd) || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
-    if (!bvh->nodes) return 0;
+    if (!bvh || !p || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
+    if (!bvh->nodes) return RTRI__FN(rtri__bvh_inside_axis)(bvh, p, 0, 0, winding);
     for (a = 0; a < 3; a++) {
         RTRI__REAL lo, hi;
         RTRI__FN(rtri__bvh_root_box)(bvh, a, &lo, &hi);
-        /* exact: p strictly outside the box on this axis */
-        if (p[a] < lo || p[a] > hi) return 0;
+        /* exact: p outside the (finite) box on this axis, or NaN */
+        if (!(p[a] >= lo && p[a] <= hi)) {
+            pd[0] = RTRI__TO_DOUBLE(p[0]);
+            pd[1] = RTRI__TO_DOUBLE(p[1]);
+            pd[2] = RTRI__TO_DOUBLE(p[2]);
+            return rtri__exact_finite3(pd) ? 0 : RTRI_INSIDE_EINPUT;
+        }
         /* the nearer face of the axis (rounded distances: only a choice) */
         dir[a] = hi - p[a] <= p[a] - lo ? a : a + 3;
         d[a] = dir[a] < 3 ? hi - p[a] : p[a] - lo;
+        if (d[a] < d[best]) best = a;
     }
-    /* the axes by distance */
-    for (a = 0; a < 2; a++)
-        for (n = 2; n > a; n--)
-            if (d[n] < d[n - 1]) {
-                RTRI__REAL t = d[n];
-                int u = dir[n];
-                d[n] = d[n - 1];
-                d[n - 1] = t;
-                dir[n] = dir[n - 1];
-                dir[n - 1] = u;
-            }
-    for (a = 0; a < 3; a++) {
-        r = RTRI__FN(rtri__bvh_inside_axis)(bvh, p, dir[a], a < 2, winding);
-        if (r != -2) break;
+    /* p is in the box: finite */
+    pd[0] = RTRI__TO_DOUBLE(p[0]);
+    pd[1] = RTRI__TO_DOUBLE(p[1]);
+    pd[2] = RTRI__TO_DOUBLE(p[2]);
+    r = RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, dir[best], 1, winding);
+    if (r == -2) {
+        /* a tie: the nearer of the other two axes, then the last */
+        int u = (best + 1) % 3, v = (best + 2) % 3;
+        if (d[v] < d[u]) {
+            u = v;
+            v = (best + 1) % 3;
+        }
+        r = RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, dir[u], 1, winding);
+        if (r == -2) r = RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, dir[v], 0, winding);
     }
     return r;
 }
