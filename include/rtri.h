@@ -3161,6 +3161,7 @@ typedef struct RTRI__TYPE(rtri_bvh) {
     size_t bytes;      /* memory held, from RTRI_MALLOC */
     size_t bad;        /* after RTRI_BVH_EINDEX: the first bad triangle */
     void *alloc;
+    RTRI__REAL box[6]; /* the tree's box, low x, y, z then high (inside queries) */
 } RTRI__TYPE(rtri_bvh);
 
 /* per-triangle record of the build: its box, the box's centre, its index */
@@ -3508,6 +3509,22 @@ RTRI__API void RTRI__FN(rtri_bvh_free)(RTRI__TYPE(rtri_bvh) *bvh)
     bvh->nnodes = bvh->nleaves = bvh->ntris = bvh->bytes = bvh->nonfinite = 0;
 }
 
+/* the tree's box for the inside queries: the root's children's boxes
+   joined (an empty slot's [+inf, -inf] changes nothing) */
+RTRI__API void RTRI__FN(rtri__bvh_set_box)(RTRI__TYPE(rtri_bvh) *bvh)
+{
+    int a, n;
+    for (a = 0; a < 3; a++) {
+        const RTRI__REAL *l = bvh->nodes[0].bounds[2 * a], *h = bvh->nodes[0].bounds[2 * a + 1];
+        bvh->box[a] = l[0];
+        bvh->box[3 + a] = h[0];
+        for (n = 1; n < RTRI__BVH_WIDTH; n++) {
+            bvh->box[a] = l[n] < bvh->box[a] ? l[n] : bvh->box[a];
+            bvh->box[3 + a] = h[n] > bvh->box[3 + a] ? h[n] : bvh->box[3 + a];
+        }
+    }
+}
+
 RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL *verts,
                                     size_t nverts, size_t vstride, const unsigned *idx,
                                     size_t istride, size_t ntris, unsigned options)
@@ -3616,6 +3633,7 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
         bvh->bytes = total;
     }
     RTRI_FREE(bld.wide);
+    if (bvh->nodes) RTRI__FN(rtri__bvh_set_box)(bvh);
     return RTRI_BVH_OK;
 }
 
@@ -4249,43 +4267,6 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
     return RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, axis, retry, winding);
 }
 
-/* The tree's box on axis a: the root's children's boxes joined (an empty
-   slot's [+inf, -inf] changes nothing) */
-RTRI__API void RTRI__FN(rtri__bvh_root_box)(const RTRI__TYPE(rtri_bvh) *bvh, int a, RTRI__REAL *lo,
-                                            RTRI__REAL *hi)
-{
-    const RTRI__REAL *l = bvh->nodes[0].bounds[2 * a], *h = bvh->nodes[0].bounds[2 * a + 1];
-#if defined(RTRI__IN_V) && RTRI__DOUBLE
-    __m128d x = _mm_min_pd(_mm_min_pd(_mm_loadu_pd(l), _mm_loadu_pd(l + 2)),
-                           _mm_min_pd(_mm_loadu_pd(l + 4), _mm_loadu_pd(l + 6)));
-    __m128d y = _mm_max_pd(_mm_max_pd(_mm_loadu_pd(h), _mm_loadu_pd(h + 2)),
-                           _mm_max_pd(_mm_loadu_pd(h + 4), _mm_loadu_pd(h + 6)));
-    *lo = _mm_cvtsd_f64(_mm_min_pd(x, _mm_unpackhi_pd(x, x)));
-    *hi = _mm_cvtsd_f64(_mm_max_pd(y, _mm_unpackhi_pd(y, y)));
-#elif defined(RTRI__IN_V)
-    __m128 x = _mm_min_ps(_mm_loadu_ps(l), _mm_loadu_ps(l + 4));
-    __m128 y = _mm_max_ps(_mm_loadu_ps(h), _mm_loadu_ps(h + 4));
-    x = _mm_min_ps(x, _mm_shuffle_ps(x, x, _MM_SHUFFLE(1, 0, 3, 2)));
-    y = _mm_max_ps(y, _mm_shuffle_ps(y, y, _MM_SHUFFLE(1, 0, 3, 2)));
-    *lo = _mm_cvtss_f32(_mm_min_ps(x, _mm_shuffle_ps(x, x, _MM_SHUFFLE(2, 3, 0, 1))));
-    *hi = _mm_cvtss_f32(_mm_max_ps(y, _mm_shuffle_ps(y, y, _MM_SHUFFLE(2, 3, 0, 1))));
-#else
-    RTRI__REAL x[RTRI__BVH_WIDTH / 2], y[RTRI__BVH_WIDTH / 2];
-    int n, m;
-    for (n = 0; n < RTRI__BVH_WIDTH / 2; n++) {
-        x[n] = l[n] < l[n + RTRI__BVH_WIDTH / 2] ? l[n] : l[n + RTRI__BVH_WIDTH / 2];
-        y[n] = h[n] > h[n + RTRI__BVH_WIDTH / 2] ? h[n] : h[n + RTRI__BVH_WIDTH / 2];
-    }
-    for (m = RTRI__BVH_WIDTH / 4; m > 0; m /= 2)
-        for (n = 0; n < m; n++) {
-            x[n] = x[n] < x[n + m] ? x[n] : x[n + m];
-            y[n] = y[n] > y[n + m] ? y[n] : y[n + m];
-        }
-    *lo = x[0];
-    *hi = y[0];
-#endif
-}
-
 /* The ray leaves the tree's box soonest along the axis direction to its
    nearest face, and meets the fewest boxes and triangles there; a point
    outside the box is outside the mesh.  At a tie (the ray meets an edge or
@@ -4302,8 +4283,7 @@ RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const 
     if (!bvh || !p || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
     if (!bvh->nodes) return RTRI__FN(rtri__bvh_inside_axis)(bvh, p, 0, 0, winding);
     for (a = 0; a < 3; a++) {
-        RTRI__REAL lo, hi;
-        RTRI__FN(rtri__bvh_root_box)(bvh, a, &lo, &hi);
+        RTRI__REAL lo = bvh->box[a], hi = bvh->box[3 + a];
         /* exact: p outside the (finite) box on this axis, or NaN */
         if (!(p[a] >= lo && p[a] <= hi)) {
             pd[0] = RTRI__TO_DOUBLE(p[0]);
