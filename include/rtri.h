@@ -4093,8 +4093,8 @@ RTRI__API void RTRI__FN(rtri__axis_ray_setup)(RTRI__TYPE(rtri__axis_ray) *r, con
                                               int axis)
 {
     r->k = axis % 3;
-    r->i = r->k == 2 ? 0 : r->k + 1;
-    r->j = r->k == 0 ? 2 : r->k - 1;
+    r->i = (r->k + 1) % 3;
+    r->j = (r->k + 2) % 3;
     r->neg = axis >= 3;
     r->far = 2 * r->k + !r->neg;
     r->pi = p[r->i];
@@ -4276,9 +4276,9 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
 RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL p[3],
                                          int *winding)
 {
-    RTRI__REAL d[3];
+    RTRI__REAL d[3], dh, dl;
     double pd[3];
-    int dir[3], a, best = 0, r;
+    int dir[3], a, best, r;
     if (winding) *winding = 0;
     if (!bvh || !p || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
     if (!bvh->nodes) return RTRI__FN(rtri__bvh_inside_axis)(bvh, p, 0, 0, winding);
@@ -4291,11 +4291,15 @@ RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const 
             pd[2] = RTRI__TO_DOUBLE(p[2]);
             return rtri__exact_finite3(pd) ? 0 : RTRI_INSIDE_EINPUT;
         }
-        /* the nearer face of the axis (rounded distances: only a choice) */
-        dir[a] = hi - p[a] <= p[a] - lo ? a : a + 3;
-        d[a] = dir[a] < 3 ? hi - p[a] : p[a] - lo;
-        if (d[a] < d[best]) best = a;
+        /* the nearer face of the axis (rounded distances: only a choice;
+           written for conditional moves, the branches mispredict) */
+        dh = hi - p[a];
+        dl = p[a] - lo;
+        dir[a] = a + 3 * (dl < dh);
+        d[a] = dl < dh ? dl : dh;
     }
+    best = d[1] < d[0];
+    best = d[2] < d[best] ? 2 : best;
     /* p is in the box: finite */
     pd[0] = RTRI__TO_DOUBLE(p[0]);
     pd[1] = RTRI__TO_DOUBLE(p[1]);
