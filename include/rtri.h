@@ -348,14 +348,19 @@
        triangle (interior, edge or vertex), RTRI_INSIDE_EINPUT (-1) for a
        NULL argument, a NaN or infinite p, or a tree built from a mesh with a
        non-finite vertex (bvh->nonfinite > 0).  *winding: the winding number
-       (when the result is 0 or 1).  Exact for every finite input: the ray
-       p + t (1, 0, 0), t > 0, is walked through the tree with exact box
+       (when the result is 0 or 1).  Exact for every finite input: a point
+       outside the tree's box is outside; else the axis ray from p towards
+       the box's nearest face (one of +-x, +-y, +-z: it meets the fewest
+       boxes and triangles) is walked through the tree with exact box
        comparisons (when it meets an edge or a vertex exactly, the query
-       starts again along +y, then +z, whose ties the rule decides: exact
-       zeros are the predicates' slow path), and each triangle is decided by exact orientation
-       predicates (float vertices convert to double exactly; adaptive
-       filters, then expansion arithmetic) with the symbolic perturbation
-       rule above along that axis (the point moved by (0, e, e^2)).  The
+       starts again along the nearest direction of another axis, then of
+       the last one, whose ties the rule decides: rays through a vertex
+       tend to meet many), and each triangle is decided by exact
+       orientation predicates (float vertices convert to double exactly;
+       adaptive filters, then expansion arithmetic; a triangle wholly ahead
+       of p along the ray needs no orient3d) with the symbolic perturbation
+       rule above along that axis (the point moved by e, e^2 on the two
+       other axes, whichever the ray's direction).  The
        BVH leaves out triangles of exactly zero area (checked exactly):
        such a triangle is never crossed by the perturbed ray, so the parity
        and winding do not change; only a point on a zero-area triangle that
@@ -411,8 +416,9 @@
        batch section (RTRI_NO_BATCH leaves it out).
      Private, for other code in the header: rtri__orient2d(ax, ay, bx, by,
        cx, cy) and rtri__orient3d(a, b, c, d), exact signs for all finite
-       doubles; rtri__cross_axis_d(p, axis, a, b, c): 0, +1 back-facing, -1
-       front-facing, RTRI_ON_SURFACE; rtri__cross_bbox_d (its box rejection).
+       doubles; rtri__cross_axis_d(p, axis, a, b, c) along axis 0..2 (+x,
+       +y, +z) or 3..5 (-x, -y, -z): 0, +1 back-facing, -1 front-facing,
+       RTRI_ON_SURFACE; rtri__cross_bbox_d (its box rejection).
 
    REVISION HISTORY
      0.1.0  Moller-Trumbore, plane, watertight; float and double; GLM;
@@ -1079,14 +1085,15 @@ RTRI__API int rtri__on_triangle_d(const double p[3], const double a[3],
    front-facing -1) is the intersection number of the ray with the
    oriented cycle, i.e. the winding number.  The tie rule depends only on
    an edge's endpoints, so the triangles sharing an edge or a vertex decide
-   it alike. */
+   it alike.  The ray p - t e_axis is the same argument with the same
+   perturbation: its crossing is ahead when orient3d has the opposite
+   sign, and the facing flips. */
 /* The ray p + t e_k (neg 0) or p - t e_k (neg 1), t > 0, with i = k + 1
    and j = k + 2 (mod 3), against a triangle whose 2D box along k holds p
-   and which is not wholly behind p;
-   ahead: wholly beyond p along the ray (then any crossing is at t > 0 and
-   p is not on it: no orient3d).  Along -e_k the plane is ahead when p is on
-   the other side of it, and the facing flips: both negate the sign.
-   *tie is set when the ray meets the triangle's closed projection on an
+   and which is not wholly behind p; ahead: wholly beyond p along the ray
+   (then any crossing is at t > 0 and p is not on it: no orient3d).  Along
+   -e_k the plane is ahead when p is on the other side of it, and the
+   facing flips: both negate the sign.  *tie is set when the ray meets the triangle's closed projection on an
    edge or a vertex (the perturbation decided; p not on the triangle). */
 RTRI__KERNEL int rtri__cross_core_d(const double p[3], int i, int j, int neg, int ahead,
                                     const double a[3], const double b[3], const double c[3],
