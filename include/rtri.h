@@ -3168,7 +3168,7 @@ typedef struct RTRI__TYPE(rtri_bvh) {
     size_t bytes;      /* memory held, from RTRI_MALLOC */
     size_t bad;        /* after RTRI_BVH_EINDEX: the first bad triangle */
     void *alloc;
-    RTRI__REAL box[6]; /* the tree's box, low x, y, z then high (inside queries) */
+    RTRI__REAL box[6]; /* low x, y, z, high x, y, z: a box holding every triangle (inside queries) */
 } RTRI__TYPE(rtri_bvh);
 
 /* per-triangle record of the build: its box, the box's centre, its index */
@@ -3516,8 +3516,8 @@ RTRI__API void RTRI__FN(rtri_bvh_free)(RTRI__TYPE(rtri_bvh) *bvh)
     bvh->nnodes = bvh->nleaves = bvh->ntris = bvh->bytes = bvh->nonfinite = 0;
 }
 
-/* the tree's box for the inside queries: the root's children's boxes
-   joined (an empty slot's [+inf, -inf] changes nothing) */
+/* the tree's box for the inside queries: the root's children's stored
+   boxes joined (an empty slot's empty box changes nothing) */
 RTRI__API void RTRI__FN(rtri__bvh_set_box)(RTRI__TYPE(rtri_bvh) *bvh)
 {
     int a, n;
@@ -4114,10 +4114,11 @@ RTRI__API void RTRI__FN(rtri__axis_ray_setup)(RTRI__TYPE(rtri__axis_ray) *r, con
 #endif
 }
 
-/* The children of a node whose (exact, unwidened) box the ray meets: p
-   inside the box's slab on the two other axes, and not beyond its far
-   end.  A box that holds p on its face is kept; an empty slot ([+inf,
-   -inf]) never is. */
+/* The children of a node whose stored box the ray meets: p inside the
+   box's slab on the two other axes, and not beyond its far end (exact
+   comparisons; the stored box holds every triangle below it, so no
+   crossing is missed, and a box that holds p on its face is kept).  An
+   empty slot never is (its box is empty, and node->used drops it). */
 RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
                                                   const RTRI__TYPE(rtri__axis_ray) *r)
 {
