@@ -4068,6 +4068,7 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
 #define RTRI__IN_LE _mm_cmple_pd
 #define RTRI__IN_LT _mm_cmplt_pd
 #define RTRI__IN_AND _mm_and_pd
+#define RTRI__IN_XOR _mm_xor_pd
 #define RTRI__IN_MIN _mm_min_pd
 #define RTRI__IN_MAX _mm_max_pd
 #define RTRI__IN_MASK _mm_movemask_pd
@@ -4079,6 +4080,7 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
 #define RTRI__IN_LE _mm_cmple_ps
 #define RTRI__IN_LT _mm_cmplt_ps
 #define RTRI__IN_AND _mm_and_ps
+#define RTRI__IN_XOR _mm_xor_ps
 #define RTRI__IN_MIN _mm_min_ps
 #define RTRI__IN_MAX _mm_max_ps
 #define RTRI__IN_MASK _mm_movemask_ps
@@ -4092,13 +4094,19 @@ typedef struct RTRI__TYPE(rtri__axis_ray) {
     int k, i, j, neg, far;
     RTRI__REAL pi, pj, pk;
 #if defined(RTRI__IN_V)
-    RTRI__IN_V vi, vj, vk;
+    /* vks, sk: p[k] and the sign mask that turn the far-end comparison of
+       either direction into vks <= (far ^ sk): -p <= -lo along -e_k
+       (negation is exact) */
+    RTRI__IN_V vi, vj, vk, vks, sk;
 #endif
 } RTRI__TYPE(rtri__axis_ray);
 
 RTRI__API void RTRI__FN(rtri__axis_ray_setup)(RTRI__TYPE(rtri__axis_ray) *r, const RTRI__REAL *p,
                                               int axis)
 {
+#if defined(RTRI__IN_V)
+    const RTRI__REAL zero = 0;
+#endif
     r->k = axis % 3;
     r->i = (r->k + 1) % 3;
     r->j = (r->k + 2) % 3;
@@ -4111,8 +4119,25 @@ RTRI__API void RTRI__FN(rtri__axis_ray_setup)(RTRI__TYPE(rtri__axis_ray) *r, con
     r->vi = RTRI__IN_SET(r->pi);
     r->vj = RTRI__IN_SET(r->pj);
     r->vk = RTRI__IN_SET(r->pk);
+    r->vks = RTRI__IN_SET(r->neg ? -r->pk : r->pk);
+    r->sk = RTRI__IN_SET(r->neg ? -zero : zero);
 #endif
 }
+
+#if defined(RTRI__IN_V)
+/* rtri__bvh_axis_boxes' test of children n .. n + RTRI__IN_STEP - 1 */
+RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_axis_boxes_at)(const RTRI__TYPE(rtri__bvh_node) *node,
+                                                        const RTRI__TYPE(rtri__axis_ray) *r, int n)
+{
+    RTRI__IN_V f = RTRI__IN_XOR(RTRI__IN_LOAD(node->bounds[r->far] + n), r->sk);
+    RTRI__IN_V in = RTRI__IN_AND(RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(node->bounds[2 * r->i] + n), r->vi),
+                                              RTRI__IN_LE(r->vi, RTRI__IN_LOAD(node->bounds[2 * r->i + 1] + n))),
+                                 RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(node->bounds[2 * r->j] + n), r->vj),
+                                              RTRI__IN_LE(r->vj, RTRI__IN_LOAD(node->bounds[2 * r->j + 1] + n))));
+    in = RTRI__IN_AND(in, RTRI__IN_LE(r->vks, f));
+    return RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
+}
+#endif
 
 /* The children of a node whose stored box the ray meets: p inside the
    box's slab on the two other axes, and not beyond its far end (exact
@@ -4122,23 +4147,20 @@ RTRI__API void RTRI__FN(rtri__axis_ray_setup)(RTRI__TYPE(rtri__axis_ray) *r, con
 RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
                                                   const RTRI__TYPE(rtri__axis_ray) *r)
 {
+    unsigned mask;
+#if defined(RTRI__IN_V)
+    /* unrolled: the loop's own counting was a tenth of a node test */
+    mask = RTRI__FN(rtri__bvh_axis_boxes_at)(node, r, 0) |
+           RTRI__FN(rtri__bvh_axis_boxes_at)(node, r, RTRI__IN_STEP);
+#if RTRI__IN_STEP == 2
+    mask |= RTRI__FN(rtri__bvh_axis_boxes_at)(node, r, 4) | RTRI__FN(rtri__bvh_axis_boxes_at)(node, r, 6);
+#endif
+#else
     const RTRI__REAL *ilo = node->bounds[2 * r->i], *ihi = node->bounds[2 * r->i + 1];
     const RTRI__REAL *jlo = node->bounds[2 * r->j], *jhi = node->bounds[2 * r->j + 1];
     const RTRI__REAL *far = node->bounds[r->far];
-    unsigned mask = 0;
-    int n;
-#if defined(RTRI__IN_V)
-    for (n = 0; n < RTRI__BVH_WIDTH; n += RTRI__IN_STEP) {
-        RTRI__IN_V f = RTRI__IN_LOAD(far + n);
-        RTRI__IN_V in = RTRI__IN_AND(RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(ilo + n), r->vi),
-                                                  RTRI__IN_LE(r->vi, RTRI__IN_LOAD(ihi + n))),
-                                     RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(jlo + n), r->vj),
-                                                  RTRI__IN_LE(r->vj, RTRI__IN_LOAD(jhi + n))));
-        in = RTRI__IN_AND(in, r->neg ? RTRI__IN_LE(f, r->vk) : RTRI__IN_LE(r->vk, f));
-        mask |= RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
-    }
-#else
-    int in[RTRI__BVH_WIDTH];
+    int in[RTRI__BVH_WIDTH], n;
+    mask = 0;
     for (n = 0; n < RTRI__BVH_WIDTH; n++)
         in[n] = (ilo[n] <= r->pi) + (r->pi <= ihi[n]) + (jlo[n] <= r->pj) + (r->pj <= jhi[n]) +
                 (r->neg ? far[n] <= r->pk : r->pk <= far[n]) == 5;
@@ -4338,6 +4360,7 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__IN_LE
 #undef RTRI__IN_LT
 #undef RTRI__IN_AND
+#undef RTRI__IN_XOR
 #undef RTRI__IN_MIN
 #undef RTRI__IN_MAX
 #undef RTRI__IN_MASK
