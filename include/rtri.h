@@ -365,14 +365,19 @@
        triangle (interior, edge or vertex), RTRI_INSIDE_EINPUT (-1) for a
        NULL argument, a NaN or infinite p, or a tree built from a mesh with a
        non-finite vertex (bvh->nonfinite > 0).  *winding: the winding number
-       (when the result is 0 or 1).  Exact for every finite input: the ray
-       p + t (1, 0, 0), t > 0, is walked through the tree with exact box
+       (when the result is 0 or 1).  Exact for every finite input: a point
+       outside the tree's box is outside; else the axis ray from p towards
+       the box's nearest face (one of +-x, +-y, +-z: it meets the fewest
+       boxes and triangles) is walked through the tree with exact box
        comparisons (when it meets an edge or a vertex exactly, the query
-       starts again along +y, then +z, whose ties the rule decides: exact
-       zeros are the predicates' slow path), and each triangle is decided by exact orientation
-       predicates (float vertices convert to double exactly; adaptive
-       filters, then expansion arithmetic) with the symbolic perturbation
-       rule above along that axis (the point moved by (0, e, e^2)).  The
+       starts again along the nearest direction of another axis, then of
+       the last one, whose ties the rule decides: rays through a vertex
+       tend to meet many), and each triangle is decided by exact
+       orientation predicates (float vertices convert to double exactly;
+       adaptive filters, then expansion arithmetic; a triangle wholly ahead
+       of p along the ray needs no orient3d) with the symbolic perturbation
+       rule above along that axis (the point moved by e, e^2 on the two
+       other axes, whichever the ray's direction).  The
        BVH leaves out triangles of exactly zero area (checked exactly):
        such a triangle is never crossed by the perturbed ray, so the parity
        and winding do not change; only a point on a zero-area triangle that
@@ -428,8 +433,9 @@
        batch section (RTRI_NO_BATCH leaves it out).
      Private, for other code in the header: rtri__orient2d(ax, ay, bx, by,
        cx, cy) and rtri__orient3d(a, b, c, d), exact signs for all finite
-       doubles; rtri__cross_axis_d(p, axis, a, b, c): 0, +1 back-facing, -1
-       front-facing, RTRI_ON_SURFACE; rtri__cross_bbox_d (its box rejection).
+       doubles; rtri__cross_axis_d(p, axis, a, b, c) along axis 0..2 (+x,
+       +y, +z) or 3..5 (-x, -y, -z): 0, +1 back-facing, -1 front-facing,
+       RTRI_ON_SURFACE; rtri__cross_bbox_d (its box rejection).
 
    REVISION HISTORY
      0.1.0  Moller-Trumbore, plane, watertight; float and double; GLM;
@@ -912,6 +918,25 @@ RTRI__API int rtri__orient2d(double ax, double ay, double bx, double by,
     return rtri__orient2d_exact(ax, ay, bx, by, cx, cy);
 }
 
+/* the signs of a triangle's three edge functions at p in the (i, j)
+   plane: rtri__orient2d(b, c, p), (c, a, p), (a, b, p), the differences to
+   p shared; each fast path is orient2d's own (same operations, same
+   bound), the exact one where it cannot decide */
+RTRI__KERNEL void rtri__edges2d(const double p[3], int i, int j, const double a[3],
+                                const double b[3], const double c[3], int e[3])
+{
+    double ai = a[i] - p[i], aj = a[j] - p[j], bi = b[i] - p[i], bj = b[j] - p[j];
+    double ci = c[i] - p[i], cj = c[j] - p[j];
+    double l0 = bi * cj, r0 = bj * ci, l1 = ci * aj, r1 = cj * ai, l2 = ai * bj, r2 = aj * bi;
+    double d0 = l0 - r0, d1 = l1 - r1, d2 = l2 - r2;
+    double g0 = RTRI__O2_BOUND * (fabs(l0) + fabs(r0)) + RTRI__TINY;
+    double g1 = RTRI__O2_BOUND * (fabs(l1) + fabs(r1)) + RTRI__TINY;
+    double g2 = RTRI__O2_BOUND * (fabs(l2) + fabs(r2)) + RTRI__TINY;
+    e[0] = d0 > g0 ? 1 : -d0 > g0 ? -1 : rtri__orient2d(b[i], b[j], c[i], c[j], p[i], p[j]);
+    e[1] = d1 > g1 ? 1 : -d1 > g1 ? -1 : rtri__orient2d(c[i], c[j], a[i], a[j], p[i], p[j]);
+    e[2] = d2 > g2 ? 1 : -d2 > g2 ? -1 : rtri__orient2d(a[i], a[j], b[i], b[j], p[i], p[j]);
+}
+
 /* ---- orient3d ---- */
 
 RTRI__API int rtri__orient3d_exact(const double *a, const double *b,
@@ -980,6 +1005,11 @@ RTRI__API int rtri__orient3d(const double a[3], const double b[3],
                    (1.0 + fabs(adx) + fabs(ady) + fabs(adz)) * RTRI__TINY;
     if (det > bound) return 1;
     if (-det > bound) return -1;
+    /* all four in one axis-aligned plane (a CAD face, a box): exactly 0
+       without the expansion (x - y == 0 exactly iff x == y) */
+    if ((adx == 0 && bdx == 0 && cdx == 0) || (ady == 0 && bdy == 0 && cdy == 0) ||
+        (adz == 0 && bdz == 0 && cdz == 0))
+        return 0;
     return rtri__orient3d_exact(a, b, c, d);
 }
 
@@ -997,17 +1027,19 @@ RTRI__API double rtri__max3d(double a, double b, double c)
     return m > c ? m : c;
 }
 
+/* axis 0, 1, 2: the ray p + t e_axis; 3, 4, 5: p - t e_(axis - 3) */
 RTRI__API int rtri__cross_bbox_d(const double p[3], int axis, const double a[3],
                                 const double b[3], const double c[3])
 {
-    int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    int k = axis % 3, i = (k + 1) % 3, j = (k + 2) % 3;
     if (p[i] < rtri__min3d(a[i], b[i], c[i]) || p[i] > rtri__max3d(a[i], b[i], c[i]))
         return 0;
     if (p[j] < rtri__min3d(a[j], b[j], c[j]) || p[j] > rtri__max3d(a[j], b[j], c[j]))
         return 0;
-    /* the whole triangle behind p along the axis: no crossing at t > 0, and
+    /* the whole triangle behind p along the ray: no crossing at t > 0, and
        p is not on it */
-    if (p[axis] > rtri__max3d(a[axis], b[axis], c[axis])) return 0;
+    if (axis < 3 ? p[k] > rtri__max3d(a[k], b[k], c[k]) : p[k] < rtri__min3d(a[k], b[k], c[k]))
+        return 0;
     return 1;
 }
 
@@ -1028,15 +1060,13 @@ RTRI__API int rtri__tie_sign(double ui, double uj, double vi, double vj)
 RTRI__API int rtri__in_closed_proj_d(const double p[3], int k, const double a[3],
                                     const double b[3], const double c[3])
 {
-    int i = (k + 1) % 3, j = (k + 2) % 3, e0, e1, e2;
+    int i = (k + 1) % 3, j = (k + 2) % 3, e[3];
     if (p[i] < rtri__min3d(a[i], b[i], c[i]) || p[i] > rtri__max3d(a[i], b[i], c[i]))
         return 0;
     if (p[j] < rtri__min3d(a[j], b[j], c[j]) || p[j] > rtri__max3d(a[j], b[j], c[j]))
         return 0;
-    e0 = rtri__orient2d(b[i], b[j], c[i], c[j], p[i], p[j]);
-    e1 = rtri__orient2d(c[i], c[j], a[i], a[j], p[i], p[j]);
-    e2 = rtri__orient2d(a[i], a[j], b[i], b[j], p[i], p[j]);
-    return !((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0));
+    rtri__edges2d(p, i, j, a, b, c, e);
+    return !((e[0] < 0 || e[1] < 0 || e[2] < 0) && (e[0] > 0 || e[1] > 0 || e[2] > 0));
 }
 
 /* p on the closed triangle, exactly; also for zero-area triangles (then the
@@ -1074,41 +1104,64 @@ RTRI__API int rtri__on_triangle_d(const double p[3], const double a[3],
    front-facing -1) is the intersection number of the ray with the
    oriented cycle, i.e. the winding number.  The tie rule depends only on
    an edge's endpoints, so the triangles sharing an edge or a vertex decide
-   it alike. */
-/* *tie is set when the ray meets the triangle's closed projection on an edge
-   or a vertex (the perturbation decided; p not on the triangle) */
-RTRI__API int rtri__cross_axis_tie_d(const double p[3], int axis, const double a[3],
-                                     const double b[3], const double c[3], int *tie)
+   it alike.  The ray p - t e_axis is the same argument with the same
+   perturbation: its crossing is ahead when orient3d has the opposite
+   sign, and the facing flips. */
+/* The ray p + t e_k (neg 0) or p - t e_k (neg 1), t > 0, with i = k + 1
+   and j = k + 2 (mod 3), against a triangle whose 2D box along k holds p
+   and which is not wholly behind p; ahead: wholly beyond p along the ray
+   (then any crossing is at t > 0 and p is not on it: no orient3d).  Along
+   -e_k the plane is ahead when p is on the other side of it, and the
+   facing flips: both negate the sign.  *tie is set when the ray meets the triangle's closed projection on an
+   edge or a vertex (the perturbation decided; p not on the triangle). */
+RTRI__KERNEL int rtri__cross_core_d(const double p[3], int i, int j, int neg, int ahead,
+                                    const double a[3], const double b[3], const double c[3],
+                                    int *tie)
 {
-    int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    int e0, e1, e2, s0, s1, s2, o;
-    if (!rtri__cross_bbox_d(p, axis, a, b, c)) return 0;
-    e0 = rtri__orient2d(b[i], b[j], c[i], c[j], p[i], p[j]); /* edge b -> c */
-    e1 = rtri__orient2d(c[i], c[j], a[i], a[j], p[i], p[j]); /* edge c -> a */
-    e2 = rtri__orient2d(a[i], a[j], b[i], b[j], p[i], p[j]); /* edge a -> b */
+    int e[3], e0, e1, e2, s0, s1, s2, o = 0;
+    rtri__edges2d(p, i, j, a, b, c, e); /* edges b -> c, c -> a, a -> b */
+    e0 = e[0];
+    e1 = e[1];
+    e2 = e[2];
     if (e0 != 0 && e1 != 0 && e2 != 0) {
         /* strictly inside or outside the projection: no tie */
         if (e0 != e1 || e1 != e2) return 0;
+        s0 = neg ? -e0 : e0;
+        if (ahead) return s0;
         o = rtri__orient3d(a, b, c, p);
         if (o == 0) return RTRI_ON_SURFACE;
-        return o == e0 ? e0 : 0;
+        return o == s0 ? s0 : 0;
     }
     /* two signs opposite: outside the closed projection */
     if ((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0)) return 0;
-    o = rtri__orient3d(a, b, c, p);
-    if (o == 0) {
-        /* in the closed projection and in the plane: on the triangle when
-           the projection has area (some e != 0); otherwise ask the other
-           axes */
-        if (e0 != 0 || e1 != 0 || e2 != 0) return RTRI_ON_SURFACE;
+    if (e0 == 0 && e1 == 0 && e2 == 0) {
+        /* the projection is a segment or a point through p: the perturbed
+           ray misses the triangle; p may lie on it (ask the other axes) */
+        if (ahead || rtri__orient3d(a, b, c, p) != 0) return 0;
         return rtri__on_triangle_d(p, a, b, c) ? RTRI_ON_SURFACE : 0;
     }
+    /* in the closed projection, which has area, and in the plane: on the
+       triangle */
+    if (!ahead && (o = rtri__orient3d(a, b, c, p)) == 0) return RTRI_ON_SURFACE;
     *tie = 1;
     s0 = e0 != 0 ? e0 : rtri__tie_sign(b[i], b[j], c[i], c[j]);
     s1 = e1 != 0 ? e1 : rtri__tie_sign(c[i], c[j], a[i], a[j]);
     s2 = e2 != 0 ? e2 : rtri__tie_sign(a[i], a[j], b[i], b[j]);
     if (s0 == 0 || s0 != s1 || s1 != s2) return 0;
-    return o == s0 ? s0 : 0;
+    s0 = neg ? -s0 : s0;
+    return ahead || o == s0 ? s0 : 0;
+}
+
+/* axis as rtri__cross_bbox_d's */
+RTRI__API int rtri__cross_axis_tie_d(const double p[3], int axis, const double a[3],
+                                     const double b[3], const double c[3], int *tie)
+{
+    int k = axis % 3, neg = axis >= 3;
+    if (!rtri__cross_bbox_d(p, axis, a, b, c)) return 0;
+    return rtri__cross_core_d(p, (k + 1) % 3, (k + 2) % 3, neg,
+                              neg ? p[k] > rtri__max3d(a[k], b[k], c[k])
+                                  : p[k] < rtri__min3d(a[k], b[k], c[k]),
+                              a, b, c, tie);
 }
 
 RTRI__API int rtri__cross_axis_d(const double p[3], int axis, const double a[3],
@@ -1359,6 +1412,12 @@ RTRI__API int rtri_mesh_check(const unsigned *idx, size_t istride, size_t ntris,
 #else
 #define RTRI_BATCH_PATH "portable"
 #endif
+/* SSE2, every x86-64's baseline: the inside queries' box filters */
+#if !defined(RTRI_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64) || \
+                               (defined(_M_IX86_FP) && _M_IX86_FP >= 2))
+#include <emmintrin.h>
+#define RTRI__SSE2
+#endif
 /* ---- BVH (the section of each precision pass below) ---- */
 #ifndef RTRI_NO_BVH
 #include <string.h>
@@ -1464,6 +1523,7 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__BVH_SAH_DEPTH
 #undef RTRI__BVH_STACK
 #undef RTRI__SIMD_NEON
+#undef RTRI__SSE2
 #undef RTRI__EXACT_FMA
 #undef RTRI__O2_BOUND
 #undef RTRI__O3_BOUND
@@ -3116,6 +3176,7 @@ typedef struct RTRI__TYPE(rtri_bvh) {
     size_t bytes;      /* memory held, from RTRI_MALLOC */
     size_t bad;        /* after RTRI_BVH_EINDEX: the first bad triangle */
     void *alloc;
+    RTRI__REAL box[6]; /* low x, y, z, high x, y, z: a box holding every triangle (inside queries) */
 } RTRI__TYPE(rtri_bvh);
 
 /* A box as the build keeps it: lanes 0-2 hold x, y, z; lane 3 is carried
@@ -3852,6 +3913,22 @@ RTRI__API void RTRI__FN(rtri_bvh_free)(RTRI__TYPE(rtri_bvh) *bvh)
     bvh->nnodes = bvh->nleaves = bvh->ntris = bvh->bytes = bvh->nonfinite = 0;
 }
 
+/* the tree's box for the inside queries: the root's children's stored
+   boxes joined (an empty slot's empty box changes nothing) */
+RTRI__API void RTRI__FN(rtri__bvh_tree_box)(RTRI__TYPE(rtri_bvh) *bvh)
+{
+    int a, n;
+    for (a = 0; a < 3; a++) {
+        const RTRI__REAL *l = bvh->nodes[0].bounds[2 * a], *h = bvh->nodes[0].bounds[2 * a + 1];
+        bvh->box[a] = l[0];
+        bvh->box[3 + a] = h[0];
+        for (n = 1; n < RTRI__BVH_WIDTH; n++) {
+            bvh->box[a] = l[n] < bvh->box[a] ? l[n] : bvh->box[a];
+            bvh->box[3 + a] = h[n] > bvh->box[3 + a] ? h[n] : bvh->box[3 + a];
+        }
+    }
+}
+
 RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL *verts,
                                     size_t nverts, size_t vstride, const unsigned *idx,
                                     size_t istride, size_t ntris, unsigned options)
@@ -3977,6 +4054,7 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
     }
     RTRI_FREE(bld.wide);
     RTRI_FREE(bld.prims);
+    if (bvh->nodes) RTRI__FN(rtri__bvh_tree_box)(bvh);
     return RTRI_BVH_OK;
 }
 
@@ -4079,6 +4157,7 @@ RTRI__API int RTRI__FN(rtri_bvh_refit)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
     if (bvh->nnodes) {
         RTRI__REAL lo[3], hi[3];
         RTRI__FN(rtri__bvh_refit_node)(bvh, 0, verts, vs, idx, is, lo, hi);
+        RTRI__FN(rtri__bvh_tree_box)(bvh); /* the inside queries' outside test */
     }
     return RTRI_BVH_OK;
 }
@@ -4672,70 +4751,203 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
     return count;
 }
 
-/* The children of a node whose (exact, unwidened) box the ray p + t e_axis,
-   t >= 0, meets: p inside the box's slab on the two other axes, and not
-   beyond its far end.  Exact comparisons: a box that holds p on its face
-   is kept; an empty slot ([+inf, -inf]) never is. */
-RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
-                                                  const RTRI__REAL *p, int axis)
+/* The inside queries' box filters, four floats or two doubles a step:
+   comparisons only, exact in any precision */
+#if defined(RTRI__SSE2) && RTRI__DOUBLE
+#define RTRI__IN_V __m128d
+#define RTRI__IN_STEP 2
+#define RTRI__IN_LOAD _mm_loadu_pd
+#define RTRI__IN_SET _mm_set1_pd
+#define RTRI__IN_LE _mm_cmple_pd
+#define RTRI__IN_LT _mm_cmplt_pd
+#define RTRI__IN_AND _mm_and_pd
+#define RTRI__IN_XOR _mm_xor_pd
+#define RTRI__IN_MIN _mm_min_pd
+#define RTRI__IN_MAX _mm_max_pd
+#define RTRI__IN_MASK _mm_movemask_pd
+#elif defined(RTRI__SSE2)
+#define RTRI__IN_V __m128
+#define RTRI__IN_STEP 4
+#define RTRI__IN_LOAD _mm_loadu_ps
+#define RTRI__IN_SET _mm_set1_ps
+#define RTRI__IN_LE _mm_cmple_ps
+#define RTRI__IN_LT _mm_cmplt_ps
+#define RTRI__IN_AND _mm_and_ps
+#define RTRI__IN_XOR _mm_xor_ps
+#define RTRI__IN_MIN _mm_min_ps
+#define RTRI__IN_MAX _mm_max_ps
+#define RTRI__IN_MASK _mm_movemask_ps
+#endif
+
+/* The ray from p along axis (0..5, as rtri__cross_bbox_d's), set up once
+   per query: k its axis, i and j the other two, far the row of a node's
+   bounds that holds the boxes' far ends (the high one along +e_k, the low
+   one along -e_k) */
+typedef struct RTRI__TYPE(rtri__axis_ray) {
+    int k, i, j, neg, far;
+    RTRI__REAL pi, pj, pk;
+#if defined(RTRI__IN_V)
+    /* vks, sk: p[k] and the sign mask that turn the far-end comparison of
+       either direction into vks <= (far ^ sk): -p <= -lo along -e_k
+       (negation is exact) */
+    RTRI__IN_V vi, vj, vk, vks, sk;
+#endif
+} RTRI__TYPE(rtri__axis_ray);
+
+RTRI__API void RTRI__FN(rtri__axis_ray_setup)(RTRI__TYPE(rtri__axis_ray) *r, const RTRI__REAL *p,
+                                              int axis)
 {
-    const int i = axis == 2 ? 0 : axis + 1, j = axis == 0 ? 2 : axis - 1;
-    const RTRI__REAL *ilo = node->bounds[2 * i], *ihi = node->bounds[2 * i + 1];
-    const RTRI__REAL *jlo = node->bounds[2 * j], *jhi = node->bounds[2 * j + 1];
-    const RTRI__REAL *ahi = node->bounds[2 * axis + 1];
-    const RTRI__REAL pi = p[i], pj = p[j], pa = p[axis];
-    int in[RTRI__BVH_WIDTH], k;
-    unsigned mask = 0;
-    for (k = 0; k < RTRI__BVH_WIDTH; k++)
-        in[k] = (ilo[k] <= pi) + (pi <= ihi[k]) + (jlo[k] <= pj) + (pj <= jhi[k]) + (pa <= ahi[k]) == 5;
-    for (k = 0; k < RTRI__BVH_WIDTH; k++) mask |= RTRI__CAST(unsigned, in[k]) << k;
+#if defined(RTRI__IN_V)
+    const RTRI__REAL zero = 0;
+#endif
+    r->k = axis % 3;
+    r->i = (r->k + 1) % 3;
+    r->j = (r->k + 2) % 3;
+    r->neg = axis >= 3;
+    r->far = 2 * r->k + !r->neg;
+    r->pi = p[r->i];
+    r->pj = p[r->j];
+    r->pk = p[r->k];
+#if defined(RTRI__IN_V)
+    r->vi = RTRI__IN_SET(r->pi);
+    r->vj = RTRI__IN_SET(r->pj);
+    r->vk = RTRI__IN_SET(r->pk);
+    r->vks = RTRI__IN_SET(r->neg ? -r->pk : r->pk);
+    r->sk = RTRI__IN_SET(r->neg ? -zero : zero);
+#endif
+}
+
+#if defined(RTRI__IN_V)
+/* rtri__bvh_axis_boxes' test of children n .. n + RTRI__IN_STEP - 1 */
+RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_axis_boxes_at)(const RTRI__TYPE(rtri__bvh_node) *node,
+                                                        const RTRI__TYPE(rtri__axis_ray) *r, int n)
+{
+    RTRI__IN_V f = RTRI__IN_XOR(RTRI__IN_LOAD(node->bounds[r->far] + n), r->sk);
+    RTRI__IN_V in = RTRI__IN_AND(RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(node->bounds[2 * r->i] + n), r->vi),
+                                              RTRI__IN_LE(r->vi, RTRI__IN_LOAD(node->bounds[2 * r->i + 1] + n))),
+                                 RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_LOAD(node->bounds[2 * r->j] + n), r->vj),
+                                              RTRI__IN_LE(r->vj, RTRI__IN_LOAD(node->bounds[2 * r->j + 1] + n))));
+    in = RTRI__IN_AND(in, RTRI__IN_LE(r->vks, f));
+    return RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
+}
+#endif
+
+/* The children of a node whose stored box the ray meets: p inside the
+   box's slab on the two other axes, and not beyond its far end (exact
+   comparisons; the stored box holds every triangle below it, so no
+   crossing is missed, and a box that holds p on its face is kept).  An
+   empty slot never is (its box is empty, and node->used drops it). */
+RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
+                                                  const RTRI__TYPE(rtri__axis_ray) *r)
+{
+    unsigned mask;
+#if defined(RTRI__IN_V)
+    /* unrolled: the loop's own counting was a tenth of a node test */
+    mask = RTRI__FN(rtri__bvh_axis_boxes_at)(node, r, 0) |
+           RTRI__FN(rtri__bvh_axis_boxes_at)(node, r, RTRI__IN_STEP);
+#if RTRI__IN_STEP == 2
+    mask |= RTRI__FN(rtri__bvh_axis_boxes_at)(node, r, 4) | RTRI__FN(rtri__bvh_axis_boxes_at)(node, r, 6);
+#endif
+#else
+    const RTRI__REAL *ilo = node->bounds[2 * r->i], *ihi = node->bounds[2 * r->i + 1];
+    const RTRI__REAL *jlo = node->bounds[2 * r->j], *jhi = node->bounds[2 * r->j + 1];
+    const RTRI__REAL *far = node->bounds[r->far];
+    int in[RTRI__BVH_WIDTH], n;
+    mask = 0;
+    for (n = 0; n < RTRI__BVH_WIDTH; n++)
+        in[n] = (ilo[n] <= r->pi) + (r->pi <= ihi[n]) + (jlo[n] <= r->pj) + (r->pj <= jhi[n]) +
+                (r->neg ? far[n] <= r->pk : r->pk <= far[n]) == 5;
+    for (n = 0; n < RTRI__BVH_WIDTH; n++) mask |= RTRI__CAST(unsigned, in[n]) << n;
+#endif
     return mask & node->used;
 }
 
-/* The exact crossings of the ray p + t e_axis, t > 0, through the BVH:
-   rtri__cross_axis_d on every triangle of every leaf the exact box test
-   lets through.  Returns 1/0 (parity), RTRI_ON_SURFACE, RTRI_INSIDE_EINPUT,
-   or with retry -2 at the first tie (the caller tries the next axis). */
-RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
-                                              const RTRI__REAL p[3], int axis, int retry,
-                                              int *winding)
+/* The lanes of a leaf block that rtri__cross_bbox_d along the ray keeps
+   (bits 0..3), and (bits 4..7) those of them wholly ahead of p */
+RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                                  const RTRI__TYPE(rtri__axis_ray) *r)
+{
+    const int i = r->i, j = r->j, k = r->k;
+    unsigned mask = 0, ahead = 0;
+    int n;
+#if defined(RTRI__IN_V)
+    for (n = 0; n < RTRI__BVH_LANES; n += RTRI__IN_STEP) {
+        RTRI__IN_V i0 = RTRI__IN_LOAD(leaf->v[i] + n), i1 = RTRI__IN_LOAD(leaf->v[3 + i] + n);
+        RTRI__IN_V i2 = RTRI__IN_LOAD(leaf->v[6 + i] + n), j0 = RTRI__IN_LOAD(leaf->v[j] + n);
+        RTRI__IN_V j1 = RTRI__IN_LOAD(leaf->v[3 + j] + n), j2 = RTRI__IN_LOAD(leaf->v[6 + j] + n);
+        RTRI__IN_V k0 = RTRI__IN_LOAD(leaf->v[k] + n), k1 = RTRI__IN_LOAD(leaf->v[3 + k] + n);
+        RTRI__IN_V k2 = RTRI__IN_LOAD(leaf->v[6 + k] + n);
+        RTRI__IN_V klo = RTRI__IN_MIN(RTRI__IN_MIN(k0, k1), k2);
+        RTRI__IN_V khi = RTRI__IN_MAX(RTRI__IN_MAX(k0, k1), k2);
+        RTRI__IN_V in = RTRI__IN_AND(
+            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(i0, i1), i2), r->vi),
+                         RTRI__IN_LE(r->vi, RTRI__IN_MAX(RTRI__IN_MAX(i0, i1), i2))),
+            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(j0, j1), j2), r->vj),
+                         RTRI__IN_LE(r->vj, RTRI__IN_MAX(RTRI__IN_MAX(j0, j1), j2))));
+        in = RTRI__IN_AND(in, r->neg ? RTRI__IN_LE(klo, r->vk) : RTRI__IN_LE(r->vk, khi));
+        mask |= RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
+        ahead |= RTRI__CAST(unsigned, RTRI__IN_MASK(r->neg ? RTRI__IN_LT(khi, r->vk) : RTRI__IN_LT(r->vk, klo))) << n;
+    }
+#else
+    const RTRI__REAL pi = r->pi, pj = r->pj, pk = r->pk;
+    for (n = 0; n < RTRI__BVH_LANES; n++) {
+        RTRI__REAL i0 = leaf->v[i][n], i1 = leaf->v[3 + i][n], i2 = leaf->v[6 + i][n];
+        RTRI__REAL j0 = leaf->v[j][n], j1 = leaf->v[3 + j][n], j2 = leaf->v[6 + j][n];
+        RTRI__REAL k0 = leaf->v[k][n], k1 = leaf->v[3 + k][n], k2 = leaf->v[6 + k][n];
+        RTRI__REAL klo = k0 < k1 ? k0 : k1, khi = k0 > k1 ? k0 : k1;
+        klo = k2 < klo ? k2 : klo;
+        khi = k2 > khi ? k2 : khi;
+        if (((i0 >= pi) | (i1 >= pi) | (i2 >= pi)) & ((i0 <= pi) | (i1 <= pi) | (i2 <= pi)) &
+            ((j0 >= pj) | (j1 >= pj) | (j2 >= pj)) & ((j0 <= pj) | (j1 <= pj) | (j2 <= pj)) &
+            (r->neg ? klo <= pk : pk <= khi))
+            mask |= 1u << n;
+        if (r->neg ? khi < pk : pk < klo) ahead |= 1u << n;
+    }
+#endif
+    return mask | (ahead & mask) << RTRI__BVH_LANES;
+}
+
+/* The exact crossings of the ray from p along axis (0..5) through the BVH:
+   rtri__cross_core_d on every triangle of every leaf the exact box tests
+   let through; p finite (pd: p in double), the tree not empty and
+   finite.  Returns 1/0 (parity), RTRI_ON_SURFACE, or with retry -2 at the
+   first tie (the caller tries another axis). */
+RTRI__API int RTRI__FN(rtri__bvh_cross_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
+                                             const RTRI__REAL p[3], const double pd[3], int axis,
+                                             int retry, int *winding)
 {
     uint32_t stack[RTRI__BVH_STACK];
     size_t sp = 0;
-    double pd[3];
+    RTRI__TYPE(rtri__axis_ray) ray;
     int count = 0, w = 0, tie = 0;
-    if (winding) *winding = 0;
-    if (!bvh || !p) return RTRI_INSIDE_EINPUT;
-    pd[0] = RTRI__TO_DOUBLE(p[0]);
-    pd[1] = RTRI__TO_DOUBLE(p[1]);
-    pd[2] = RTRI__TO_DOUBLE(p[2]);
-    /* a NaN or infinite point, or a mesh with a non-finite vertex (left out
-       of the tree: the answer would not be the mesh's) */
-    if (!rtri__exact_finite3(pd) || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
-    if (!bvh->nodes) return 0;
+    RTRI__FN(rtri__axis_ray_setup)(&ray, p, axis);
     stack[sp++] = 0;
     while (sp) {
         uint32_t ref = stack[--sp];
         for (;;) {
             unsigned mask;
-            int k;
+            int n;
             if (ref & RTRI__BVH_LEAF) {
                 size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
                 const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
-                for (j = 0; j < count1; j++) {
+                unsigned lanes = RTRI__FN(rtri__bvh_axis_lanes)(leaf, &ray);
+                unsigned ahead = lanes >> RTRI__BVH_LANES;
+                lanes &= (1u << count1) - 1u;
+                for (j = 0; lanes; j++, lanes >>= 1, ahead >>= 1) {
                     double a[3], b[3], c[3];
                     int r;
+                    if (!(lanes & 1u)) continue;
                     a[0] = RTRI__TO_DOUBLE(leaf->v[0][j]); a[1] = RTRI__TO_DOUBLE(leaf->v[1][j]);
                     a[2] = RTRI__TO_DOUBLE(leaf->v[2][j]); b[0] = RTRI__TO_DOUBLE(leaf->v[3][j]);
                     b[1] = RTRI__TO_DOUBLE(leaf->v[4][j]); b[2] = RTRI__TO_DOUBLE(leaf->v[5][j]);
                     c[0] = RTRI__TO_DOUBLE(leaf->v[6][j]); c[1] = RTRI__TO_DOUBLE(leaf->v[7][j]);
                     c[2] = RTRI__TO_DOUBLE(leaf->v[8][j]);
-                    r = rtri__cross_axis_tie_d(pd, axis, a, b, c, &tie);
+                    r = rtri__cross_core_d(pd, ray.i, ray.j, ray.neg, RTRI__CAST(int, ahead & 1u), a, b, c,
+                                           &tie);
                     if (r == RTRI_ON_SURFACE) return RTRI_ON_SURFACE;
                     /* the ray meets an edge or a vertex: correct by the tie
-                       rule, but exact zeros are the slow path of the
-                       predicates, and rays through vertices tend to meet
-                       many (a fan, collinear features): another axis */
+                       rule, but rays through vertices tend to meet many (a
+                       fan, collinear features): another axis */
                     if (tie && retry) return -2;
                     if (r) {
                         count++;
@@ -4744,31 +4956,87 @@ RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
                 }
                 break;
             }
-            mask = RTRI__FN(rtri__bvh_axis_boxes)(bvh->nodes + ref, p, axis);
+            mask = RTRI__FN(rtri__bvh_axis_boxes)(bvh->nodes + ref, &ray);
             if (!mask) break;
-            k = rtri__bvh_lowest_bit(mask);
+            n = rtri__bvh_lowest_bit(mask);
             mask &= mask - 1;
             while (mask) {
-                int j = rtri__bvh_lowest_bit(mask);
+                int m = rtri__bvh_lowest_bit(mask);
                 mask &= mask - 1;
-                stack[sp++] = bvh->nodes[ref].child[j];
+                stack[sp++] = bvh->nodes[ref].child[m];
             }
-            ref = bvh->nodes[ref].child[k];
+            ref = bvh->nodes[ref].child[n];
         }
     }
     if (winding) *winding = w;
     return count & 1;
 }
 
-/* +x, then +y, then +z (the last decides its ties by the rule): every
-   axis gives the exact answer, the first without a tie is the fastest */
+/* rtri__bvh_cross_axis after the checks: RTRI_INSIDE_EINPUT for a NULL,
+   NaN or infinite point, or a mesh with a non-finite vertex (left out of
+   the tree: the answer would not be the mesh's) */
+RTRI__API int RTRI__FN(rtri__bvh_inside_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
+                                              const RTRI__REAL p[3], int axis, int retry,
+                                              int *winding)
+{
+    double pd[3];
+    if (winding) *winding = 0;
+    if (!bvh || !p) return RTRI_INSIDE_EINPUT;
+    pd[0] = RTRI__TO_DOUBLE(p[0]);
+    pd[1] = RTRI__TO_DOUBLE(p[1]);
+    pd[2] = RTRI__TO_DOUBLE(p[2]);
+    if (!rtri__exact_finite3(pd) || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
+    if (!bvh->nodes) return 0;
+    return RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, axis, retry, winding);
+}
+
+/* The ray leaves the tree's box soonest along the axis direction to its
+   nearest face, and meets the fewest boxes and triangles there; a point
+   outside the box is outside the mesh.  At a tie (the ray meets an edge or
+   a vertex) the nearest direction of another axis, then of the last one,
+   which decides its ties by the rule: every direction gives the exact
+   answer. */
 RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const RTRI__REAL p[3],
                                          int *winding)
 {
-    int axis, r = 0;
-    for (axis = 0; axis < 3; axis++) {
-        r = RTRI__FN(rtri__bvh_inside_axis)(bvh, p, axis, axis < 2, winding);
-        if (r != -2) break;
+    RTRI__REAL d[3], dh, dl;
+    double pd[3];
+    int dir[3], a, best, r;
+    if (winding) *winding = 0;
+    if (!bvh || !p || bvh->nonfinite) return RTRI_INSIDE_EINPUT;
+    if (!bvh->nodes) return RTRI__FN(rtri__bvh_inside_axis)(bvh, p, 0, 0, winding);
+    for (a = 0; a < 3; a++) {
+        RTRI__REAL lo = bvh->box[a], hi = bvh->box[3 + a];
+        /* exact: p outside the (finite) box on this axis, or NaN */
+        if (!(p[a] >= lo && p[a] <= hi)) {
+            pd[0] = RTRI__TO_DOUBLE(p[0]);
+            pd[1] = RTRI__TO_DOUBLE(p[1]);
+            pd[2] = RTRI__TO_DOUBLE(p[2]);
+            return rtri__exact_finite3(pd) ? 0 : RTRI_INSIDE_EINPUT;
+        }
+        /* the nearer face of the axis (rounded distances: only a choice;
+           written for conditional moves, the branches mispredict) */
+        dh = hi - p[a];
+        dl = p[a] - lo;
+        dir[a] = a + 3 * (dl < dh);
+        d[a] = dl < dh ? dl : dh;
+    }
+    best = d[1] < d[0];
+    best = d[2] < d[best] ? 2 : best;
+    /* p is in the box: finite */
+    pd[0] = RTRI__TO_DOUBLE(p[0]);
+    pd[1] = RTRI__TO_DOUBLE(p[1]);
+    pd[2] = RTRI__TO_DOUBLE(p[2]);
+    r = RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, dir[best], 1, winding);
+    if (r == -2) {
+        /* a tie: the nearer of the other two axes, then the last */
+        int u = (best + 1) % 3, v = (best + 2) % 3;
+        if (d[v] < d[u]) {
+            u = v;
+            v = (best + 1) % 3;
+        }
+        r = RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, dir[u], 1, winding);
+        if (r == -2) r = RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, dir[v], 0, winding);
     }
     return r;
 }
@@ -4777,6 +5045,19 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 {
     return RTRI__FN(rtri_bvh_winding)(bvh, p, RTRI__CAST(int *, NULL));
 }
+#if defined(RTRI__IN_V)
+#undef RTRI__IN_V
+#undef RTRI__IN_STEP
+#undef RTRI__IN_LOAD
+#undef RTRI__IN_SET
+#undef RTRI__IN_LE
+#undef RTRI__IN_LT
+#undef RTRI__IN_AND
+#undef RTRI__IN_XOR
+#undef RTRI__IN_MIN
+#undef RTRI__IN_MAX
+#undef RTRI__IN_MASK
+#endif
 
 #if defined(RTRI__BVH_SIMD)
 #undef RTRI__BVH_SIMD
