@@ -278,8 +278,9 @@ static void check_mesh(const mesh *m, size_t n, unsigned long long seed)
 
 /* rtri_bvh_refit: the tree of m refit to its vertices bent (same indices)
    answers as the batch over the bent mesh; bad indices, a NULL pointer and
-   a vertex moved to infinity are refused and leave the tree as it was */
-static void check_refit(const mesh *m, size_t n, unsigned long long seed)
+   a vertex moved to infinity are refused and leave the tree as it was;
+   closed: m is closed (the inside queries are checked) */
+static void check_refit(const mesh *m, int closed, size_t n, unsigned long long seed)
 {
     mesh bent = *m;
     bvh_t bvh;
@@ -302,6 +303,26 @@ static void check_refit(const mesh *m, size_t n, unsigned long long seed)
     e = P(rtri_bvh_refit)(&bvh, bent.pos, bent.nverts, 0, bent.idx, 0);
     CHECK(e == 0, "%s: refit %d", bent.name, e);
     check_against(&bent, &bvh, n, seed);
+    {
+        /* the inside queries on the refit tree (their outside test uses the
+           tree's box, which moved by +3 in x): each as the brute force over
+           the bent mesh (exact both; a flat grid gives both the same parity
+           along their rays only when closed, so closed meshes only) */
+        int agree = 0, tried = 0, k;
+        rtri_test_rng g;
+        g.s = seed + 7;
+        for (k = 0; k < 200 && closed; k++) {
+            real p[3];
+            int a;
+            for (a = 0; a < 3; a++) p[a] = (real)(4.0 * rtri_test_uniform(&g) - 2.0);
+            p[0] = (real)(p[0] + 3.0);
+            tried++;
+            agree += P(rtri_bvh_inside)(&bvh, p) ==
+                     P(rtri_inside_brute)(bent.pos, bent.nverts, bent.idx, bent.ntris, p);
+        }
+        CHECK(agree == tried, "%s: %d of %d inside queries after the refit agree with the brute force",
+              bent.name, agree, tried);
+    }
     /* refused: the tree still answers for the bent mesh */
     bent.idx[3 * (m->ntris / 2) + 1] = (unsigned)m->nverts;
     e = P(rtri_bvh_refit)(&bvh, m->pos, m->nverts, 0, bent.idx, 0);
@@ -697,10 +718,10 @@ int main(void)
 
     check_deterministic(&torus);
     if (have_spot) check_deterministic(&spot);
-    check_refit(&sphere, 150, 21);
-    check_refit(&torus, 150, 22);
-    check_refit(&grid, 100, 23);
-    if (have_spot) check_refit(&spot, 150, 24);
+    check_refit(&sphere, 1, 150, 21);
+    check_refit(&torus, 1, 150, 22);
+    check_refit(&grid, 0, 100, 23);
+    if (have_spot) check_refit(&spot, 1, 150, 24);
 #if defined(RTRI_TEST_THREADS)
     check_threads(&torus);
 #endif
