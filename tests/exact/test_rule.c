@@ -12,16 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int failures = 0;
-#define CHECK(cond, ...)                                                      \
-    do {                                                                      \
-        if (!(cond)) {                                                        \
-            printf("FAIL line %d: ", __LINE__);                               \
-            printf(__VA_ARGS__);                                              \
-            printf("\n");                                                     \
-            failures++;                                                       \
-        }                                                                     \
-    } while (0)
+#include "../rtri_test.h" /* CHECK, rtri_test_summary */
 
 /* sum over the triangles of rtri__cross_axis_d: crossings and winding */
 static void cross_all(const double *v, const unsigned *t, int nt, const double *p, int axis,
@@ -320,6 +311,5 @@ int main(void)
     test_degenerate();
     test_box_inside();
     test_mesh_check();
-    printf("%s: %d failures\n", failures ? "FAIL" : "ok", failures);
-    return failures ? 1 : 0;
+    return rtri_test_summary("test_rule");
 }

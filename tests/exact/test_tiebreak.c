@@ -21,16 +21,7 @@
 
 #include "../../tools/gen_mesh.h"
 
-static int failures = 0;
-#define CHECK(cond, ...)                                                      \
-    do {                                                                      \
-        if (!(cond)) {                                                        \
-            printf("FAIL line %d: ", __LINE__);                               \
-            printf(__VA_ARGS__);                                              \
-            printf("\n");                                                     \
-            failures++;                                                       \
-        }                                                                     \
-    } while (0)
+#include "../rtri_test.h" /* CHECK, rtri_test_summary */
 
 /* hits of the ray over triangles (float and double agree: checked) */
 static int count_hits(const double *v, const unsigned *t, int nt, const double *o,
@@ -230,6 +221,5 @@ int main(void)
     test_fold(-0.0);
     test_mesh();
     test_bad_input();
-    printf("%s: %d failures\n", failures ? "FAIL" : "ok", failures);
-    return failures ? 1 : 0;
+    return rtri_test_summary("test_tiebreak");
 }
