@@ -1393,6 +1393,19 @@ RTRI__API int rtri_mesh_check(const unsigned *idx, size_t istride, size_t ntris,
 #define RTRI__PREFETCH(p) ((void)(p))
 #endif
 
+/* index of the lowest set bit of a nonzero mask (the batch's lanes, the
+   BVH's children) */
+RTRI__API int rtri__lowest_bit(unsigned mask)
+{
+#if defined(__GNUC__)
+    return __builtin_ctz(mask);
+#else
+    int k = 0;
+    while (!((mask >> k) & 1u)) k++;
+    return k;
+#endif
+}
+
 /* The lane backend: "simd" (AVX2 or NEON intrinsics) where available, and
    "portable" (plain C the compiler vectorizes) always, as the reference the
    tests compare the explicit one with.  32-bit Arm NEON has no vdivq or
@@ -1449,18 +1462,6 @@ RTRI__API int rtri_mesh_check(const unsigned *idx, size_t istride, size_t ntris,
 /* the traversal stack: at most WIDTH - 1 entries pushed per level of a tree
    at most SAH_DEPTH + 30 levels deep */
 #define RTRI__BVH_STACK ((RTRI__BVH_WIDTH - 1) * (RTRI__BVH_SAH_DEPTH + 30) + 1)
-
-/* index of the lowest set bit of a nonzero mask */
-RTRI__API int rtri__bvh_lowest_bit(unsigned mask)
-{
-#if defined(__GNUC__)
-    return __builtin_ctz(mask);
-#else
-    int k = 0;
-    while (!((mask >> k) & 1u)) k++;
-    return k;
-#endif
-}
 
 /* x rounded up to a multiple of 64 (cache lines) */
 RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(size_t, 63); }
@@ -2501,7 +2502,8 @@ RTRI__KERNEL RTRI__VEC RTRI__OP(div)(RTRI__VEC a, RTRI__VEC b) { return a / b; }
 RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b) { return a > b ? a : b; }
 RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a) { return -a; }
 RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a) { return RTRI__MATH(fabs)(a); }
-RTRI__KERNEL RTRI__VEC RTRI__OP(sign)(RTRI__VEC a) { return RTRI__FN(rtri__sign)(a); }
+/* a, negated where s has its sign bit set (a NaN stays a NaN) */
+RTRI__KERNEL RTRI__VEC RTRI__OP(flip)(RTRI__VEC a, RTRI__VEC s) { return RTRI__FN(rtri__sign)(s) * a; }
 RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b) { return a > b; }
 RTRI__KERNEL RTRI__VMASK RTRI__OP(lt)(RTRI__VEC a, RTRI__VEC b) { return a < b; }
 RTRI__KERNEL RTRI__VMASK RTRI__OP(ge)(RTRI__VEC a, RTRI__VEC b) { return a >= b; }
@@ -2581,10 +2583,11 @@ RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a)
 {
     return RTRI__ZREAL(_mm512_andnot_si512(RTRI__ZSIGN, RTRI__ZBITS(a)));
 }
-RTRI__KERNEL RTRI__VEC RTRI__OP(sign)(RTRI__VEC a)
+/* a ^ (s & sign bit) in one instruction (0x78: the truth table of
+   A ^ (B & C)) */
+RTRI__KERNEL RTRI__VEC RTRI__OP(flip)(RTRI__VEC a, RTRI__VEC s)
 {
-    return RTRI__ZREAL(_mm512_or_si512(_mm512_and_si512(RTRI__ZBITS(a), RTRI__ZSIGN),
-                                       RTRI__ZBITS(RTRI__Z(set1)(1))));
+    return RTRI__ZREAL(_mm512_ternarylogic_epi32(RTRI__ZBITS(a), RTRI__ZBITS(s), RTRI__ZSIGN, 0x78));
 }
 /* ordered, quiet: false when either side is NaN, as C's comparisons are */
 RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b) { return RTRI__ZCMP(a, b, _CMP_GT_OQ); }
@@ -2827,12 +2830,12 @@ RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a)
     for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_ANDNOT(RTRI__SIMD_SET(RTRI__TO_REAL(-0.0)), a.reg[i]);
     return o;
 }
-RTRI__KERNEL RTRI__VEC RTRI__OP(sign)(RTRI__VEC a)
+RTRI__KERNEL RTRI__VEC RTRI__OP(flip)(RTRI__VEC a, RTRI__VEC s)
 {
     RTRI__VEC o;
     int i;
     for (i = 0; i < RTRI__SIMD_REGS; i++)
-        o.reg[i] = RTRI__SIMD_OR(RTRI__SIMD_AND(a.reg[i], RTRI__SIMD_SET(RTRI__TO_REAL(-0.0))), RTRI__SIMD_SET(1));
+        o.reg[i] = RTRI__SIMD_XOR(a.reg[i], RTRI__SIMD_AND(s.reg[i], RTRI__SIMD_SET(RTRI__TO_REAL(-0.0))));
     return o;
 }
 /* a block's mask, bit k = lane k, gathered step by step */
@@ -2931,9 +2934,11 @@ RTRI__KERNEL int RTRI__FN(rtri__batch_scan)(const RTRI__TYPE(rtri_batch) *set,
     RTRI__TYPE(rtri_ray) ray;
     RTRI__TYPE(rtri__wtray) r;
     RTRI__TYPE(rtri_hit) h, best;
-    size_t bl, k, besti = 0, ox = 0, oy = 0, oz = 0;
+    size_t bl, besti = 0, ox = 0, oy = 0, oz = 0;
     int found = 0;
+    unsigned last; /* the lanes of the last block that hold triangles */
     if (!set || !ray0 || !hit || set->kind != kind) return 0;
+    last = set->count % RTRI__BLOCK_LANES ? (1u << set->count % RTRI__BLOCK_LANES) - 1u : ~0u;
     ray = *ray0;
     best.t = best.u = best.v = 0;
     best.front = 0;
@@ -2955,11 +2960,11 @@ RTRI__KERNEL int RTRI__FN(rtri__batch_scan)(const RTRI__TYPE(rtri_batch) *set,
             mask = RTRI__BLOCK_MASK(plane)(b, &ray, cb, cf);
         else
             mask = RTRI__BLOCK_MASK(wt)(b, &r, ox, oy, oz);
-        if (!mask) continue;
-        for (k = 0; k < RTRI__BLOCK_LANES; k++) {
-            size_t i = bl * RTRI__BLOCK_LANES + k;
+        if (bl + 1 == set->nblocks) mask &= last;
+        while (mask) {
+            size_t k = RTRI__CAST(size_t, rtri__lowest_bit(mask)), i = bl * RTRI__BLOCK_LANES + k;
             int ok;
-            if (!((mask >> k) & 1u) || i >= set->count) continue;
+            mask &= mask - 1u;
             if (method == 0)
                 ok = RTRI__FN(rtri_moller)(&ray, RTRI__FN(rtri__lane)(b, 0, k),
                                            RTRI__FN(rtri__lane)(b, 3, k),
@@ -4636,7 +4641,7 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
             mask = RTRI__FN(rtri__bvh_boxes)(node, &br, found ? cull : ray->tmax, tnear);
             if (!mask) break;
             /* one child entered (the usual case): descend */
-            k = rtri__bvh_lowest_bit(mask);
+            k = rtri__lowest_bit(mask);
             mask &= mask - 1;
             if (!mask) {
                 ref = node->child[k];
@@ -4644,7 +4649,7 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
             }
             /* two: the farther onto the stack, descend into the nearer */
             {
-                int j = rtri__bvh_lowest_bit(mask);
+                int j = rtri__lowest_bit(mask);
                 mask &= mask - 1;
                 if (!mask) {
                     int nearer = tnear[j] < tnear[k] ? j : k, farther = j + k - nearer;
@@ -4661,7 +4666,7 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
             /* more: all onto the stack ordered by entry distance, nearest on
                top (insertion sort, most first) */
             while (mask) {
-                int j = nhit++, c = rtri__bvh_lowest_bit(mask);
+                int j = nhit++, c = rtri__lowest_bit(mask);
                 mask &= mask - 1;
                 order[j] = c;
                 while (j > 0 && tnear[order[j - 1]] > tnear[order[j]]) {
@@ -4737,10 +4742,10 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
             }
             mask = RTRI__FN(rtri__bvh_boxes)(bvh->nodes + ref, &br, ray->tmax, tnear);
             if (!mask) break;
-            k = rtri__bvh_lowest_bit(mask);
+            k = rtri__lowest_bit(mask);
             mask &= mask - 1;
             while (mask) {
-                int j = rtri__bvh_lowest_bit(mask);
+                int j = rtri__lowest_bit(mask);
                 mask &= mask - 1;
                 stack[sp++] = bvh->nodes[ref].child[j];
             }
@@ -4958,10 +4963,10 @@ RTRI__API int RTRI__FN(rtri__bvh_cross_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
             }
             mask = RTRI__FN(rtri__bvh_axis_boxes)(bvh->nodes + ref, &ray);
             if (!mask) break;
-            n = rtri__bvh_lowest_bit(mask);
+            n = rtri__lowest_bit(mask);
             mask &= mask - 1;
             while (mask) {
-                int m = rtri__bvh_lowest_bit(mask);
+                int m = rtri__lowest_bit(mask);
                 mask &= mask - 1;
                 stack[sp++] = bvh->nodes[ref].child[m];
             }
@@ -5199,7 +5204,7 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
     const RTRI__VEC ox = RTRI__OP(set)(ray->org.x), oy = RTRI__OP(set)(ray->org.y);
     const RTRI__VEC oz = RTRI__OP(set)(ray->org.z), dx = RTRI__OP(set)(ray->dir.x);
     const RTRI__VEC dy = RTRI__OP(set)(ray->dir.y), dz = RTRI__OP(set)(ray->dir.z);
-    const RTRI__VEC zero = RTRI__OP(set)(0), big = RTRI__OP(set)(RTRI__REAL_MAX);
+    const RTRI__VEC zero = RTRI__OP(set)(0);
     const RTRI__VEC tmin = RTRI__OP(set)(ray->tmin), tmax = RTRI__OP(set)(ray->tmax);
     const RTRI__VEC dlo = RTRI__OP(set)(RTRI__DET_LO), dhi = RTRI__OP(set)(RTRI__DET_HI);
     RTRI__ACC acc;
@@ -5226,13 +5231,15 @@ RTRI__KERNEL unsigned RTRI__OP(mask_moller)(const RTRI__REAL *b, const RTRI__TYP
         RTRI__VEC qy = RTRI__OP(sub)(RTRI__OP(mul)(sz, e1x), RTRI__OP(mul)(sx, e1z));
         RTRI__VEC qz = RTRI__OP(sub)(RTRI__OP(mul)(sx, e1y), RTRI__OP(mul)(sy, e1x));
         RTRI__VEC det = RTRI__OP(dot)(e1x, e1y, e1z, px, py, pz);
-        RTRI__VEC sgn = RTRI__OP(sign)(det), adet = RTRI__OP(abs)(det);
-        RTRI__VEC u = RTRI__OP(mul)(sgn, RTRI__OP(dot)(sx, sy, sz, px, py, pz));
-        RTRI__VEC v = RTRI__OP(mul)(sgn, RTRI__OP(dot)(dx, dy, dz, qx, qy, qz));
-        RTRI__VEC tn = RTRI__OP(mul)(sgn, RTRI__OP(dot)(e2x, e2y, e2z, qx, qy, qz));
-        RTRI__VMASK ok = RTRI__OP(and)(RTRI__OP(gt)(adet, zero), RTRI__OP(le)(adet, big));
-        ok = RTRI__OP(and)(ok, RTRI__OP(ge)(u, zero));
-        ok = RTRI__OP(and)(ok, RTRI__OP(ge)(v, zero));
+        /* the scalar's sign(det) * x: x with det's sign bit, the same
+           value (and a NaN for a NaN) */
+        RTRI__VEC adet = RTRI__OP(abs)(det);
+        RTRI__VEC u = RTRI__OP(flip)(RTRI__OP(dot)(sx, sy, sz, px, py, pz), det);
+        RTRI__VEC v = RTRI__OP(flip)(RTRI__OP(dot)(dx, dy, dz, qx, qy, qz), det);
+        RTRI__VEC tn = RTRI__OP(flip)(RTRI__OP(dot)(e2x, e2y, e2z, qx, qy, qz), det);
+        /* the scalar's 0 < |det| <= max follows from inr below (0 < DET_LO,
+           DET_HI < max), and lanes out of inr pass anyway: not tested */
+        RTRI__VMASK ok = RTRI__OP(and)(RTRI__OP(ge)(u, zero), RTRI__OP(ge)(v, zero));
         ok = RTRI__OP(and)(ok, RTRI__OP(le)(RTRI__OP(add)(u, v), adet));
         ok = RTRI__OP(and)(ok, RTRI__OP(gt)(tn, RTRI__OP(mul)(tmin, adet)));
         ok = RTRI__OP(and)(ok, RTRI__OP(lt)(tn, RTRI__OP(mul)(tmax, adet)));
