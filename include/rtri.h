@@ -2465,8 +2465,9 @@ RTRI__API RTRI__TYPE(rtri_vec3) RTRI__FN(rtri__lane)(const RTRI__REAL *b, size_t
    A backend defines a vector type RTRI__VEC of RTRI__STEP reals, a mask
    type RTRI__VMASK, and the operations below as RTRI__OP(name); the block
    tests (the lane pass, further down) are written once over them.
-     vec:  set(x) load(p: 64-byte aligned) add sub mul div max neg abs
-           sign (copysign(1, x))
+     vec:  set(x) load(p: 64-byte aligned) add sub mul div max min neg
+           abs flip(a, s) (a negated where s's sign bit is set)
+           maxabs(m, x) (max(m, |x|) for m >= 0)
      mask: gt lt ge le (C's comparisons: false on NaN) and or andnot
            (~a & b)
      a block's mask, type RTRI__ACC: acc_start, acc_put(acc, h, mask of
@@ -2500,8 +2501,10 @@ RTRI__KERNEL RTRI__VEC RTRI__OP(sub)(RTRI__VEC a, RTRI__VEC b) { return a - b; }
 RTRI__KERNEL RTRI__VEC RTRI__OP(mul)(RTRI__VEC a, RTRI__VEC b) { return a * b; }
 RTRI__KERNEL RTRI__VEC RTRI__OP(div)(RTRI__VEC a, RTRI__VEC b) { return a / b; }
 RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b) { return a > b ? a : b; }
+RTRI__KERNEL RTRI__VEC RTRI__OP(min)(RTRI__VEC a, RTRI__VEC b) { return a < b ? a : b; }
 RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a) { return -a; }
 RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a) { return RTRI__MATH(fabs)(a); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(maxabs)(RTRI__VEC m, RTRI__VEC x) { return RTRI__OP(max)(m, RTRI__OP(abs)(x)); }
 /* a, negated where s has its sign bit set (a NaN stays a NaN) */
 RTRI__KERNEL RTRI__VEC RTRI__OP(flip)(RTRI__VEC a, RTRI__VEC s) { return RTRI__FN(rtri__sign)(s) * a; }
 RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b) { return a > b; }
@@ -2575,6 +2578,7 @@ RTRI__KERNEL RTRI__VEC RTRI__OP(mul)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(
 RTRI__KERNEL RTRI__VEC RTRI__OP(div)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(div)(a, b); }
 /* VMAXPS/VMAXPD: a > b ? a : b, b when either is NaN (as AVX2) */
 RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(max)(a, b); }
+RTRI__KERNEL RTRI__VEC RTRI__OP(min)(RTRI__VEC a, RTRI__VEC b) { return RTRI__Z(min)(a, b); }
 RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a)
 {
     return RTRI__ZREAL(_mm512_xor_si512(RTRI__ZBITS(a), RTRI__ZSIGN));
@@ -2582,6 +2586,17 @@ RTRI__KERNEL RTRI__VEC RTRI__OP(neg)(RTRI__VEC a)
 RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a)
 {
     return RTRI__ZREAL(_mm512_andnot_si512(RTRI__ZSIGN, RTRI__ZBITS(a)));
+}
+/* AVX-512DQ's VRANGE, imm 0xb: the larger magnitude, sign cleared, in one
+   instruction (a NaN comes out a NaN: the watertight bound is then NaN and
+   keeps its lanes) */
+RTRI__KERNEL RTRI__VEC RTRI__OP(maxabs)(RTRI__VEC m, RTRI__VEC x)
+{
+#if defined(__AVX512DQ__)
+    return RTRI__Z(range)(m, x, 0xb);
+#else
+    return RTRI__OP(max)(m, RTRI__OP(abs)(x));
+#endif
 }
 /* a ^ (s & sign bit) in one instruction (0x78: the truth table of
    A ^ (B & C)) */
@@ -2665,6 +2680,7 @@ typedef struct RTRI__TYPE(rtri__simd_vec) {
 #define RTRI__SIMD_MUL(a, b) RTRI__AVX(mul)(a, b)
 #define RTRI__SIMD_DIV(a, b) RTRI__AVX(div)(a, b)
 #define RTRI__SIMD_MAX(a, b) RTRI__AVX(max)(a, b) /* a > b ? a : b */
+#define RTRI__SIMD_MIN(a, b) RTRI__AVX(min)(a, b) /* a < b ? a : b */
 #define RTRI__SIMD_AND(a, b) RTRI__AVX(and)(a, b)
 #define RTRI__SIMD_OR(a, b) RTRI__AVX(or)(a, b)
 #define RTRI__SIMD_XOR(a, b) RTRI__AVX(xor)(a, b)
@@ -2688,6 +2704,7 @@ typedef struct RTRI__TYPE(rtri__simd_vec) {
 /* NaN-propagating, where AVX2 returns b: the watertight filter is
    conservative either way (a NaN bound fails every comparison) */
 #define RTRI__SIMD_MAX(a, b) RTRI__NEON(vmaxq)(a, b)
+#define RTRI__SIMD_MIN(a, b) RTRI__NEON(vminq)(a, b)
 #define RTRI__NEON_LOGIC(op, a, b)                                            \
     RTRI__NEON_AS_REAL(RTRI__NEON_BITS(op)(RTRI__NEON_AS_BITS(a), RTRI__NEON_AS_BITS(b)))
 #define RTRI__SIMD_AND(a, b) RTRI__NEON_LOGIC(vandq, a, b)
@@ -2761,6 +2778,13 @@ RTRI__KERNEL RTRI__VEC RTRI__OP(max)(RTRI__VEC a, RTRI__VEC b)
     for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_MAX(a.reg[i], b.reg[i]);
     return o;
 }
+RTRI__KERNEL RTRI__VEC RTRI__OP(min)(RTRI__VEC a, RTRI__VEC b)
+{
+    RTRI__VEC o;
+    int i;
+    for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_MIN(a.reg[i], b.reg[i]);
+    return o;
+}
 RTRI__KERNEL RTRI__VMASK RTRI__OP(gt)(RTRI__VEC a, RTRI__VEC b)
 {
     RTRI__VEC o;
@@ -2830,6 +2854,7 @@ RTRI__KERNEL RTRI__VEC RTRI__OP(abs)(RTRI__VEC a)
     for (i = 0; i < RTRI__SIMD_REGS; i++) o.reg[i] = RTRI__SIMD_ANDNOT(RTRI__SIMD_SET(RTRI__TO_REAL(-0.0)), a.reg[i]);
     return o;
 }
+RTRI__KERNEL RTRI__VEC RTRI__OP(maxabs)(RTRI__VEC m, RTRI__VEC x) { return RTRI__OP(max)(m, RTRI__OP(abs)(x)); }
 RTRI__KERNEL RTRI__VEC RTRI__OP(flip)(RTRI__VEC a, RTRI__VEC s)
 {
     RTRI__VEC o;
@@ -2872,6 +2897,7 @@ RTRI__KERNEL unsigned RTRI__OP(acc_bits)(RTRI__ACC *acc) { return acc->bits; }
 #undef RTRI__SIMD_MUL
 #undef RTRI__SIMD_DIV
 #undef RTRI__SIMD_MAX
+#undef RTRI__SIMD_MIN
 #undef RTRI__SIMD_AND
 #undef RTRI__SIMD_OR
 #undef RTRI__SIMD_XOR
@@ -5312,10 +5338,8 @@ RTRI__KERNEL void RTRI__OP(wt_vertex)(const RTRI__REAL *p, size_t ox, size_t oy,
     RTRI__VEC c = RTRI__OP(sub)(RTRI__OP(load)(p + oz), r->oz);
     *x = RTRI__OP(sub)(a, RTRI__OP(mul)(r->sx, c));
     *y = RTRI__OP(sub)(b, RTRI__OP(mul)(r->sy, c));
-    a = RTRI__OP(abs)(a);
-    *mm = first ? a : RTRI__OP(max)(*mm, a);
-    *mm = RTRI__OP(max)(*mm, RTRI__OP(abs)(b));
-    *mm = RTRI__OP(max)(*mm, RTRI__OP(abs)(c));
+    *mm = first ? RTRI__OP(maxabs)(RTRI__OP(abs)(a), b) : RTRI__OP(maxabs)(RTRI__OP(maxabs)(*mm, a), b);
+    *mm = RTRI__OP(maxabs)(*mm, c);
 }
 
 /* Watertight lane filter on a VERTS block, proved conservative: it rejects
@@ -5349,7 +5373,7 @@ RTRI__KERNEL unsigned RTRI__OP(mask_wt)(const RTRI__REAL *b, const RTRI__TYPE(rt
     r.sy = RTRI__OP(set)(wr->sy);
     for (h = 0; h < w; h += RTRI__STEP) {
         const RTRI__REAL *c = b + h;
-        RTRI__VEC x0, y0, x1, y1, x2, y2, e0, e1, e2, mm, bound, nbound;
+        RTRI__VEC x0, y0, x1, y1, x2, y2, e0, e1, e2, mm, bound, hi, lo;
         RTRI__VMASK pos, neg;
         RTRI__OP(wt_vertex)(c, ox, oy, oz, &r, 1, &x0, &y0, &mm);
         RTRI__OP(wt_vertex)(c + 3 * w, ox, oy, oz, &r, 0, &x1, &y1, &mm);
@@ -5358,11 +5382,15 @@ RTRI__KERNEL unsigned RTRI__OP(mask_wt)(const RTRI__REAL *b, const RTRI__TYPE(rt
         e1 = RTRI__OP(sub)(RTRI__OP(mul)(x0, y2), RTRI__OP(mul)(y0, x2));
         e2 = RTRI__OP(sub)(RTRI__OP(mul)(x1, y0), RTRI__OP(mul)(y1, x0));
         bound = RTRI__OP(add)(RTRI__OP(mul)(RTRI__OP(mul)(gam, mm), mm), tiny);
-        nbound = RTRI__OP(neg)(bound);
-        pos = RTRI__OP(or)(RTRI__OP(or)(RTRI__OP(gt)(e0, bound), RTRI__OP(gt)(e1, bound)),
-                           RTRI__OP(gt)(e2, bound));
-        neg = RTRI__OP(or)(RTRI__OP(or)(RTRI__OP(lt)(e0, nbound), RTRI__OP(lt)(e1, nbound)),
-                           RTRI__OP(lt)(e2, nbound));
+        /* the largest and smallest edge, each of two or three of them: a
+           max or min drops a NaN in its first operand, returns one in its
+           second (AVX) or either (NEON), and a NaN fails both comparisons:
+           the test below then sees a subset of the edges, and two edges of
+           surely opposite signs among any subset still reject soundly */
+        hi = RTRI__OP(max)(RTRI__OP(max)(e0, e1), e2);
+        lo = RTRI__OP(min)(RTRI__OP(min)(e0, e1), e2);
+        pos = RTRI__OP(gt)(hi, bound);
+        neg = RTRI__OP(lt)(lo, RTRI__OP(neg)(bound));
         /* keep unless an edge is surely positive and another surely negative */
         RTRI__OP(acc_put)(&acc, h, RTRI__OP(andnot)(RTRI__OP(and)(pos, neg), all));
     }
