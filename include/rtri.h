@@ -1384,9 +1384,12 @@ RTRI__API int rtri_mesh_check(const unsigned *idx, size_t istride, size_t ntris,
 
 /* blocks start on a cache line; each coordinate array of a block is one */
 #define RTRI__ALIGN 64
-/* the VERTS query prefetches the block this many ahead (sets past the
-   caches; the plane query is faster without) */
+/* the VERTS query prefetches the block this many ahead on sets of more
+   than PREFETCH_MIN bytes (past a typical L2; on smaller sets the
+   hardware's prefetcher keeps up and the instructions only cost: see
+   docs/avx512.md; the plane query is faster without) */
 #define RTRI__PREFETCH_AHEAD 6
+#define RTRI__PREFETCH_MIN (1u << 20)
 #if defined(__GNUC__)
 #define RTRI__PREFETCH(p) __builtin_prefetch(p)
 #else
@@ -1510,6 +1513,7 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__GAMMA
 #undef RTRI__ALIGN
 #undef RTRI__PREFETCH_AHEAD
+#undef RTRI__PREFETCH_MIN
 #undef RTRI__PREFETCH
 #undef RTRI__SIMD_AVX2
 #undef RTRI__SIMD_AVX512
@@ -2961,10 +2965,11 @@ RTRI__KERNEL int RTRI__FN(rtri__batch_scan)(const RTRI__TYPE(rtri_batch) *set,
     RTRI__TYPE(rtri__wtray) r;
     RTRI__TYPE(rtri_hit) h, best;
     size_t bl, besti = 0, ox = 0, oy = 0, oz = 0;
-    int found = 0;
+    int found = 0, prefetch;
     unsigned last; /* the lanes of the last block that hold triangles */
     if (!set || !ray0 || !hit || set->kind != kind) return 0;
     last = set->count % RTRI__BLOCK_LANES ? (1u << set->count % RTRI__BLOCK_LANES) - 1u : ~0u;
+    prefetch = method != 1 && set->nblocks > RTRI__PREFETCH_MIN / (bsize * sizeof(RTRI__REAL));
     ray = *ray0;
     best.t = best.u = best.v = 0;
     best.front = 0;
@@ -2978,7 +2983,7 @@ RTRI__KERNEL int RTRI__FN(rtri__batch_scan)(const RTRI__TYPE(rtri_batch) *set,
     for (bl = 0; bl < set->nblocks; bl++) {
         const RTRI__REAL *b = set->blocks + bl * bsize;
         unsigned mask;
-        if (method != 1 && bl + RTRI__PREFETCH_AHEAD < set->nblocks)
+        if (prefetch && bl + RTRI__PREFETCH_AHEAD < set->nblocks)
             RTRI__FN(rtri__prefetch)(b + RTRI__PREFETCH_AHEAD * bsize);
         if (method == 0)
             mask = RTRI__BLOCK_MASK(moller)(b, &ray, cb, cf);
@@ -2986,6 +2991,7 @@ RTRI__KERNEL int RTRI__FN(rtri__batch_scan)(const RTRI__TYPE(rtri_batch) *set,
             mask = RTRI__BLOCK_MASK(plane)(b, &ray, cb, cf);
         else
             mask = RTRI__BLOCK_MASK(wt)(b, &r, ox, oy, oz);
+        if (!mask) continue; /* most blocks */
         if (bl + 1 == set->nblocks) mask &= last;
         while (mask) {
             size_t k = RTRI__CAST(size_t, rtri__lowest_bit(mask)), i = bl * RTRI__BLOCK_LANES + k;
