@@ -93,6 +93,20 @@ ${_rb_ops}    return n;
 }
 ")
 
+# bench/batch_masks.c (docs/avx512.md): a batch query's time beside its
+# block masks alone; built with the bench's flags so that it keeps compiling
+# against the header's internal kernels it calls
+add_executable(rtri_batch_masks batch_masks.c)
+target_link_libraries(rtri_batch_masks PRIVATE rtri::rtri rtri_dev_flags)
+set_target_properties(rtri_batch_masks PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(rtri_batch_masks PRIVATE ${RTRI_BENCH_OPT})
+if(RTRI_BENCH_HAS_FP_CONTRACT)
+  target_compile_options(rtri_batch_masks PRIVATE -ffp-contract=off)
+endif()
+if(RTRI_BENCH_MARCH)
+  target_compile_options(rtri_batch_masks PRIVATE -march=${RTRI_BENCH_MARCH})
+endif()
+
 add_executable(rtri_bench main.c section_bvh.c ${_rb_kernel_srcs} ${_rb_isa_objs} ${CMAKE_CURRENT_BINARY_DIR}/rb_registry.c)
 target_include_directories(rtri_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtri_bench PRIVATE rtri::rtri rtri_dev_flags)

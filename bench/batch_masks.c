@@ -6,7 +6,9 @@
    meets 3; rays from a sphere of radius 3 aimed into the cube).  The mask
    pass is what a query costs with nothing left but its vector work: the
    floor that the block tests' operation count sets (docs/avx512.md).
-   Not part of the CMake build; the lane backend is chosen at compile time:
+   The lane backend is chosen at compile time: the CMake target
+   rtri_batch_masks has the bench's flags (-O3 -march=native with
+   -DRTRI_BENCH_OPT=-O3 -DRTRI_BENCH_MARCH=native), or by hand:
      gcc -std=c99 -O3 -march=native -ffp-contract=off -Iinclude bench/batch_masks.c -o batch_masks -lm
    Usage: batch_masks [triangles (default 1000)] [reps (default 21)] */
 #define _POSIX_C_SOURCE 199309L
