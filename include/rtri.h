@@ -1171,6 +1171,306 @@ RTRI__API int rtri__cross_axis_d(const double p[3], int axis, const double a[3],
     return rtri__cross_axis_tie_d(p, axis, a, b, c, &tie);
 }
 
+/* ---- a general ray against a triangle, exactly (rtri_bvh_crossings) ----
+   The ray o + t d, any finite direction.  The edge function of the edge
+   u -> v is E(u, v) = det[d; u - o; v - o] = d.((u - o) x (v - o)): the
+   line passes to the left of the edge (seen along d) when it is positive.
+   The three edges' functions sum to d.((b - a) x (c - a)) (expand: with
+   o as the origin, b'xc' + c'xa' + a'xb' = (b' - a') x (c' - a')), so they
+   can share one nonzero sign only when the triangle faces the ray, and
+   then that sign is the facing.  Expanding the differences,
+   E(u, v) = D(d, u, v) - D(d, u, o) + D(d, v, o) with D the determinant of
+   the raw rows (det[d; o; v] = -D(d, v, o), det[d; o; o] = 0): the exact
+   fallback's 18 triple products when u - o, v - o are not exact. */
+
+/* Scales d and the points o, u, v by powers of two for the expansions
+   (signs unchanged: E is linear in d and of degree 2 in the points, the
+   tie's 2x2 determinants linear in each), into w[0..12).  Returns 1 when
+   every value is 0 or in [1e-91, 1e100) (1e-91 > 2^-305, 1e100 < 2^335),
+   so triple products are below 2^1005 and their lowest bits (at least
+   2^(3 (-305 - 52)) = 2^-1071) are no subnormal's: every two-product and
+   sum is exact; 0 when the exponents span too much: the caller takes the
+   wide expansions on the unscaled values. */
+RTRI__API int rtri__ray_scale(double w[12], const double d[3], const double o[3],
+                              const double u[3], const double v[3])
+{
+    int i, lo = 0, hi = 0;
+    for (i = 0; i < 3; i++) {
+        w[i] = d[i];
+        w[3 + i] = o[i];
+        w[6 + i] = u[i];
+        w[9 + i] = v[i];
+    }
+    if (rtri__in_range(w, 12, 1e-91, 1e100)) return 1;
+    /* d to a largest |d_k| in [1/2, 1), the points to a largest in
+       [2^331, 2^332) (2^332 < 1e100), when the smallest nonzero values
+       then stay above 2^-300 (frexp exponents lo, hi: the smallest scales
+       to at least 2^(lo - 1 - hi), resp. 2^(lo - 1 + 332 - hi)): no value
+       loses bits or becomes 0 */
+    if (rtri__exp_range(w, 3, &lo, &hi)) {
+        if (hi - lo > 299) return 0;
+        for (i = 0; i < 3; i++) w[i] = ldexp(w[i], -hi);
+    }
+    if (rtri__exp_range(w + 3, 9, &lo, &hi)) {
+        if (hi - lo > 631) return 0;
+        for (i = 3; i < 12; i++) w[i] = ldexp(w[i], 332 - hi);
+    }
+    return rtri__in_range(w, 12, 1e-91, 1e100);
+}
+
+/* exact sign of E(u, v) = det[d; u - o; v - o] */
+RTRI__API int rtri__ray_edge_exact(const double d[3], const double o[3], const double u[3],
+                                   const double v[3])
+{
+    double w[12], e[72], du[3], dv[3];
+    int i, n = 0, exact_diff = 1;
+    if (!rtri__ray_scale(w, d, o, u, v)) {
+        /* 18 triple products with an unbounded exponent: 72 components */
+        rtri__wide x[72];
+        n = rtri__wide_det3(x, n, 1.0, d, u, v);
+        n = rtri__wide_det3(x, n, -1.0, d, u, o);
+        n = rtri__wide_det3(x, n, 1.0, d, v, o);
+        return rtri__wide_sign(x, n);
+    }
+    for (i = 0; i < 3; i++) {
+        double t;
+        rtri__two_sum(w[6 + i], -w[3 + i], &du[i], &t);
+        if (t != 0.0) exact_diff = 0;
+        rtri__two_sum(w[9 + i], -w[3 + i], &dv[i], &t);
+        if (t != 0.0) exact_diff = 0;
+    }
+    if (exact_diff) {
+        /* the common case (a mesh near the origin of the ray): 6 products */
+        n = rtri__grow_det3(e, n, 1.0, w, du, dv);
+        return rtri__expansion_sign(e, n);
+    }
+    n = rtri__grow_det3(e, n, 1.0, w, w + 6, w + 9);
+    n = rtri__grow_det3(e, n, -1.0, w, w + 6, w + 3);
+    n = rtri__grow_det3(e, n, 1.0, w, w + 9, w + 3);
+    return rtri__expansion_sign(e, n);
+}
+
+/* exact sign of det[d; e_i; v - u] = d_q (v_p - u_p) - d_p (v_q - u_q),
+   p = i + 1, q = i + 2 (mod 3) (e_i x w = w_p e_q - w_q e_p) */
+RTRI__API int rtri__ray_tie_det(const double d[3], int i, const double u[3], const double v[3])
+{
+    int p = (i + 1) % 3, q = (i + 2) % 3, n = 0;
+    double w[12], e[8];
+    double wp = v[p] - u[p], wq = v[q] - u[q], l = d[q] * wp, r = d[p] * wq, det = l - r;
+    /* 4 roundings at most per product (a difference, the product, the
+       subtraction; orient2d's bound covers 4), DBL_MIN for underflow */
+    double bound = RTRI__O2_BOUND * (fabs(l) + fabs(r)) + RTRI__TINY;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+    if (!rtri__ray_scale(w, d, u, u, v)) {
+        rtri__wide x[8];
+        n = rtri__wide_grow_prod(x, n, 1.0, d[q], v[p], NULL);
+        n = rtri__wide_grow_prod(x, n, -1.0, d[q], u[p], NULL);
+        n = rtri__wide_grow_prod(x, n, -1.0, d[p], v[q], NULL);
+        n = rtri__wide_grow_prod(x, n, 1.0, d[p], u[q], NULL);
+        return rtri__wide_sign(x, n);
+    }
+    /* scaled: d = w[0..3), u = w[6..9), v = w[9..12) */
+    n = rtri__grow_prod2(e, n, w[q], w[9 + p]);
+    n = rtri__grow_prod2(e, n, -w[q], w[6 + p]);
+    n = rtri__grow_prod2(e, n, -w[p], w[9 + q]);
+    n = rtri__grow_prod2(e, n, w[p], w[6 + q]);
+    return rtri__expansion_sign(e, n);
+}
+
+/* The sign E(u, v) takes when o moves to o' = o + e e_i + e^2 e_j (e > 0
+   infinitely small; i, j the axes other than the ray's dominant axis k):
+   E(o') = E - e det[d; e_i; v - u] - e^2 det[d; e_j; v - u], so an exact
+   zero takes the sign of the first nonzero term.  Both terms are zero only
+   for an edge parallel to d (seen end on): det[d; e_i; w] = e_i.(w x d)
+   and likewise for j, so w x d is parallel to e_k, and it is also
+   perpendicular to d with d_k != 0: w x d = 0.  Only the endpoints and d
+   count, and the sign flips with the edge's direction. */
+RTRI__API int rtri__ray_tie_sign(const double d[3], int i, int j, const double u[3],
+                                 const double v[3])
+{
+    int s = rtri__ray_tie_det(d, i, u, v);
+    if (s == 0) s = rtri__ray_tie_det(d, j, u, v);
+    return -s;
+}
+
+/* E(u, v) in double from the differences u' = u - o, v' = v - o, and the
+   sign where its error bound decides (0 otherwise, with *sure = 0): the
+   roundings are a subset of orient3d's (d exact: 2 differences, 2
+   products, the minor's subtraction, the product by d and 2 additions: 7
+   of its 8), in the same structure, so RTRI__O3_BOUND on the same
+   permanent bounds them; DBL_MIN per unit of |d| for underflowing
+   products, as there.  An overflow makes the bound inf or NaN: unsure. */
+RTRI__KERNEL int rtri__ray_edge_filter(const double d[3], const double u[3], const double v[3],
+                                       int *sure)
+{
+    double p1 = u[1] * v[2], p2 = u[2] * v[1], p3 = u[2] * v[0];
+    double p4 = u[0] * v[2], p5 = u[0] * v[1], p6 = u[1] * v[0];
+    double det = d[0] * (p1 - p2) + d[1] * (p3 - p4) + d[2] * (p5 - p6);
+    double perm = fabs(d[0]) * (fabs(p1) + fabs(p2)) + fabs(d[1]) * (fabs(p3) + fabs(p4)) +
+                  fabs(d[2]) * (fabs(p5) + fabs(p6));
+    double bound = RTRI__O3_BOUND * perm + (1.0 + fabs(d[0]) + fabs(d[1]) + fabs(d[2])) * RTRI__TINY;
+    *sure = 1;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+    *sure = 0;
+    return 0;
+}
+
+/* the sign of E(u, v): the filter, then the exact sum (tests/exact) */
+RTRI__API int rtri__ray_edge(const double d[3], const double o[3], const double u[3],
+                             const double v[3])
+{
+    double uo[3], vo[3];
+    int k, sure, s;
+    for (k = 0; k < 3; k++) {
+        uo[k] = u[k] - o[k];
+        vo[k] = v[k] - o[k];
+    }
+    s = rtri__ray_edge_filter(d, uo, vo, &sure);
+    return sure ? s : rtri__ray_edge_exact(d, o, u, v);
+}
+
+/* a ray for rtri__cross_ray_d: all in double (float converts exactly) */
+typedef struct rtri__xray {
+    double o[3], d[3];
+    double tmin, tmax;
+    int i, j; /* the perturbation's axes: those other than d's dominant one */
+} rtri__xray;
+
+/* 0 for a NaN or infinite component or a zero direction */
+RTRI__API int rtri__xray_setup(rtri__xray *r, const double o[3], const double d[3], double tmin,
+                               double tmax)
+{
+    int a, k = 0;
+    for (a = 0; a < 3; a++) {
+        if (!(fabs(o[a]) <= DBL_MAX && fabs(d[a]) <= DBL_MAX)) return 0;
+        r->o[a] = o[a];
+        r->d[a] = d[a];
+        if (fabs(d[a]) > fabs(d[k])) k = a;
+    }
+    if (d[k] == 0) return 0;
+    r->i = (k + 1) % 3;
+    r->j = (k + 2) % 3;
+    r->tmin = tmin;
+    r->tmax = tmax;
+    return 1;
+}
+
+/* The exact sign of t - bound for the crossing at t = N / P,
+   N = n.(a - o) = orient3d(a, b, c, o), P = n.d (of sign s):
+   sign(t - bound) = sign(N - bound P) s, both polynomials in the inputs:
+   N = -D(b, c, o) + D(a, c, o) - D(a, b, o) + D(a, b, c) (orient3d's
+   expansion), P = D(d, a, b) + D(d, b, c) + D(d, c, a) (n = a x b + b x c
+   + c x a).  Wide expansions (any exponents; bound P has products of
+   four): 96 + 2 * 72 components at most.  Slow, and rare: only for a
+   crossing within rtri__plane_t's error bound of tmin or tmax. */
+RTRI__API int rtri__xray_t_exact(const rtri__xray *r, const double a[3], const double b[3],
+                                 const double c[3], int s, double bound)
+{
+    rtri__wide p[72], e[240];
+    int np = 0, n = 0, i;
+    n = rtri__wide_det3(e, n, -1.0, b, c, r->o);
+    n = rtri__wide_det3(e, n, 1.0, a, c, r->o);
+    n = rtri__wide_det3(e, n, -1.0, a, b, r->o);
+    n = rtri__wide_det3(e, n, 1.0, a, b, c);
+    if (bound != 0) {
+        rtri__wide nb = rtri__wide_make(-bound, 0);
+        np = rtri__wide_det3(p, np, 1.0, r->d, a, b);
+        np = rtri__wide_det3(p, np, 1.0, r->d, b, c);
+        np = rtri__wide_det3(p, np, 1.0, r->d, c, a);
+        for (i = 0; i < np; i++) {
+            /* mantissas in [1/2, 1): the two-product is exact */
+            double ph, pl;
+            rtri__two_prod(p[i].m, nb.m, &ph, &pl);
+            n = rtri__wide_grow(e, n, rtri__wide_make(pl, p[i].e + nb.e));
+            n = rtri__wide_grow(e, n, rtri__wide_make(ph, p[i].e + nb.e));
+        }
+    }
+    return rtri__wide_sign(e, n) * s;
+}
+
+/* The sign of t - bound: rtri__plane_t's t and error bound dt where they
+   decide (|t - t_exact| <= dt), else (t within dt of the bound, or the
+   plane's tilt within its error) rtri__xray_t_exact: exact either way. */
+RTRI__API int rtri__xray_t_cmp(const rtri__xray *r, const double a[3], const double b[3],
+                               const double c[3], int s, double bound)
+{
+    double t = 0, dt = 0;
+    if (rtri__plane_t(a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], r->o[0], r->o[1],
+                      r->o[2], r->d[0], r->d[1], r->d[2], &t, &dt)) {
+        if (t - dt > bound) return 1;
+        if (t + dt < bound) return -1;
+    }
+    return rtri__xray_t_exact(r, a, b, c, s, bound);
+}
+
+/* Whether the crossing of a triangle the perturbed line crosses with
+   facing s (the sign of n.d, n = (b - a) x (c - a)) lies in (tmin, tmax).
+   t = n.(a - o) / n.d and n.(a - o) = det[a - o; b - o; c - o] =
+   orient3d(a, b, c, o), so t's sign is exact: t > 0 when that has the
+   sign s, t = 0 when it is 0 (o on the plane; the origin is not perturbed
+   along the ray, so a point on the surface at t = tmin is no crossing in
+   (tmin, tmax)).  The signs alone decide tmin = 0, tmax = inf,
+   tmin < 0 <= t, t <= 0 < tmax, and every bound for t = 0; the others
+   rtri__xray_t_cmp, exactly too. */
+RTRI__API int rtri__xray_in_range(const rtri__xray *r, const double a[3], const double b[3],
+                                  const double c[3], int s)
+{
+    int o = rtri__orient3d(a, b, c, r->o);
+    int ts = o == 0 ? 0 : o == s ? 1 : -1;
+    double lo = r->tmin, hi = r->tmax;
+    if (ts == 0) return lo < 0 && hi > 0;
+    /* t > tmin */
+    if (lo < -DBL_MAX || (lo < 0 && ts > 0) || (lo == 0 && ts > 0)) {
+        /* sure */
+    } else if (lo >= 0 && ts < 0) {
+        return 0;
+    } else if (lo > DBL_MAX || rtri__xray_t_cmp(r, a, b, c, s, lo) <= 0) {
+        return 0;
+    }
+    /* t < tmax */
+    if (hi > DBL_MAX || (hi >= 0 && ts < 0)) return 1;
+    if (hi <= 0 && ts > 0) return 0;
+    if (hi < -DBL_MAX) return 0;
+    return rtri__xray_t_cmp(r, a, b, c, s, hi) < 0;
+}
+
+/* The ray against one triangle with the symbolic perturbation: +1 a
+   crossing of a back face (d.n > 0), -1 a front face, 0 none.  Every sign
+   exact; see "Why the parity is right" above: the same argument with the
+   edge functions E and the perturbation o' = o + e e_i + e^2 e_j.  The
+   perturbed line meets no edge and no vertex (E(o') != 0 for every edge
+   not parallel to d), so it crosses exactly the triangles whose three
+   E(o') share one sign, transversally, once each; their sum is d.n (the
+   e terms cancel: the edges' differences sum to 0), so a triangle
+   parallel to d or of zero area is never crossed. */
+RTRI__API int rtri__cross_ray_d(const rtri__xray *r, const double a[3], const double b[3],
+                                const double c[3])
+{
+    double ao[3], bo[3], co[3];
+    int e0, e1, e2, k0, k1, k2, k;
+    for (k = 0; k < 3; k++) {
+        ao[k] = a[k] - r->o[k];
+        bo[k] = b[k] - r->o[k];
+        co[k] = c[k] - r->o[k];
+    }
+    /* edges b -> c, c -> a, a -> b; two sure opposite signs: no crossing */
+    e0 = rtri__ray_edge_filter(r->d, bo, co, &k0);
+    e1 = rtri__ray_edge_filter(r->d, co, ao, &k1);
+    if (e0 * e1 < 0) return 0;
+    e2 = rtri__ray_edge_filter(r->d, ao, bo, &k2);
+    if (e0 * e2 < 0 || e1 * e2 < 0) return 0;
+    if (!k0) e0 = rtri__ray_edge_exact(r->d, r->o, b, c);
+    if (!k1) e1 = rtri__ray_edge_exact(r->d, r->o, c, a);
+    if (!k2) e2 = rtri__ray_edge_exact(r->d, r->o, a, b);
+    if (e0 == 0) e0 = rtri__ray_tie_sign(r->d, r->i, r->j, b, c);
+    if (e1 == 0) e1 = rtri__ray_tie_sign(r->d, r->i, r->j, c, a);
+    if (e2 == 0) e2 = rtri__ray_tie_sign(r->d, r->i, r->j, a, b);
+    if (e0 == 0 || e0 != e1 || e1 != e2) return 0;
+    return rtri__xray_in_range(r, a, b, c, e0) ? e0 : 0;
+}
+
 RTRI__API void rtri__to_d3(const float *f, double *d)
 {
     d[0] = RTRI__CAST(double, f[0]);
@@ -4724,22 +5024,35 @@ done:
 
 /* ---- mesh queries on the BVH (issue 11) ---- */
 
-/* Every surface crossing of the ray in (tmin, tmax): the watertight test
-   with RTRI_TIE_BREAK on every triangle the boxes let through, no pruning
-   by t.  Returns the count (winding: back-facing minus front-facing), or
-   RTRI_BVH_EARG for a NULL bvh or ray, a zero, NaN or infinite direction, a
-   non-finite origin or tmin > tmax (NaN too). */
+/* Every surface crossing of the ray in (tmin, tmax), exactly
+   (rtri__cross_ray_d: exact edge signs with the symbolic perturbation,
+   float coordinates converted to double exactly) on every triangle of
+   every leaf the boxes let through, no pruning by t.  The boxes are the
+   watertight traversal's (rtri__bvh_boxes): widened for its rounding, and
+   with the exit parameter raised by its own error bound, so they let
+   through every triangle the exact ray meets in [tmin, tmax]; the leaf
+   filter (rtri__bvh_leaf_filter) is not used: its bound is relative to
+   the watertight test's rounded shear, not to the exact ray.  Triangles
+   the build leaves out have exactly zero area (rtri__bvh_keep), which the
+   perturbed ray never crosses.  Returns the count (winding: back-facing
+   minus front-facing), or RTRI_BVH_EARG for a NULL bvh or ray, a zero, NaN
+   or infinite direction, a non-finite origin or tmin > tmax (NaN too). */
 RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
                                            const RTRI__TYPE(rtri_ray) *ray, int *winding)
 {
-    RTRI__TYPE(rtri__wtray) wt;
     RTRI__TYPE(rtri__bvh_ray) br;
+    rtri__xray xr;
+    double o[3], d[3];
     uint32_t stack[RTRI__BVH_STACK];
     size_t sp = 0;
     int count = 0, w = 0;
     if (winding) *winding = 0;
-    if (!bvh || !ray || !RTRI__FN(rtri__wt_setup)(&wt, ray)) return RTRI_BVH_EARG;
-    if (!(ray->tmin <= ray->tmax) || !RTRI__FN(rtri__finite3)(ray->org)) return RTRI_BVH_EARG;
+    if (!bvh || !ray) return RTRI_BVH_EARG;
+    o[0] = RTRI__TO_DOUBLE(ray->org.x); o[1] = RTRI__TO_DOUBLE(ray->org.y); o[2] = RTRI__TO_DOUBLE(ray->org.z);
+    d[0] = RTRI__TO_DOUBLE(ray->dir.x); d[1] = RTRI__TO_DOUBLE(ray->dir.y); d[2] = RTRI__TO_DOUBLE(ray->dir.z);
+    if (!rtri__xray_setup(&xr, o, d, RTRI__TO_DOUBLE(ray->tmin), RTRI__TO_DOUBLE(ray->tmax)))
+        return RTRI_BVH_EARG;
+    if (!(ray->tmin <= ray->tmax)) return RTRI_BVH_EARG;
     if (!bvh->nodes) return 0;
     if (!RTRI__FN(rtri__bvh_ray_setup)(&br, ray)) return RTRI_BVH_EARG; /* (checked above) */
     stack[sp++] = 0;
@@ -4752,17 +5065,18 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
             if (ref & RTRI__BVH_LEAF) {
                 size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
                 const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
-                unsigned lanes = RTRI__FN(rtri__bvh_leaf_filter)(leaf, &wt) & ((1u << count1) - 1u);
-                for (j = 0; lanes; j++, lanes >>= 1) {
-                    RTRI__TYPE(rtri_hit) hh;
-                    RTRI__TYPE(rtri_vec3) a, b, c;
-                    if (!(lanes & 1u)) continue;
-                    a.x = leaf->v[0][j]; a.y = leaf->v[1][j]; a.z = leaf->v[2][j];
-                    b.x = leaf->v[3][j]; b.y = leaf->v[4][j]; b.z = leaf->v[5][j];
-                    c.x = leaf->v[6][j]; c.y = leaf->v[7][j]; c.z = leaf->v[8][j];
-                    if (!RTRI__FN(rtri__wt_test)(&wt, ray, a, b, c, RTRI_TIE_BREAK, &hh)) continue;
+                for (j = 0; j < count1; j++) {
+                    double a[3], b[3], c[3];
+                    int s, q;
+                    for (q = 0; q < 3; q++) {
+                        a[q] = RTRI__TO_DOUBLE(leaf->v[q][j]);
+                        b[q] = RTRI__TO_DOUBLE(leaf->v[3 + q][j]);
+                        c[q] = RTRI__TO_DOUBLE(leaf->v[6 + q][j]);
+                    }
+                    s = rtri__cross_ray_d(&xr, a, b, c);
+                    if (!s) continue;
                     count++;
-                    w += hh.front ? -1 : 1;
+                    w += s;
                 }
                 break;
             }

@@ -1,6 +1,8 @@
 /* test_inside.c - rtri_inside_brute_d/_f and rtri_winding_brute_d/_f
    against an exact GMP reference, on closed meshes and families of query
-   points; plus the per-triangle crossing's axis variants.
+   points; plus the per-triangle crossing's axis variants, and
+   rtri_bvh_crossings_d/_f along rays aimed at face points and at vertices,
+   against the exact count on that very ray.
 
    The reference is independent of the predicate under test: it counts
    crossings of the ray p + t*d, t > 0, along a random integer direction d,
@@ -725,10 +727,13 @@ static void run_mesh(const mesh *m, size_t per_family)
             rtri__orient2d(ta[2], ta[0], tb[2], tb[0], tc[2], tc[0]) == 0)
             zero_area++;
     }
+    if (zero_area)
+        printf("  %zu zero-area triangles (the BVH leaves them out; the perturbed ray never crosses one)\n",
+               zero_area);
     for (f = 0; f < F_COUNT; f++) {
         long cnt[3] = {0, 0, 0}, err_d = 0, err_f = 0, err_axis = 0, nf = 0;
         long err_bvh_d = 0, err_bvh_f = 0, ncross = 0, nthrough = 0, err_cross = 0;
-        long nvcross = 0, nvcount = 0, nvparity_f = 0, nzero_off = 0, nnear = 0;
+        long nvcross = 0, nvcount = 0, nvparity[2] = {0, 0}, nnear = 0;
         if (nq[f] == 0) {
             free(qs[f]);
             continue;
@@ -759,16 +764,15 @@ static void run_mesh(const mesh *m, size_t per_family)
             if (rtri_bvh_inside_d(&bvh_d, p) != want) err_bvh_d++;
             /* crossings along rays from p, direction fl(target - p), both
                precisions, against the exact count along that very ray (rays
-               the reference finds meeting an edge or a vertex are skipped).
-               Target 0: an interior point of a random triangle (barycentrics
-               0.2 ... 0.4: the ray stays far from every edge): the count and
-               winding must be exact.  Target 1: a vertex (the ray passes
-               within rounding of it): parity and winding must be exact when
-               p is off the surface by more than rounding (families random,
-               vertex, edge, grid); the count itself can differ by 2 where the
-               ray grazes the surface at that vertex within rounding (one
-               point of the rounded geometry counted once, not the exact
-               geometry's): counted and printed, not asserted. */
+               the reference finds meeting an edge or a vertex, or starting
+               on the surface, are skipped): the count and the winding must
+               be exact on every other ray, on every mesh (zero-area
+               triangles too: the perturbed ray never crosses them).
+               Target 0: an interior point of a random triangle
+               (barycentrics 0.2 ... 0.4).  Target 1: a vertex (the ray
+               passes within rounding of it).  Rays with a crossing within
+               1e-9 (in t) of the origin (the counts with tmin = -1e-9 and
+               1e-9 differ) are asserted too, and counted apart. */
             {
                 size_t tt = (size_t)rint_in(0, (long)m->nt - 1);
                 size_t tv = m->t[3 * tt + (size_t)rint_in(0, 2)];
@@ -804,9 +808,7 @@ static void run_mesh(const mesh *m, size_t per_family)
                             gc = rtri_bvh_crossings_d(&bvh_d, &ray, &gw);
                         }
                         {
-                            /* a crossing within 1e-9 (in t) of the origin: p is within
-                               rounding of the surface there, where the test keeps only
-                               crossings surely after tmin: not asserted */
+                            /* a crossing within 1e-9 (in t) of the origin */
                             int lo_c, hi_c, ww;
                             if (pr) {
                                 rtri_rayf ray = rtri_ray_f(rtri_vec3_f((float)o[0], (float)o[1], (float)o[2]),
@@ -823,35 +825,16 @@ static void run_mesh(const mesh *m, size_t per_family)
                                 ray.tmin = 1e-9;
                                 hi_c = rtri_bvh_crossings_d(&bvh_d, &ray, &ww);
                             }
-                            if (lo_c != hi_c) {
-                                nnear++;
-                                continue;
-                            }
+                            if (lo_c != hi_c) nnear++;
                         }
-                        if (tg == 0) {
-                            ncross++;
-                            if (gc == xc && gw == xw) continue;
-                            if (zero_area) {
-                                nzero_off++;
-                                continue;
-                            }
-                            err_cross++;
-                        } else {
-                            int far = f == F_RANDOM || f == F_VERTEX || f == F_EDGE || f == F_GRID;
-                            int parity_ok = ((gc ^ xc) & 1) == 0 && gw == xw;
-                            nvcross++;
+                        if (tg == 0) ncross++;
+                        else nvcross++;
+                        if (gc == xc && gw == xw) continue;
+                        if (tg == 1) {
                             if (gc != xc) nvcount++;
-                            /* float: grazing rays within rounding of a vertex
-                               can lose a crossing to the watertight test's
-                               near-plane miss (rtri__wt_near): printed only */
-                            if (pr && !parity_ok) nvparity_f++;
-                            /* (not on meshes with zero-area triangles: the
-                               BVH leaves them out, and one closing a
-                               T-junction opens a sliver in the rounded
-                               geometry, see the manual) */
-                            if (pr || !far || parity_ok || zero_area) continue;
-                            err_cross++;
+                            if (((gc ^ xc) & 1) != 0 || gw != xw) nvparity[pr]++;
                         }
+                        err_cross++;
                         if (err_cross <= 3)
                             printf("  crossings %s to %s, %s: (%.17g, %.17g, %.17g) dir (%.17g, "
                                    "%.17g, %.17g): got %d (w %d), exact %ld (w %ld)\n",
@@ -915,14 +898,12 @@ static void run_mesh(const mesh *m, size_t per_family)
         }
         printf("  %-28s %5zu queries (in %ld, out %ld, on %ld; float %ld): errors brute d %ld, "
                "d along the aimed axis both ways and the BVH along all six %ld, f %ld; bvh d %ld, f %ld\n"
-               "    crossings: errors %ld (rays to a face: %ld; to a vertex: %ld, count off by 2 "
-               "on %ld, float parity off on %ld, not asserted; skipped: %ld rays through an edge, "
-               "%ld with a crossing within 1e-9 of the origin)\n"
-               "%s",
+               "    crossings: errors %ld (rays to a face: %ld; to a vertex: %ld, count off on %ld, "
+               "parity or winding off on %ld (d) %ld (f); %ld with a crossing within 1e-9 of the "
+               "origin; skipped: %ld rays through an edge or from the surface)\n",
                fam_name[f], nq[f], cnt[1], cnt[0], cnt[2], nf, err_d, err_axis, err_f, err_bvh_d,
-               err_bvh_f, err_cross, ncross, nvcross, nvcount, nvparity_f, nthrough, nnear,
-               zero_area ? "    (zero-area triangles, which the BVH leaves out: crossings not asserted)\n" : "");
-        if (nzero_off) printf("    %ld face rays off on this mesh (not asserted)\n", nzero_off);
+               err_bvh_f, err_cross, ncross, nvcross, nvcount, nvparity[0], nvparity[1], nnear,
+               nthrough);
         total_errors += err_d + err_f + err_axis + err_bvh_d + err_bvh_f + err_cross;
         free(qs[f]);
     }

@@ -1,4 +1,6 @@
-/* test_predicates.c - rtri__orient2d and rtri__orient3d against GMP.
+/* test_predicates.c - rtri__orient2d, rtri__orient3d and the general ray's
+   edge function rtri__ray_edge and tie determinants rtri__ray_tie_det
+   against GMP.
 
    Every double is an integer times a power of two; per case all
    coordinates are scaled by one power of two into integers (mpz, exact),
@@ -104,6 +106,45 @@ static int ref3d(const double *v) /* a b c d, 3 each */
     return s;
 }
 
+/* E = det[d; u - o; v - o] (v: d o u v, 3 each), the ray's edge function:
+   one power-of-two scale for all (E is homogeneous of degree 3) */
+static int refE(const double *v)
+{
+    mpz_t w[6];
+    int i, s;
+    to_mpz(v, 12);
+    for (i = 0; i < 6; i++) {
+        mpz_init(w[i]);
+        mpz_sub(w[i], R[6 + i], R[3 + i % 3]);
+    }
+    /* w[0..2] = u - o, w[3..5] = v - o; E = d . (w0 x w1) */
+    mpz_mul(T1, w[1], w[5]);
+    mpz_submul(T1, w[2], w[4]);
+    mpz_mul(T4, R[0], T1);
+    mpz_mul(T1, w[2], w[3]);
+    mpz_submul(T1, w[0], w[5]);
+    mpz_addmul(T4, R[1], T1);
+    mpz_mul(T1, w[0], w[4]);
+    mpz_submul(T1, w[1], w[3]);
+    mpz_addmul(T4, R[2], T1);
+    s = mpz_sgn(T4);
+    for (i = 0; i < 6; i++) mpz_clear(w[i]);
+    return s;
+}
+
+/* det[d; e_i; v - u] = d_q (v_p - u_p) - d_p (v_q - u_q), p = i + 1,
+   q = i + 2 (v: d u v, 3 each) */
+static int refT(const double *v, int i)
+{
+    int p = (i + 1) % 3, q = (i + 2) % 3;
+    to_mpz(v, 9);
+    mpz_sub(T2, R[6 + p], R[3 + p]);
+    mpz_mul(T1, R[q], T2);
+    mpz_sub(T2, R[6 + q], R[3 + q]);
+    mpz_submul(T1, R[p], T2);
+    return mpz_sgn(T1);
+}
+
 /* ---- families ---- */
 
 static long errors = 0;
@@ -134,6 +175,65 @@ static void check3(const char *fam, const double *v, long *zeros)
             printf("\n");
         }
         errors++;
+    }
+}
+
+static int finite12(const double *v)
+{
+    int i;
+    for (i = 0; i < 12; i++)
+        if (!(fabs(v[i]) <= DBL_MAX)) return 0;
+    return 1;
+}
+
+/* the ray's edge function and tie determinants on the values v (d o u v),
+   and again with d replaced by fl(4th point - 1st point) of the case: on
+   the lattice families that difference is exact, so E is exactly 0 (the
+   ray in the plane of the edge), and the tie determinants with d = fl(v -
+   u) are exactly 0 too (the edge parallel to d); and with that d scaled
+   down by a random power of two */
+static void checkE(const char *fam, const double *v3, long *zeros)
+{
+    double w[12];
+    int pass, i;
+    for (pass = 0; pass < 3; pass++) {
+        memcpy(w, v3, sizeof w);
+        if (pass >= 1) {
+            /* pass 2: that d scaled by 2^-e, e up to 1000 (E is linear in
+               d: scaled apart from the points, unless it underflows) */
+            double t[3], sc = pass == 2 ? ldexp(1.0, -rint_in(0, 1000)) : 1.0;
+            for (i = 0; i < 3; i++) t[i] = (v3[9 + i] - v3[i]) * sc;
+            memcpy(w + 3, v3, 9 * sizeof(double)); /* o u v = points 1, 2, 3 */
+            memcpy(w, t, sizeof t);
+        }
+        if (!finite12(w)) continue;
+        {
+            int got = rtri__ray_edge(w, w + 3, w + 6, w + 9), want = refE(w);
+            if (want == 0) (*zeros)++;
+            if (got != want) {
+                if (errors < 10) {
+                    printf("  E %s: got %d want %d for", fam, got, want);
+                    for (i = 0; i < 12; i++) printf(" %.17g", w[i]);
+                    printf("\n");
+                }
+                errors++;
+            }
+        }
+        /* tie: d u v from w[0..9), and with d = fl(v - u) on pass 1 */
+        if (pass == 1)
+            for (i = 0; i < 3; i++) w[i] = w[9 + i] - w[6 + i];
+        if (pass >= 1) memmove(w + 3, w + 6, 6 * sizeof(double));
+        if (!finite12(w)) continue;
+        for (i = 0; i < 3; i++) {
+            int got = rtri__ray_tie_det(w, i, w + 3, w + 6), want = refT(w, i);
+            if (got != want) {
+                if (errors < 10)
+                    printf("  tie %s axis %d: got %d want %d for %.17g %.17g %.17g  %.17g %.17g %.17g  "
+                           "%.17g %.17g %.17g\n", fam, i, got, want, w[0], w[1], w[2], w[3], w[4],
+                           w[5], w[6], w[7], w[8]);
+                errors++;
+            }
+        }
     }
 }
 
@@ -204,7 +304,7 @@ int main(int argc, char **argv)
                               "lattice degenerate at 2^900, +-1 ulp",
                               "lattice + a coordinate 2^-500..2^-1000 smaller",
                               "sparse: 0, +-k 2^e1, +-k 2^e2 (k < 8)"};
-        long z2 = 0, z3 = 0, before = errors;
+        long z2 = 0, z3 = 0, zE = 0, before = errors;
         for (i = 0; i < n; i++) {
             double v2[6], v3[12];
             int k;
@@ -291,9 +391,11 @@ int main(int argc, char **argv)
             }
             check2(name[f], v2, &z2);
             check3(name[f], v3, &z3);
+            checkE(name[f], v3, &zE);
         }
-        printf("  %-40s 2d: %ld cases (%ld exactly 0), 3d: %ld cases (%ld exactly 0): %ld errors\n",
-               name[f], n, z2, n, z3, errors - before);
+        printf("  %-40s 2d: %ld cases (%ld exactly 0), 3d: %ld cases (%ld exactly 0), ray edge "
+               "%ld exactly 0: %ld errors\n",
+               name[f], n, z2, n, z3, zE, errors - before);
     }
     /* signed zeros and all-zero input */
     {
@@ -301,6 +403,7 @@ int main(int argc, char **argv)
         long dummy = 0;
         check2("zeros", z, &dummy);
         check3("zeros", z, &dummy);
+        checkE("zeros", z, &dummy);
     }
     for (j = 0; j < 12; j++) mpz_clear(R[j]);
     mpz_clear(T1); mpz_clear(T2); mpz_clear(T3); mpz_clear(T4);

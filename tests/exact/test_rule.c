@@ -8,6 +8,7 @@
    triangle. */
 #include <rtri.h>
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -301,6 +302,206 @@ static void test_mesh_check(void)
     CHECK(rc == 0 && r.closed && r.edges == 0, "empty mesh: rc %d", rc);
 }
 
+/* ---- rtri_bvh_crossings along general directions ----
+   Every ray below passes exactly through an edge or a vertex: the target
+   point X and the direction d are small dyadic numbers, and the origin
+   o = X - 4 d (or o inside, d = X - o) is exact, so the line meets X at
+   t = 4 (t = 1).  All values are floats, so the float BVH sees the same
+   rays (and the same bounds, where they are floats). */
+
+/* crossings of o + t d, tmin < t < tmax, three ways: the loop over
+   rtri__cross_ray_d, the double BVH and the float BVH; they must agree
+   (returns the count, -100 when they do not) */
+static int cross_ray3(const double *v, int nv, const unsigned *t, int nt, const double *o,
+                      const double *d, double tmin, double tmax, int *wind)
+{
+    rtri__xray xr;
+    rtri_bvhd bd;
+    rtri_bvhf bf;
+    float vf[3 * 16];
+    int i, c = 0, w = 0, cd, wd, cf, wf;
+    if (!rtri__xray_setup(&xr, o, d, tmin, tmax)) return -101;
+    for (i = 0; i < nt; i++) {
+        int s = rtri__cross_ray_d(&xr, v + 3 * t[3 * i], v + 3 * t[3 * i + 1], v + 3 * t[3 * i + 2]);
+        c += s != 0;
+        w += s;
+    }
+    for (i = 0; i < 3 * nv; i++) vf[i] = (float)v[i];
+    if (rtri_bvh_build_d(&bd, v, (size_t)nv, 0, t, 0, (size_t)nt, 0) != 0) return -102;
+    if (rtri_bvh_build_f(&bf, vf, (size_t)nv, 0, t, 0, (size_t)nt, 0) != 0) return -103;
+    {
+        rtri_rayd rd = rtri_ray_d(rtri_vec3_d(o[0], o[1], o[2]), rtri_vec3_d(d[0], d[1], d[2]));
+        rtri_rayf rf = rtri_ray_f(rtri_vec3_f((float)o[0], (float)o[1], (float)o[2]),
+                                  rtri_vec3_f((float)d[0], (float)d[1], (float)d[2]));
+        rd.tmin = tmin;
+        rd.tmax = tmax;
+        rf.tmin = (float)tmin;
+        rf.tmax = (float)tmax;
+        cd = rtri_bvh_crossings_d(&bd, &rd, &wd);
+        cf = rtri_bvh_crossings_f(&bf, &rf, &wf);
+    }
+    rtri_bvh_free_d(&bd);
+    rtri_bvh_free_f(&bf);
+    *wind = w;
+    /* bounds that are no floats (one double ulp from 4): the double BVH only */
+    if ((double)(float)tmin != tmin || (double)(float)tmax != tmax) {
+        cf = c;
+        wf = w;
+    }
+    if (cd != c || wd != w || cf != c || wf != w) {
+        printf("  loop %d (w %d), bvh d %d (w %d), bvh f %d (w %d)\n", c, w, cd, wd, cf, wf);
+        return -100;
+    }
+    return c;
+}
+
+/* directions: dominant z, x and y, signs mixed (the perturbation's axes
+   are the two other than the dominant one) */
+static const double gdirs[8][3] = {{1, 2, 3},   {-3, 1, 2},   {2, -1, -5},  {5, 4, 1},
+                                   {-4, 1, -3}, {0.5, -7, 2}, {1, 3, -0.25}, {-2, -2, 1}};
+
+static void test_general_shared_edge(double zero)
+{
+    /* the unit square in z = 0 split along its diagonal (normal +z), and
+       points on the diagonal, on an outer edge, and a corner shared by both */
+    double v[12] = {zero, zero, zero, 1, zero, zero, 1, 1, zero, zero, 1, zero};
+    unsigned t[6] = {0, 1, 2, 0, 2, 3};
+    double X[4][3] = {{0.5, 0.5, zero}, {0.25, 0.25, zero}, {0.75, 0.75, zero}, {1, 1, zero}};
+    int k, q, i, c, w;
+    for (q = 0; q < 8; q++)
+        for (k = 0; k < 4; k++) {
+            double o[3], d[3];
+            int want_w;
+            for (i = 0; i < 3; i++) {
+                d[i] = gdirs[q][i];
+                o[i] = X[k][i] - 4 * d[i];
+            }
+            want_w = d[2] > 0 ? 1 : -1; /* back-facing (d.n > 0): +1 */
+            c = cross_ray3(v, 4, t, 2, o, d, 0, HUGE_VAL, &w);
+            /* the diagonal's points: exactly one of the two triangles */
+            if (k < 3) CHECK(c == 1 && w == want_w, "shared edge dir %d point %d: %d crossings, w %d", q, k, c, w);
+            /* the corner (1, 1) on the square's boundary: at most one */
+            else CHECK(c == 0 || (c == 1 && w == want_w), "corner dir %d: %d crossings, w %d", q, c, w);
+            /* t = 4: before it, not yet; an interval around it (its
+               bounds decided by rtri__plane_t's error bound), yes */
+            c = cross_ray3(v, 4, t, 2, o, d, 0, 3.5, &w);
+            CHECK(c == 0, "tmax 3.5 dir %d point %d: %d", q, k, c);
+            if (k < 3) {
+                c = cross_ray3(v, 4, t, 2, o, d, 3.5, 4.5, &w);
+                CHECK(c == 1, "(3.5, 4.5) dir %d point %d: %d", q, k, c);
+                c = cross_ray3(v, 4, t, 2, o, d, 4.5, HUGE_VAL, &w);
+                CHECK(c == 0, "tmin 4.5 dir %d point %d: %d", q, k, c);
+                /* bounds at t = 4 itself and one ulp either side: t is within
+                   rtri__plane_t's error bound, the exact comparison decides */
+                c = cross_ray3(v, 4, t, 2, o, d, 4, HUGE_VAL, &w);
+                CHECK(c == 0, "tmin 4 dir %d point %d: %d", q, k, c);
+                c = cross_ray3(v, 4, t, 2, o, d, 0, 4, &w);
+                CHECK(c == 0, "tmax 4 dir %d point %d: %d", q, k, c);
+                c = cross_ray3(v, 4, t, 2, o, d, nextafter(4.0, 0.0), nextafter(4.0, 8.0), &w);
+                CHECK(c == 1, "(4-, 4+) dir %d point %d: %d", q, k, c);
+                /* negative bounds, the origin beyond the square: o' = X + 4 d
+                   meets it at t = -4 */
+                {
+                    double o2[3];
+                    for (i = 0; i < 3; i++) o2[i] = X[k][i] + 4 * d[i];
+                    c = cross_ray3(v, 4, t, 2, o2, d, -4, 0, &w);
+                    CHECK(c == 0, "(-4, 0) dir %d point %d: %d", q, k, c);
+                    c = cross_ray3(v, 4, t, 2, o2, d, nextafter(-4.0, -8.0), -3, &w);
+                    CHECK(c == 1 && w == want_w, "(-4-, -3) dir %d point %d: %d", q, k, c);
+                    c = cross_ray3(v, 4, t, 2, o2, d, -HUGE_VAL, nextafter(-4.0, -8.0), &w);
+                    CHECK(c == 0, "(-inf, -4-) dir %d point %d: %d", q, k, c);
+                }
+            }
+            /* the origin on the diagonal itself: t = 0 is not in (0, inf),
+               but is in (-1, inf); the count is then 1 */
+            c = cross_ray3(v, 4, t, 2, X[k], d, 0, HUGE_VAL, &w);
+            CHECK(c == 0, "origin on the edge, dir %d point %d: %d crossings", q, k, c);
+            if (k < 3) {
+                c = cross_ray3(v, 4, t, 2, X[k], d, -1, HUGE_VAL, &w);
+                CHECK(c == 1 && w == want_w, "origin on the edge, tmin -1, dir %d point %d: %d crossings", q, k, c);
+            }
+        }
+    /* a ray in the square's plane, through the diagonal: parallel, never
+       crossed */
+    {
+        double o[3] = {-1, 0, zero}, d[3] = {2, 1, zero};
+        c = cross_ray3(v, 4, t, 2, o, d, 0, HUGE_VAL, &w);
+        CHECK(c == 0 && w == 0, "in the plane: %d crossings", c);
+    }
+}
+
+static void test_general_vertex(void)
+{
+    /* two octahedra |x| + |y| + |z - z0| <= 1 (z0 = 0, 2, outward normals)
+       touching at the vertex (0, 0, 1).  From inside the lower one through
+       that vertex into the upper: the perturbed ray leaves the lower (+1),
+       enters the upper (-1) and leaves it (+1): 3 crossings, winding 1,
+       whichever side of the vertex it passes; with tmax = 1.5 (between the
+       vertex and the upper octahedron's far side at t = 3.67) 2
+       crossings, winding 0 */
+    double v[3 * 12];
+    unsigned t[3 * 16];
+    int s, f, i, c, w, q;
+    for (s = 0; s < 2; s++) {
+        double z0 = 2.0 * s;
+        double pts[6][3] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        for (i = 0; i < 6; i++) {
+            v[18 * s + 3 * i] = pts[i][0];
+            v[18 * s + 3 * i + 1] = pts[i][1];
+            v[18 * s + 3 * i + 2] = pts[i][2] + z0;
+        }
+        for (f = 0; f < 4; f++) {
+            unsigned a = (unsigned)(6 * s + f), b = (unsigned)(6 * s + (f + 1) % 4);
+            /* (a, b, top) has normal outward-up, (b, a, bottom) outward-down */
+            t[24 * s + 6 * f] = a; t[24 * s + 6 * f + 1] = b; t[24 * s + 6 * f + 2] = (unsigned)(6 * s + 4);
+            t[24 * s + 6 * f + 3] = b; t[24 * s + 6 * f + 4] = a; t[24 * s + 6 * f + 5] = (unsigned)(6 * s + 5);
+        }
+    }
+    {
+        /* sanity of the construction: a point inside the lower one, ray
+           along a generic direction through no vertex */
+        double o[3] = {0.125, -0.0625, 0.25}, d[3] = {0.3, 0.1, -0.7};
+        c = cross_ray3(v, 12, t, 16, o, d, 0, HUGE_VAL, &w);
+        CHECK(c == 1 && w == 1, "octahedron, generic ray: %d crossings, winding %d", c, w);
+    }
+    for (q = 0; q < 4; q++) {
+        /* origins inside the lower octahedron; d = vertex - o, |dx| + |dy| <
+           dz, so d points into the upper one */
+        double os[4][3] = {{0.125, -0.0625, 0.25}, {-0.25, 0.125, 0.5}, {0, 0, 0}, {0.0625, 0.0625, -0.5}};
+        double d[3];
+        for (i = 0; i < 3; i++) d[i] = (i == 2 ? 1.0 : 0.0) - os[q][i];
+        c = cross_ray3(v, 12, t, 16, os[q], d, 0, HUGE_VAL, &w);
+        CHECK(c == 3 && w == 1, "through the shared vertex, origin %d: %d crossings, winding %d", q, c, w);
+        c = cross_ray3(v, 12, t, 16, os[q], d, 0, 1.5, &w);
+        CHECK(c == 2 && w == 0, "through the shared vertex to t 1.5, origin %d: %d crossings, winding %d", q, c, w);
+        /* through a vertex of the lower one only (its equator (1, 0, 0)) */
+        for (i = 0; i < 3; i++) d[i] = (i == 0 ? 1.0 : 0.0) - os[q][i];
+        c = cross_ray3(v, 12, t, 16, os[q], d, 0, HUGE_VAL, &w);
+        CHECK(c == 1 && w == 1, "through an equator vertex, origin %d: %d crossings, winding %d", q, c, w);
+    }
+}
+
+static void test_general_fold(double zero)
+{
+    /* a roof: ridge (0,0,1)-(2,0,1), feet (1,-1,0) and (1,1,0); the two
+       triangles share the ridge in opposite directions.  A line through a
+       ridge point with |dz| < |dy| stays above both slopes (z = 1 - |y|
+       near the ridge): it touches the roof only there, so the perturbed
+       line crosses both or neither: count 0 or 2, winding 0 */
+    double v[12] = {zero, zero, 1, 2, zero, 1, 1, -1, zero, 1, 1, zero};
+    unsigned t[6] = {0, 1, 2, 1, 0, 3};
+    double ds[6][3] = {{1, 4, 1}, {0.5, -3, -1}, {-2, 1, 0.5}, {0, 5, -2}, {3, -1, zero}, {-1, 8, 7}};
+    double xs[3] = {1, 0.5, 1.75};
+    int q, k, i, c, w;
+    for (q = 0; q < 6; q++)
+        for (k = 0; k < 3; k++) {
+            double o[3], X[3] = {xs[k], zero, 1};
+            for (i = 0; i < 3; i++) o[i] = X[i] - 4 * ds[q][i];
+            c = cross_ray3(v, 4, t, 2, o, ds[q], 0, HUGE_VAL, &w);
+            CHECK((c == 0 || c == 2) && w == 0, "fold dir %d x %g: %d crossings, winding %d", q, xs[k], c, w);
+        }
+}
+
 int main(void)
 {
     test_shared_edge(0.0);
@@ -311,5 +512,10 @@ int main(void)
     test_degenerate();
     test_box_inside();
     test_mesh_check();
+    test_general_shared_edge(0.0);
+    test_general_shared_edge(-0.0);
+    test_general_vertex();
+    test_general_fold(0.0);
+    test_general_fold(-0.0);
     return rtri_test_summary("test_rule");
 }

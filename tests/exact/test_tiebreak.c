@@ -12,7 +12,9 @@
    - the same with -0.0 in place of every +0.0;
    - rays aimed at the vertices of an icosphere (from inside and outside):
      the batch and the BVH give the scalar loop's closest hit with the flag,
-     and rtri_bvh_crossings the scalar loop's count of all hits; the flag
+     and rtri_bvh_crossings the count of a loop of the exact per-triangle
+     crossing (rtri__cross_ray_d) over all triangles (the BVH's traversal
+     loses none; test_inside checks the count itself against GMP); the flag
      only removes hits, and removes some on these rays. */
 #include <rtri.h>
 
@@ -123,7 +125,7 @@ static void test_mesh(void)
     rtri_batchf set;
     rtri_bvhf bvh;
     unsigned *idx;
-    long compared = 0, ties = 0;
+    long compared = 0, ties = 0, watertight_off = 0;
     if (!rtri_gen_icosphere(&g, 3)) {
         CHECK(0, "icosphere: %s", g.error);
         return;
@@ -177,12 +179,35 @@ static void test_mesh(void)
         CHECK(fv == fs && (!fs || (iv == is && hv.t == hs.t && hv.front == hs.front)),
               "ray %zu: bvh %d (%zu) vs loop %d (%zu)", r, fv, iv, fs, is);
         nc = rtri_bvh_crossings_f(&bvh, &ray, &wc);
-        CHECK(nc == nall && wc == wall, "ray %zu: crossings %d (w %d) vs loop %d (w %d)", r, nc, wc,
-              nall, wall);
+        {
+            rtri__xray xr;
+            double od[3], dd[3];
+            int nex = 0, wex = 0;
+            for (k = 0; k < 3; k++) {
+                od[k] = (double)o[k];
+                dd[k] = (double)d[k];
+            }
+            CHECK(rtri__xray_setup(&xr, od, dd, 0, HUGE_VAL), "xray setup");
+            for (i = 0; i < g.ntris; i++) {
+                double a[3], b[3], c[3];
+                int s;
+                for (k = 0; k < 3; k++) {
+                    a[k] = (double)vf[3 * idx[3 * i] + k];
+                    b[k] = (double)vf[3 * idx[3 * i + 1] + k];
+                    c[k] = (double)vf[3 * idx[3 * i + 2] + k];
+                }
+                s = rtri__cross_ray_d(&xr, a, b, c);
+                nex += s != 0;
+                wex += s;
+            }
+            CHECK(nc == nex && wc == wex, "ray %zu: crossings %d (w %d) vs exact loop %d (w %d)", r,
+                  nc, wc, nex, wex);
+            if (nex != nall) watertight_off++;
+        }
         compared++;
     }
-    printf("icosphere 3: %ld rays aimed at vertices; %ld hits removed by the tie rule\n", compared,
-           ties);
+    printf("icosphere 3: %ld rays aimed at vertices; %ld hits removed by the tie rule; the watertight "
+           "loop's count differs from the exact one on %ld\n", compared, ties, watertight_off);
     CHECK(ties > 0, "no ray met a tie: the test exercises nothing");
     rtri_batch_free_f(&set);
     rtri_bvh_free_f(&bvh);
