@@ -402,17 +402,32 @@
          count).  Neither is an inside in a geometric sense; repair the mesh
          or use a generalized winding number.
      int rtri_bvh_crossings_f(const rtri_bvhf *bvh, const rtri_rayf *ray, int *winding);
-       The number of surface crossings in (tmin, tmax): the watertight test
-       with RTRI_TIE_BREAK on every triangle, all hits; *winding = back-facing
-       (dot(dir, n) > 0) minus front-facing crossings.  RTRI_BVH_EARG for a
-       NULL bvh or ray, a zero, NaN or infinite direction, a non-finite
-       origin, tmin > tmax.  Each point of the rounded (sheared) geometry is
-       counted once: on rays that stay farther than rounding from every edge
-       the count is the exact one (tests/exact); a ray within rounding of a
-       vertex or edge where it grazes the surface can count 2 more or fewer,
-       and (float, rarely) lose a crossing whose plane is too uncertain to
-       place (the watertight test's near-plane miss): for inside/outside use
-       rtri_bvh_inside_*.
+       The number of surface crossings of org + t*dir in (tmin, tmax);
+       *winding = back-facing (dot(dir, n) > 0) minus front-facing
+       crossings.  RTRI_BVH_EARG for a NULL bvh or ray, a zero, NaN or
+       infinite direction, a non-finite origin, tmin > tmax.  Exact, in
+       float and double alike (float converts to double exactly): every
+       sign is decided on the input values by filtered predicates with
+       exact expansion fallbacks, so the count and winding are the exact
+       ones on every ray that passes through no edge and no vertex, at any
+       scale.  A ray exactly through an edge or a vertex follows symbolic
+       perturbation: the origin moves to org + e*e_i + e^2*e_j (e > 0
+       infinitely small, i and j the two axes other than dir's largest
+       component), an exactly zero edge function det[dir; u - org;
+       v - org] of the edge u -> v takes the sign of the perturbed one,
+       which depends only on the edge's endpoints and dir: a point of an
+       edge shared by two consistently oriented triangles is counted once,
+       a vertex once per sheet of its fan, a fold the ray grazes 0 or 2
+       times (winding 0), and a triangle parallel to the ray or of zero
+       area never (the BVH leaves out only triangles of exactly zero
+       area).  The perturbation is sideways only: a crossing exactly at
+       t = tmin or t = tmax is not in (tmin, tmax) (an origin on the
+       surface with tmin = 0: not counted).  The t comparisons are exact
+       too (the sign of t from orient3d; other bounds by rtri__plane_t's
+       error bound, an exact expansion where it cannot decide).  The
+       traversal is the watertight one's (its boxes are conservative for
+       the exact ray); 1.1-1.5x its former instructions per ray
+       (docs/inside.md).
 
    MESH CHECK
      int rtri_mesh_check(const unsigned *idx, size_t istride, size_t ntris,
@@ -435,7 +450,11 @@
        cx, cy) and rtri__orient3d(a, b, c, d), exact signs for all finite
        doubles; rtri__cross_axis_d(p, axis, a, b, c) along axis 0..2 (+x,
        +y, +z) or 3..5 (-x, -y, -z): 0, +1 back-facing, -1 front-facing,
-       RTRI_ON_SURFACE; rtri__cross_bbox_d (its box rejection).
+       RTRI_ON_SURFACE; rtri__cross_bbox_d (its box rejection);
+       rtri__cross_ray_d(xr, a, b, c) for a general ray set up by
+       rtri__xray_setup(xr, org, dir, tmin, tmax): 0, +1 back-facing, -1
+       front-facing, exact with the perturbation above (rtri__ray_edge,
+       rtri__ray_tie_det: its exact signs).
 
    REVISION HISTORY
      0.1.0  Moller-Trumbore, plane, watertight; float and double; GLM;
@@ -1218,6 +1237,24 @@ RTRI__API int rtri__ray_scale(double w[12], const double d[3], const double o[3]
     return rtri__in_range(w, 12, 1e-91, 1e100);
 }
 
+/* 1 when x is exactly parallel to d (or 0): d x x = 0, each component's
+   two products compared as head and tail.  Exact for rtri__ray_scale's
+   values and their exact differences: every factor below 2^336 with its
+   lowest bit at or above 2^(-305 - 52) = 2^-357, so each product is below
+   2^672 with no bit below 2^-714 (or exactly 0). */
+RTRI__API int rtri__parallel_exact(const double d[3], const double x[3])
+{
+    int p;
+    for (p = 0; p < 3; p++) {
+        int q = (p + 1) % 3;
+        double hl, tl, hr, tr;
+        rtri__two_prod(d[p], x[q], &hl, &tl);
+        rtri__two_prod(d[q], x[p], &hr, &tr);
+        if (hl != hr || tl != tr) return 0;
+    }
+    return 1;
+}
+
 /* exact sign of E(u, v) = det[d; u - o; v - o] */
 RTRI__API int rtri__ray_edge_exact(const double d[3], const double o[3], const double u[3],
                                    const double v[3])
@@ -1240,6 +1277,9 @@ RTRI__API int rtri__ray_edge_exact(const double d[3], const double o[3], const d
         if (t != 0.0) exact_diff = 0;
     }
     if (exact_diff) {
+        /* a ray aimed exactly at u or v (d = vertex - o): E = 0 without the
+           expansion */
+        if (rtri__parallel_exact(w, du) || rtri__parallel_exact(w, dv)) return 0;
         /* the common case (a mesh near the origin of the ray): 6 products */
         n = rtri__grow_det3(e, n, 1.0, w, du, dv);
         return rtri__expansion_sign(e, n);
