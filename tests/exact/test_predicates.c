@@ -191,7 +191,8 @@ static int finite12(const double *v)
    the lattice families that difference is exact, so E is exactly 0 (the
    ray in the plane of the edge), and the tie determinants with d = fl(v -
    u) are exactly 0 too (the edge parallel to d); and with that d scaled
-   down by a random power of two */
+   down by a random power of two, and half of those with u = fl(o + d)
+   (the ray aimed at u, exactly where the sum is exact) */
 static void checkE(const char *fam, const double *v3, long *zeros)
 {
     double w[12];
@@ -208,7 +209,16 @@ static void checkE(const char *fam, const double *v3, long *zeros)
         }
         if (!finite12(w)) continue;
         {
-            int got = rtri__ray_edge(w, w + 3, w + 6, w + 9), want = refE(w);
+            int got, want;
+            if (pass == 2 && (rnd() & 1)) {
+                /* u = fl(o + d): where that sum is exact the ray is aimed
+                   exactly at u, E = 0 (the exact parallel check); one ulp
+                   off where it is not */
+                for (i = 0; i < 3; i++) w[6 + i] = w[3 + i] + w[i];
+                if (!finite12(w)) continue;
+            }
+            got = rtri__ray_edge(w, w + 3, w + 6, w + 9);
+            want = refE(w);
             if (want == 0) (*zeros)++;
             if (got != want) {
                 if (errors < 10) {
