@@ -46,7 +46,7 @@ static double perturb(double x, int ulps)
 
 /* ---- the GMP reference ---- */
 
-static mpz_t R[12], T1, T2, T3, T4;
+static mpz_t R[17], T1, T2, T3, T4;
 
 /* R[i] = v[i] * 2^S exactly, S the smallest shift making all integers */
 static void to_mpz(const double *v, int n)
@@ -143,6 +143,48 @@ static int refT(const double *v, int i)
     mpz_sub(T2, R[6 + q], R[3 + q]);
     mpz_submul(T1, R[p], T2);
     return mpz_sgn(T1);
+}
+
+/* v: a b c o d tau 1 (3, 3, 3, 3, 3, 1, 1 values): the facing sign(P),
+   P = d.((b - a) x (c - a)), and sign(t - tau) for t = N / P,
+   N = det[a - o; b - o; c - o]: sign(N 2^S - tau_int P_int) sign(P), every
+   value an integer times 2^-S (the last value, 1, gives 2^S) */
+static int refT_cmp(const double *v, int *facing)
+{
+    mpz_t e1[3], e2[3], q[3], n[3], N, P;
+    int k, s;
+    to_mpz(v, 17);
+    mpz_init(N);
+    mpz_init(P);
+    for (k = 0; k < 3; k++) {
+        mpz_init(e1[k]);
+        mpz_init(e2[k]);
+        mpz_init(q[k]);
+        mpz_init(n[k]);
+        mpz_sub(e1[k], R[3 + k], R[k]);
+        mpz_sub(e2[k], R[6 + k], R[k]);
+        mpz_sub(q[k], R[k], R[9 + k]); /* a - o */
+    }
+    for (k = 0; k < 3; k++) {
+        int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+        mpz_mul(n[k], e1[k1], e2[k2]);
+        mpz_submul(n[k], e1[k2], e2[k1]);
+        mpz_addmul(N, n[k], q[k]);   /* n.(a - o) = det[a - o; b - o; c - o] */
+        mpz_addmul(P, n[k], R[12 + k]);
+    }
+    *facing = mpz_sgn(P);
+    mpz_mul(N, N, R[16]);
+    mpz_submul(N, R[15], P);
+    s = mpz_sgn(N) * *facing;
+    for (k = 0; k < 3; k++) {
+        mpz_clear(e1[k]);
+        mpz_clear(e2[k]);
+        mpz_clear(q[k]);
+        mpz_clear(n[k]);
+    }
+    mpz_clear(N);
+    mpz_clear(P);
+    return s;
 }
 
 /* ---- families ---- */
@@ -293,7 +335,7 @@ int main(int argc, char **argv)
     int f, j;
     const char *env = getenv("RTRI_EXACT_SCALE");
     if (env) scale = atol(env), n = 20000 * scale;
-    for (j = 0; j < 12; j++) mpz_init(R[j]);
+    for (j = 0; j < 17; j++) mpz_init(R[j]);
     mpz_init(T1); mpz_init(T2); mpz_init(T3); mpz_init(T4);
     printf("rtri exact predicates against GMP, %ld cases per family (two-product: %s)\n", n,
 #if defined(FP_FAST_FMA) || defined(__FP_FAST_FMA) || defined(__FMA__) || defined(__ARM_FEATURE_FMA)
@@ -407,6 +449,60 @@ int main(int argc, char **argv)
                "%ld exactly 0: %ld errors\n",
                name[f], n, z2, n, z3, zE, errors - before);
     }
+    /* the crossing's t against a bound (rtri__xray_t_cmp, for tmin and
+       tmax other than 0 and inf): bounds one to three ulps around the
+       rounded t, where rtri__plane_t's error bound cannot decide and the
+       wide expansion does; points scaled by 2^e1, the direction by 2^e2;
+       a third with t exact (an integer construction), the bound at it or
+       up to 3 ulps away */
+    {
+        long nt = n / 4, before = errors, ties = 0, done = 0;
+        for (i = 0; i < nt; i++) {
+            double v[17], t0 = 0, dt = 0, sc = ldexp(1.0, rint_in(-300, 300)), sd = ldexp(1.0, rint_in(-300, 300));
+            rtri__xray xr;
+            int k, want, got, facing;
+            for (k = 0; k < 12; k++) v[k] = sym() * sc;
+            for (k = 12; k < 15; k++) v[k] = sym() * sd;
+            if (i % 3 == 0) {
+                /* o near the plane: t small against |a - o| */
+                double s = unif(), u = unif() * (1 - s);
+                for (k = 0; k < 3; k++)
+                    v[9 + k] = v[k] + s * (v[3 + k] - v[k]) + u * (v[6 + k] - v[k]) + 1e-12 * sc * sym();
+            }
+            if (i % 3 == 1) {
+                /* integer triangle and direction, X = a + s (b - a) + u (c - a)
+                   (s, u multiples of 1/8: exact), o = X - tau d: t = tau
+                   exactly, tau = 4 sc / sd */
+                double s = rint_in(0, 4) / 8.0, u = rint_in(0, 4) / 8.0, tau = 4 * sc / sd;
+                for (k = 0; k < 9; k++) v[k] = rint_in(-1000, 1000) * sc;
+                for (k = 12; k < 15; k++) v[k] = rint_in(-64, 64) * sd;
+                for (k = 0; k < 3; k++)
+                    v[9 + k] = v[k] + s * (v[3 + k] - v[k]) + u * (v[6 + k] - v[k]) - tau * v[12 + k];
+            }
+            if (!rtri__plane_t(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11],
+                               v[12], v[13], v[14], &t0, &dt))
+                continue;
+            v[15] = perturb(i % 3 == 1 ? 4 * sc / sd : t0, rint_in(-3, 3));
+            v[16] = 1.0;
+            if (v[15] == 0.0 || !(fabs(v[15]) <= DBL_MAX)) continue;
+            want = refT_cmp(v, &facing);
+            if (facing == 0) continue;
+            if (!rtri__xray_setup(&xr, v + 9, v + 12, -HUGE_VAL, HUGE_VAL)) continue;
+            got = rtri__xray_t_cmp(&xr, v, v + 3, v + 6, facing, v[15]);
+            done++;
+            if (want == 0) ties++;
+            if (got != want) {
+                if (errors < 10) printf("  t cmp: got %d want %d (bound %.17g, t %.17g)\n", got, want, v[15], t0);
+                errors++;
+            }
+        }
+        printf("  %-40s %ld cases (%ld exactly at the bound): %ld errors\n",
+               "t against a bound within 3 ulps", done, ties, errors - before);
+        if (done < nt / 2) {
+            printf("  FAIL: only %ld of %ld t cases ran\n", done, nt);
+            errors++;
+        }
+    }
     /* signed zeros and all-zero input */
     {
         double z[12] = {0.0, -0.0, 0.0, -0.0, -0.0, 0.0, 0.0, 0.0, -0.0, -0.0, 0.0, 0.0};
@@ -415,7 +511,7 @@ int main(int argc, char **argv)
         check3("zeros", z, &dummy);
         checkE("zeros", z, &dummy);
     }
-    for (j = 0; j < 12; j++) mpz_clear(R[j]);
+    for (j = 0; j < 17; j++) mpz_clear(R[j]);
     mpz_clear(T1); mpz_clear(T2); mpz_clear(T3); mpz_clear(T4);
     printf("%s: %ld errors\n", errors ? "FAIL" : "ok", errors);
     return errors ? 1 : 0;
