@@ -1449,6 +1449,15 @@ RTRI__API int rtri_mesh_check(const unsigned *idx, size_t istride, size_t ntris,
 /* the traversal stack: at most WIDTH - 1 entries pushed per level of a tree
    at most SAH_DEPTH + 30 levels deep */
 #define RTRI__BVH_STACK ((RTRI__BVH_WIDTH - 1) * (RTRI__BVH_SAH_DEPTH + 30) + 1)
+/* the leaf's scalar confirmations, out of the traversal loop: inlined,
+   their three copies of the watertight core crowd the loop's registers */
+#if defined(__GNUC__)
+#define RTRI__BVH_OUTLINE static __attribute__((unused, noinline))
+#elif defined(_MSC_VER)
+#define RTRI__BVH_OUTLINE static __declspec(noinline)
+#else
+#define RTRI__BVH_OUTLINE static
+#endif
 
 /* index of the lowest set bit of a nonzero mask */
 RTRI__API int rtri__bvh_lowest_bit(unsigned mask)
@@ -1522,6 +1531,7 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__BVH_BUILD_SSE2
 #undef RTRI__BVH_SAH_DEPTH
 #undef RTRI__BVH_STACK
+#undef RTRI__BVH_OUTLINE
 #undef RTRI__SIMD_NEON
 #undef RTRI__SSE2
 #undef RTRI__EXACT_FMA
@@ -4174,7 +4184,26 @@ typedef struct RTRI__TYPE(rtri__bvh_ray) {
     size_t near_row[3], far_row[3];
     RTRI__REAL tmin;
     RTRI__REAL org_reach; /* the largest |org| component */
+    /* dir's (kx, ky, kz) components of the watertight frame, in double:
+       the plane test's, set by rtri__bvh_trace_setup */
+    double dk[3];
 } RTRI__TYPE(rtri__bvh_ray);
+
+/* nextafter(x, +inf) for a finite x, on its bits: the next admissible t
+   after a hit (a libm call on the hit path otherwise) */
+RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_next_up)(RTRI__REAL x)
+{
+#if RTRI__DOUBLE
+    uint64_t b;
+#else
+    uint32_t b;
+#endif
+    if (x == 0) return RTRI__REAL_TINY; /* +0 and -0 */
+    memcpy(&b, &x, sizeof b);
+    if (x > 0) b++; else b--; /* away from zero for x > 0, toward it for x < 0 */
+    memcpy(&x, &b, sizeof b);
+    return x;
+}
 
 /* x raised by its possible rounding error in the box tests (see below) */
 /* 2 gamma(3) ~ 6u for the box test's roundings, plus the two roundings of
@@ -4302,16 +4331,17 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node)
    the lane passes).  For a camera 3 mesh radii away from triangles 1/150
    of a radius wide, the batch's 80 u m^2 (m = max |a|,|b|,|c|) was as
    large as the edge functions (docs/bvh.md). */
-RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
-                                               const RTRI__TYPE(rtri__wtray) *r)
+RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                                     const RTRI__TYPE(rtri__wtray) *r, int kx,
+                                                     int ky, int kz)
 {
     const RTRI__REAL gam_ss = RTRI__TO_REAL(13.0 * RTRI__UNIT_ROUNDOFF);
     const RTRI__REAL gam_cs = RTRI__TO_REAL(5.0 * RTRI__UNIT_ROUNDOFF);
     const RTRI__REAL gam_cc = RTRI__TO_REAL(5.0 * RTRI__UNIT_ROUNDOFF * RTRI__UNIT_ROUNDOFF);
     const RTRI__REAL tiny = 16 * RTRI__REAL_TINY;
-    const RTRI__REAL *X0 = leaf->v[r->kx], *Y0 = leaf->v[r->ky], *Z0 = leaf->v[r->kz];
-    const RTRI__REAL *X1 = leaf->v[3 + r->kx], *Y1 = leaf->v[3 + r->ky], *Z1 = leaf->v[3 + r->kz];
-    const RTRI__REAL *X2 = leaf->v[6 + r->kx], *Y2 = leaf->v[6 + r->ky], *Z2 = leaf->v[6 + r->kz];
+    const RTRI__REAL *X0 = leaf->v[kx], *Y0 = leaf->v[ky], *Z0 = leaf->v[kz];
+    const RTRI__REAL *X1 = leaf->v[3 + kx], *Y1 = leaf->v[3 + ky], *Z1 = leaf->v[3 + kz];
+    const RTRI__REAL *X2 = leaf->v[6 + kx], *Y2 = leaf->v[6 + ky], *Z2 = leaf->v[6 + kz];
     const RTRI__REAL ox = r->ox, oy = r->oy, oz = r->oz, sx = r->sx, sy = r->sy;
 #if defined(RTRI__BVH_SIMD)
     /* the loop below, all four lanes per instruction */
@@ -4394,25 +4424,26 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
 #else
 #define RTRI__BVH_PLOAD(p) _mm256_cvtps_pd(_mm_loadu_ps(p))
 #endif
-RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
-                                              const RTRI__TYPE(rtri__wtray) *r,
-                                              const RTRI__TYPE(rtri_ray) *ray)
+RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                                 const RTRI__TYPE(rtri__wtray) *r,
+                                                 const RTRI__TYPE(rtri__bvh_ray) *br, int kx,
+                                                 int ky, int kz)
 {
     const __m256d absmask = _mm256_set1_pd(-0.0);
     const __m256d ox = _mm256_set1_pd(RTRI__TO_DOUBLE(r->ox));
     const __m256d oy = _mm256_set1_pd(RTRI__TO_DOUBLE(r->oy));
     const __m256d oz = _mm256_set1_pd(RTRI__TO_DOUBLE(r->oz));
-    const __m256d dx = _mm256_set1_pd(RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kx)));
-    const __m256d dy = _mm256_set1_pd(RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->ky)));
-    const __m256d dz = _mm256_set1_pd(RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kz)));
-    __m256d p0x = RTRI__BVH_PLOAD(leaf->v[r->kx]), p0y = RTRI__BVH_PLOAD(leaf->v[r->ky]);
-    __m256d p0z = RTRI__BVH_PLOAD(leaf->v[r->kz]);
-    __m256d f1x = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + r->kx]), p0x);
-    __m256d f1y = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + r->ky]), p0y);
-    __m256d f1z = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + r->kz]), p0z);
-    __m256d f2x = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + r->kx]), p0x);
-    __m256d f2y = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + r->ky]), p0y);
-    __m256d f2z = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + r->kz]), p0z);
+    const __m256d dx = _mm256_set1_pd(br->dk[0]);
+    const __m256d dy = _mm256_set1_pd(br->dk[1]);
+    const __m256d dz = _mm256_set1_pd(br->dk[2]);
+    __m256d p0x = RTRI__BVH_PLOAD(leaf->v[kx]), p0y = RTRI__BVH_PLOAD(leaf->v[ky]);
+    __m256d p0z = RTRI__BVH_PLOAD(leaf->v[kz]);
+    __m256d f1x = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + kx]), p0x);
+    __m256d f1y = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + ky]), p0y);
+    __m256d f1z = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + kz]), p0z);
+    __m256d f2x = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + kx]), p0x);
+    __m256d f2y = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + ky]), p0y);
+    __m256d f2z = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[6 + kz]), p0z);
     __m256d qx = _mm256_sub_pd(p0x, ox), qy = _mm256_sub_pd(p0y, oy), qz = _mm256_sub_pd(p0z, oz);
     /* rtri__plane_t, line by line */
     __m256d yz = _mm256_mul_pd(f1y, f2z), zy = _mm256_mul_pd(f1z, f2y);
@@ -4443,7 +4474,7 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_lea
         _mm256_mul_pd(_mm256_div_pd(_mm256_add_pd(dnum, _mm256_mul_pd(at, dden)), _mm256_sub_pd(aden, dden)),
                       _mm256_set1_pd(1.0 + RTRI__GAMMA(2))),
         _mm256_mul_pd(_mm256_set1_pd(RTRI__UNIT_ROUNDOFF_D), at));
-    __m256d before = _mm256_cmp_pd(_mm256_add_pd(t, dt), _mm256_set1_pd(RTRI__TO_DOUBLE(ray->tmin)), _CMP_LE_OQ);
+    __m256d before = _mm256_cmp_pd(_mm256_add_pd(t, dt), _mm256_set1_pd(RTRI__TO_DOUBLE(br->tmin)), _CMP_LE_OQ);
     __m256d drop = _mm256_and_pd(_mm256_cmp_pd(aden, dden, _CMP_GT_OQ), before);
     unsigned mask = ~RTRI__CAST(unsigned, _mm256_movemask_pd(drop)) & 15u;
 #if RTRI__DOUBLE
@@ -4466,22 +4497,55 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_lea
 #undef RTRI__BVH_PLOAD
 #endif
 
+/* The lanes of a leaf's first count that the filters keep, for the
+   watertight frame's axes (kx, ky, kz); one specialization per dominant
+   axis (the same for every leaf a ray meets), so the rows are constant
+   offsets. */
+RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_lanes_k)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                              const RTRI__TYPE(rtri__wtray) *wt,
+                                              const RTRI__TYPE(rtri__bvh_ray) *br, unsigned count,
+                                              int kx, int ky, int kz)
+{
+    unsigned mask = RTRI__FN(rtri__bvh_leaf_filter_k)(leaf, wt, kx, ky, kz) & ((1u << count) - 1u);
+#if defined(RTRI__BVH_SIMD)
+    if (mask) mask &= RTRI__FN(rtri__bvh_leaf_plane)(leaf, wt, br, kx, ky, kz);
+#else
+    (void)br;
+#endif
+    return mask;
+}
+
+/* the filter alone (the mesh queries'), on the frame's axes */
+RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                               const RTRI__TYPE(rtri__wtray) *r)
+{
+    return RTRI__FN(rtri__bvh_leaf_filter_k)(leaf, r, r->kx, r->ky, r->kz);
+}
+
+RTRI__API unsigned RTRI__FN(rtri__bvh_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                         const RTRI__TYPE(rtri__wtray) *wt,
+                                         const RTRI__TYPE(rtri__bvh_ray) *br, unsigned count)
+{
+    switch (wt->kz) {
+    case 0: return RTRI__FN(rtri__bvh_lanes_k)(leaf, wt, br, count, 1, 2, 0);
+    case 1: return RTRI__FN(rtri__bvh_lanes_k)(leaf, wt, br, count, 2, 0, 1);
+    default: return RTRI__FN(rtri__bvh_lanes_k)(leaf, wt, br, count, 0, 1, 2);
+    }
+}
+
 /* The leaf: the lanes the filter keeps, each by the scalar watertight
    test; the closest hit, ties at equal t to the lowest input index (the
    brute-force loop's answer).  Returns 1 when an any-hit query is done. */
-RTRI__API int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint32_t ref,
-                                   const RTRI__TYPE(rtri__wtray) *wt,
-                                   RTRI__TYPE(rtri_ray) *test, unsigned flags,
-                                   RTRI__TYPE(rtri_hit) *best, size_t *besti, int *found)
+/* The scalar watertight test on the lanes of mask; the closest hit, ties at
+   equal t to the lowest input index.  Returns 1 when an any-hit query is
+   done. */
+RTRI__BVH_OUTLINE int RTRI__FN(rtri__bvh_confirm)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                              const size_t *index, unsigned mask,
+                                              const RTRI__TYPE(rtri__wtray) *wt,
+                                              RTRI__TYPE(rtri_ray) *test, unsigned flags,
+                                              RTRI__TYPE(rtri_hit) *best, size_t *besti, int *found)
 {
-    size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count = (ref & 7u) + 1;
-    const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
-    const size_t *index = bvh->index + block * RTRI__BVH_LANES;
-    unsigned mask = RTRI__FN(rtri__bvh_leaf_filter)(leaf, wt) & ((1u << count) - 1u);
     size_t k;
-#if defined(RTRI__BVH_SIMD)
-    if (mask) mask &= RTRI__FN(rtri__bvh_leaf_plane)(leaf, wt, test);
-#endif
     for (k = 0; mask; k++, mask >>= 1) {
         RTRI__TYPE(rtri_hit) h;
         RTRI__TYPE(rtri_vec3) a, b, c;
@@ -4497,9 +4561,25 @@ RTRI__API int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint32_t
         if (flags & RTRI_ANY_HIT) return 1;
         /* the next test admits t equal to the best (for the index tie rule),
            nothing beyond it */
-        test->tmax = RTRI__MATH(nextafter)(h.t, RTRI__REAL_INF);
+        test->tmax = RTRI__FN(rtri__bvh_next_up)(h.t);
     }
     return 0;
+}
+
+/* The leaf: the lanes the filters keep go to the scalar test.  Returns 1
+   when an any-hit query is done. */
+RTRI__KERNEL int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint32_t ref,
+                                      const RTRI__TYPE(rtri__wtray) *wt,
+                                      const RTRI__TYPE(rtri__bvh_ray) *br,
+                                      RTRI__TYPE(rtri_ray) *test, unsigned flags,
+                                      RTRI__TYPE(rtri_hit) *best, size_t *besti, int *found)
+{
+    size_t block = (ref & ~RTRI__BVH_LEAF) >> 3;
+    const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
+    unsigned mask = RTRI__FN(rtri__bvh_lanes)(leaf, wt, br, (ref & 7u) + 1);
+    if (!mask) return 0;
+    return RTRI__FN(rtri__bvh_confirm)(leaf, bvh->index + block * RTRI__BVH_LANES, mask, wt, test,
+                                       flags, best, besti, found);
 }
 
 /* the box tests' view of one axis of the ray direction d; delta: the
@@ -4526,6 +4606,66 @@ RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis,
 RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br,
                                          const RTRI__TYPE(rtri_ray) *ray)
 {
+#if defined(RTRI__BVH_SIMD)
+    /* rtri__bvh_axis for the three axes in one register (a fourth, unused
+       lane divides 1 by 1), and the origin's check and reach there too:
+       the same operations on each lane, so the same bits, but for the sign
+       of a zero reach (a zero delta: the same boxes) */
+    RTRI__REAL inv[4], onear[4], ofar[4];
+    unsigned neg;
+    int a;
+#if RTRI__DOUBLE
+    const __m256d d = _mm256_setr_pd(ray->dir.x, ray->dir.y, ray->dir.z, 1.0);
+    const __m256d o = _mm256_setr_pd(ray->org.x, ray->org.y, ray->org.z, 0.0);
+    const __m256d ao = _mm256_andnot_pd(_mm256_set1_pd(-0.0), o);
+    /* o - o is 0 exactly when o is finite */
+    __m256d m = _mm256_max_pd(ao, _mm256_permute4x64_pd(ao, 0x4E)), w, lo, hi, q, ok;
+    if (_mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(o, o), _mm256_setzero_pd(), _CMP_NEQ_UQ))) return 0;
+    m = _mm256_max_pd(m, _mm256_permute_pd(m, 5));
+    w = _mm256_mul_pd(m, _mm256_set1_pd(RTRI__FN(rtri__bvh_widen)()));
+    lo = _mm256_sub_pd(o, w);
+    hi = _mm256_add_pd(o, w);
+    q = _mm256_div_pd(_mm256_set1_pd(1.0), d);
+    ok = _mm256_or_pd(
+        _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), q), _mm256_set1_pd(RTRI__REAL_MAX), _CMP_LE_OQ),
+        _mm256_cmp_pd(d, _mm256_setzero_pd(), _CMP_EQ_OQ));
+    _mm256_storeu_pd(inv, _mm256_blendv_pd(_mm256_set1_pd(RTRI__MATH(nan)("")), q, ok));
+    /* blendv selects by the sign bit of dir, as copysign does (-0 too) */
+    _mm256_storeu_pd(onear, _mm256_blendv_pd(hi, lo, d));
+    _mm256_storeu_pd(ofar, _mm256_blendv_pd(lo, hi, d));
+    neg = RTRI__CAST(unsigned, _mm256_movemask_pd(d));
+    br->org_reach = _mm256_cvtsd_f64(m);
+#else
+    const __m128 d = _mm_setr_ps(ray->dir.x, ray->dir.y, ray->dir.z, 1.0f);
+    const __m128 o = _mm_setr_ps(ray->org.x, ray->org.y, ray->org.z, 0.0f);
+    const __m128 ao = _mm_andnot_ps(_mm_set1_ps(-0.0f), o);
+    /* o - o is 0 exactly when o is finite */
+    __m128 m = _mm_max_ps(ao, _mm_shuffle_ps(ao, ao, 0x4E)), w, lo, hi, q, ok;
+    if (_mm_movemask_ps(_mm_cmpneq_ps(_mm_sub_ps(o, o), _mm_setzero_ps()))) return 0;
+    m = _mm_max_ps(m, _mm_shuffle_ps(m, m, 0xB1));
+    w = _mm_mul_ps(m, _mm_set1_ps(RTRI__FN(rtri__bvh_widen)()));
+    lo = _mm_sub_ps(o, w);
+    hi = _mm_add_ps(o, w);
+    q = _mm_div_ps(_mm_set1_ps(1.0f), d);
+    ok = _mm_or_ps(_mm_cmp_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), q), _mm_set1_ps(RTRI__REAL_MAX), _CMP_LE_OQ),
+                   _mm_cmp_ps(d, _mm_setzero_ps(), _CMP_EQ_OQ));
+    _mm_storeu_ps(inv, _mm_blendv_ps(_mm_set1_ps(RTRI__MATH(nan)("")), q, ok));
+    /* blendv selects by the sign bit of dir, as copysign does (-0 too) */
+    _mm_storeu_ps(onear, _mm_blendv_ps(hi, lo, d));
+    _mm_storeu_ps(ofar, _mm_blendv_ps(lo, hi, d));
+    neg = RTRI__CAST(unsigned, _mm_movemask_ps(d));
+    br->org_reach = _mm_cvtss_f32(m);
+#endif
+    for (a = 0; a < 3; a++) {
+        size_t bit = (neg >> a) & 1u;
+        br->org[a] = RTRI__FN(rtri__component)(ray->org, a);
+        br->inv[a] = inv[a];
+        br->onear[a] = onear[a];
+        br->ofar[a] = ofar[a];
+        br->near_row[a] = RTRI__CAST(size_t, 2 * a) + bit;
+        br->far_row[a] = RTRI__CAST(size_t, 2 * a + 1) - bit;
+    }
+#else
     RTRI__REAL delta;
     br->org[0] = ray->org.x;
     br->org[1] = ray->org.y;
@@ -4536,50 +4676,6 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br,
         RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br->org[0]), RTRI__FN(rtri__bvh_abs)(br->org[1])),
         RTRI__FN(rtri__bvh_abs)(br->org[2]));
     delta = br->org_reach * RTRI__FN(rtri__bvh_widen)();
-#if defined(RTRI__BVH_SIMD)
-    {
-        /* rtri__bvh_axis for the three axes in one register (a fourth,
-           unused lane divides 1 by 1): the same operations, so the same
-           bits; about 100 instructions fewer a ray (docs/bvh.md) */
-        RTRI__REAL inv[4], onear[4], ofar[4];
-        unsigned neg;
-        int a;
-#if RTRI__DOUBLE
-        const __m256d d = _mm256_setr_pd(ray->dir.x, ray->dir.y, ray->dir.z, 1.0);
-        const __m256d o = _mm256_setr_pd(ray->org.x, ray->org.y, ray->org.z, 0.0);
-        const __m256d w = _mm256_set1_pd(delta), lo = _mm256_sub_pd(o, w), hi = _mm256_add_pd(o, w);
-        __m256d q = _mm256_div_pd(_mm256_set1_pd(1.0), d);
-        __m256d ok = _mm256_or_pd(
-            _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), q), _mm256_set1_pd(RTRI__REAL_MAX), _CMP_LE_OQ),
-            _mm256_cmp_pd(d, _mm256_setzero_pd(), _CMP_EQ_OQ));
-        _mm256_storeu_pd(inv, _mm256_blendv_pd(_mm256_set1_pd(RTRI__MATH(nan)("")), q, ok));
-        /* blendv selects by the sign bit of dir, as copysign does (-0 too) */
-        _mm256_storeu_pd(onear, _mm256_blendv_pd(hi, lo, d));
-        _mm256_storeu_pd(ofar, _mm256_blendv_pd(lo, hi, d));
-        neg = RTRI__CAST(unsigned, _mm256_movemask_pd(d));
-#else
-        const __m128 d = _mm_setr_ps(ray->dir.x, ray->dir.y, ray->dir.z, 1.0f);
-        const __m128 o = _mm_setr_ps(ray->org.x, ray->org.y, ray->org.z, 0.0f);
-        const __m128 w = _mm_set1_ps(delta), lo = _mm_sub_ps(o, w), hi = _mm_add_ps(o, w);
-        __m128 q = _mm_div_ps(_mm_set1_ps(1.0f), d);
-        __m128 ok = _mm_or_ps(_mm_cmp_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), q), _mm_set1_ps(RTRI__REAL_MAX), _CMP_LE_OQ),
-                              _mm_cmp_ps(d, _mm_setzero_ps(), _CMP_EQ_OQ));
-        _mm_storeu_ps(inv, _mm_blendv_ps(_mm_set1_ps(RTRI__MATH(nan)("")), q, ok));
-        /* blendv selects by the sign bit of dir, as copysign does (-0 too) */
-        _mm_storeu_ps(onear, _mm_blendv_ps(hi, lo, d));
-        _mm_storeu_ps(ofar, _mm_blendv_ps(lo, hi, d));
-        neg = RTRI__CAST(unsigned, _mm_movemask_ps(d));
-#endif
-        for (a = 0; a < 3; a++) {
-            size_t bit = (neg >> a) & 1u;
-            br->inv[a] = inv[a];
-            br->onear[a] = onear[a];
-            br->ofar[a] = ofar[a];
-            br->near_row[a] = RTRI__CAST(size_t, 2 * a) + bit;
-            br->far_row[a] = RTRI__CAST(size_t, 2 * a + 1) - bit;
-        }
-    }
-#else
     RTRI__FN(rtri__bvh_axis)(br, 0, ray->dir.x, delta);
     RTRI__FN(rtri__bvh_axis)(br, 1, ray->dir.y, delta);
     RTRI__FN(rtri__bvh_axis)(br, 2, ray->dir.z, delta);
@@ -4606,6 +4702,9 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
     if (!(ray->tmin <= ray->tmax)) return 0; /* also NaN */
     /* NaN or infinite origin: a miss (the direction was checked above) */
     if (!RTRI__FN(rtri__bvh_ray_setup)(&br, ray)) return 0;
+    br.dk[0] = RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, wt.kx));
+    br.dk[1] = RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, wt.ky));
+    br.dk[2] = RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, wt.kz));
     test = *ray;
     best.t = best.u = best.v = 0;
     best.front = 0;
@@ -4626,7 +4725,7 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
             int k, nhit = 0, order[RTRI__BVH_WIDTH];
             const RTRI__TYPE(rtri__bvh_node) *node;
             if (ref & RTRI__BVH_LEAF) {
-                if (RTRI__FN(rtri__bvh_leaf)(bvh, ref, &wt, &test, flags, &best,
+                if (RTRI__FN(rtri__bvh_leaf)(bvh, ref, &wt, &br, &test, flags, &best,
                                              &besti, &found))
                     goto done;
                 if (found) cull = RTRI__FN(rtri__bvh_cull_beyond)(best.t);
