@@ -4702,9 +4702,13 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
     if (!(ray->tmin <= ray->tmax)) return 0; /* also NaN */
     /* NaN or infinite origin: a miss (the direction was checked above) */
     if (!RTRI__FN(rtri__bvh_ray_setup)(&br, ray)) return 0;
-    br.dk[0] = RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, wt.kx));
-    br.dk[1] = RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, wt.ky));
-    br.dk[2] = RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, wt.kz));
+    {
+        /* indexed loads, not the selects of rtri__component */
+        const RTRI__REAL dir[3] = {ray->dir.x, ray->dir.y, ray->dir.z};
+        br.dk[0] = RTRI__TO_DOUBLE(dir[wt.kx]);
+        br.dk[1] = RTRI__TO_DOUBLE(dir[wt.ky]);
+        br.dk[2] = RTRI__TO_DOUBLE(dir[wt.kz]);
+    }
     test = *ray;
     best.t = best.u = best.v = 0;
     best.front = 0;
