@@ -655,6 +655,36 @@ static void check_threads(const mesh *m)
 }
 #endif
 
+/* the closest-hit traversal's next admissible t after a hit
+   (rtri__bvh_next_up, on the bits) is nextafter(t, +inf) for every finite
+   t: zeros, subnormals, negatives, the largest finite value */
+static void check_next_up(void)
+{
+    const real big = sizeof(real) == 4 ? (real)FLT_MAX : (real)DBL_MAX;
+    const real sub = sizeof(real) == 4 ? (real)(FLT_MIN / 8) : (real)(DBL_MIN / 8);
+    real v[16];
+    int n = 0, k, bad = 0;
+    rtri_test_rng g;
+    v[n++] = (real)0.0; v[n++] = (real)-0.0; v[n++] = sub; v[n++] = -sub;
+    v[n++] = (real)1.0; v[n++] = (real)-1.0; v[n++] = big; v[n++] = -big;
+    v[n++] = (real)(sizeof(real) == 4 ? FLT_MIN : DBL_MIN);
+    v[n++] = -(real)(sizeof(real) == 4 ? FLT_MIN : DBL_MIN);
+    for (k = 0; k < n; k++) {
+        real a = P(rtri__bvh_next_up)(v[k]), b = (real)nextafter((double)v[k], HUGE_VAL);
+        if (sizeof(real) == 4) b = (real)nextafterf((float)v[k], HUGE_VALF);
+        bad += !same_bits(a, b);
+    }
+    g.s = 99;
+    for (k = 0; k < 10000; k++) {
+        real x = (real)((rtri_test_uniform(&g) - 0.5) * pow(2.0, (double)(int)(rtri_test_next(&g) % 200) - 100));
+        real a = P(rtri__bvh_next_up)(x), b;
+        if (sizeof(real) == 4) b = (real)nextafterf((float)x, HUGE_VALF);
+        else b = (real)nextafter((double)x, HUGE_VAL);
+        bad += !same_bits(a, b);
+    }
+    CHECK(bad == 0, "rtri__bvh_next_up differs from nextafter on %d values", bad);
+}
+
 int main(void)
 {
     rtri_mesh gm;
@@ -666,6 +696,7 @@ int main(void)
     printf("test_bvh (%s)\n", PRECISION);
     check_small_and_bad_input();
     check_grazing_sliver();
+    check_next_up();
 
     rtri_gen_icosphere(&gm, 3);
     sphere = mesh_from(&gm, "icosphere(3)");
