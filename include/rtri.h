@@ -4419,6 +4419,82 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
    What this saves: a diffuse or shadow ray's origin lies just off the
    triangle it leaves, whose 2D test passes at t < tmin; the scalar test
    went as far as t to reject it (docs/bvh.md). */
+#if !RTRI__DOUBLE
+/* The float BVH's form: the same decision on N = n.q and D = n.dir in the
+   leaf's floats (four lanes of SSE, no conversions, no division), with
+   bounds derived for float.  u = 2^-24, T = the smallest subnormal.
+   f = fl(p - p0) and q = fl(p0 - org) are within u of exact; a product
+   of two is within gamma(3) of exact, or T/2 where it underflows; so
+   |n_k - N_k| <= 5u B_k + 2T, B_k = |fl(f1 f2)| + |fl(f1 f2)| of n_k's
+   two products, and |N_k| <= |n_k| + that.  The three products with q
+   (within u of Q) and two sums add 4.02u |n_k||q_k| + 2T: |num - N| <=
+   sum (9.1u B_k + 2.01T)|q_k| + 2T, and |den - D| <= sum (8.1u B_k +
+   2.01T)|d_k| + 2T (dir exact).  dnum = 12u sum (B_k + 2^-125)|q_k| + 8T
+   covers that with room for its own 7 roundings (12u 2^-125 = 12T),
+   dden likewise.  Then g = fl(num - fl(tmin den)) is within dg of N -
+   tmin D: dnum + |tmin|(dden + u|den|) + 2u|g| + T, with 1 + 8u for its
+   roundings.  |den| > dden gives D den's sign, and g sign(den) < -dg
+   means N / D < tmin: the scalar, which accepts only t_exact > tmin,
+   surely rejects the lane, whatever gcc fuses (fusing drops roundings).
+   An overflow makes a bound inf or a value NaN, and such a lane stays. */
+RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
+                                                 const RTRI__TYPE(rtri__wtray) *r,
+                                                 const RTRI__TYPE(rtri__bvh_ray) *br, int kx,
+                                                 int ky, int kz)
+{
+    const float u = RTRI__TO_REAL(RTRI__UNIT_ROUNDOFF), tiny = RTRI__REAL_TINY;
+    const RTRI__BVH_L vu12 = RTRI__BVH_LSET(12 * u), lift = RTRI__BVH_LSET(RTRI__TO_REAL(ldexp(1.0, -125)));
+    const RTRI__BVH_L t8 = RTRI__BVH_LSET(8 * tiny);
+    const RTRI__BVH_L p0x = RTRI__BVH_LLOAD(leaf->v[kx]), p0y = RTRI__BVH_LLOAD(leaf->v[ky]);
+    const RTRI__BVH_L p0z = RTRI__BVH_LLOAD(leaf->v[kz]);
+    const RTRI__BVH_L f1x = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[3 + kx]), p0x);
+    const RTRI__BVH_L f1y = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[3 + ky]), p0y);
+    const RTRI__BVH_L f1z = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[3 + kz]), p0z);
+    const RTRI__BVH_L f2x = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[6 + kx]), p0x);
+    const RTRI__BVH_L f2y = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[6 + ky]), p0y);
+    const RTRI__BVH_L f2z = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[6 + kz]), p0z);
+    const RTRI__BVH_L qx = RTRI__BVH_LSUB(p0x, RTRI__BVH_LSET(r->ox));
+    const RTRI__BVH_L qy = RTRI__BVH_LSUB(p0y, RTRI__BVH_LSET(r->oy));
+    const RTRI__BVH_L qz = RTRI__BVH_LSUB(p0z, RTRI__BVH_LSET(r->oz));
+    const RTRI__BVH_L dx = RTRI__BVH_LSET(RTRI__TO_REAL(br->dk[0]));
+    const RTRI__BVH_L dy = RTRI__BVH_LSET(RTRI__TO_REAL(br->dk[1]));
+    const RTRI__BVH_L dz = RTRI__BVH_LSET(RTRI__TO_REAL(br->dk[2]));
+    const RTRI__BVH_L yz = RTRI__BVH_LMUL(f1y, f2z), zy = RTRI__BVH_LMUL(f1z, f2y);
+    const RTRI__BVH_L zx = RTRI__BVH_LMUL(f1z, f2x), xz = RTRI__BVH_LMUL(f1x, f2z);
+    const RTRI__BVH_L xy = RTRI__BVH_LMUL(f1x, f2y), yx = RTRI__BVH_LMUL(f1y, f2x);
+    const RTRI__BVH_L nx = RTRI__BVH_LSUB(yz, zy), ny = RTRI__BVH_LSUB(zx, xz), nz = RTRI__BVH_LSUB(xy, yx);
+    /* B_k + 2^-125 */
+    const RTRI__BVH_L bx = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LABS(yz), RTRI__BVH_LABS(zy)), lift);
+    const RTRI__BVH_L by = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LABS(zx), RTRI__BVH_LABS(xz)), lift);
+    const RTRI__BVH_L bz = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LABS(xy), RTRI__BVH_LABS(yx)), lift);
+    const RTRI__BVH_L num = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(nx, qx), RTRI__BVH_LMUL(ny, qy)),
+                                           RTRI__BVH_LMUL(nz, qz));
+    const RTRI__BVH_L den = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(nx, dx), RTRI__BVH_LMUL(ny, dy)),
+                                           RTRI__BVH_LMUL(nz, dz));
+    const RTRI__BVH_L dnum = RTRI__BVH_LADD(
+        RTRI__BVH_LMUL(vu12, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(bx, RTRI__BVH_LABS(qx)),
+                                                           RTRI__BVH_LMUL(by, RTRI__BVH_LABS(qy))),
+                                            RTRI__BVH_LMUL(bz, RTRI__BVH_LABS(qz)))),
+        t8);
+    const RTRI__BVH_L dden = RTRI__BVH_LADD(
+        RTRI__BVH_LMUL(vu12, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(bx, RTRI__BVH_LABS(dx)),
+                                                           RTRI__BVH_LMUL(by, RTRI__BVH_LABS(dy))),
+                                            RTRI__BVH_LMUL(bz, RTRI__BVH_LABS(dz)))),
+        t8);
+    const RTRI__BVH_L tmin = RTRI__BVH_LSET(br->tmin), aden = RTRI__BVH_LABS(den);
+    const RTRI__BVH_L g = RTRI__BVH_LSUB(num, RTRI__BVH_LMUL(tmin, den));
+    const RTRI__BVH_L dg = RTRI__BVH_LADD(
+        RTRI__BVH_LMUL(RTRI__BVH_LADD(RTRI__BVH_LADD(dnum, RTRI__BVH_LMUL(RTRI__BVH_LABS(tmin),
+                                                                          RTRI__BVH_LADD(dden, RTRI__BVH_LMUL(RTRI__BVH_LSET(u), aden)))),
+                                      RTRI__BVH_LMUL(RTRI__BVH_LSET(2 * u), RTRI__BVH_LABS(g))),
+                       RTRI__BVH_LSET(1 + 8 * u)),
+        RTRI__BVH_LSET(tiny));
+    /* g sign(den): den's sign bit flipped into g */
+    const RTRI__BVH_L gs = _mm_xor_ps(g, _mm_and_ps(_mm_set1_ps(-0.0f), den));
+    const RTRI__BVH_M drop = RTRI__BVH_LAND(RTRI__BVH_LGT(aden, dden), RTRI__BVH_LLT(gs, RTRI__BVH_LNEG(dg)));
+    return ~RTRI__CAST(unsigned, RTRI__BVH_LMASK(drop)) & 15u;
+}
+#else
 #if RTRI__DOUBLE
 #define RTRI__BVH_PLOAD(p) _mm256_loadu_pd(p)
 #else
@@ -4495,6 +4571,7 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_
     return mask;
 }
 #undef RTRI__BVH_PLOAD
+#endif /* !RTRI__DOUBLE */
 #endif
 
 /* The lanes of a leaf's first count that the filters keep, for the

@@ -119,9 +119,9 @@ static ray_t make_ray(const double o[3], const double target[3])
 }
 
 /* ray families: which kinds of rays a mesh is tested with */
-enum family { RANDOM, CAMERA, AT_VERTEX, AT_EDGE, AXIS, INSIDE, NFAMILIES };
+enum family { RANDOM, CAMERA, AT_VERTEX, AT_EDGE, AXIS, INSIDE, ON_SURFACE, NFAMILIES };
 static const char *family_name[NFAMILIES] = {"random", "camera", "vertex-aimed", "edge-aimed",
-                                              "axis-aligned", "origin inside"};
+                                              "axis-aligned", "origin inside", "from the surface"};
 
 static ray_t family_ray(const mesh *m, enum family f, size_t i, rtri_test_rng *g)
 {
@@ -171,6 +171,35 @@ static ray_t family_ray(const mesh *m, enum family f, size_t i, rtri_test_rng *g
         o[axis] = c[axis] + (sign ? 2 : -2) * radius;
         d[axis] = (real)(sign ? -1 : 1);
         r = P(rtri_ray)(P(rtri_vec3)((real)o[0], (real)o[1], (real)o[2]), P(rtri_vec3)(d[0], d[1], d[2]));
+        return r;
+    }
+    case ON_SURFACE: {
+        /* a bounce ray: its origin a point of a triangle rounded to the
+           mesh's precision (within rounding of its plane, on either side),
+           any direction, tmin 0 or a small positive or negative one: the
+           leaving triangle's t lies within rounding of tmin, where the
+           leaf's plane test must drop only what the scalar test rejects */
+        size_t tri = (size_t)(rtri_test_next(g) % (m->ntris ? m->ntris : 1));
+        double b0 = uniform(g, 0, 1), b1 = uniform(g, 0, 1 - b0), b2 = 1 - b0 - b1, len = 0;
+        ray_t r;
+        vec3 p, q, w;
+        if (!m->ntris) {
+            on_sphere(g, c, 2 * radius, o);
+            on_sphere(g, c, radius, t);
+            break;
+        }
+        p = vertex(m, m->idx[3 * tri]);
+        q = vertex(m, m->idx[3 * tri + 1]);
+        w = vertex(m, m->idx[3 * tri + 2]);
+        o[0] = b0 * (double)p.x + b1 * (double)q.x + b2 * (double)w.x;
+        o[1] = b0 * (double)p.y + b1 * (double)q.y + b2 * (double)w.y;
+        o[2] = b0 * (double)p.z + b1 * (double)q.z + b2 * (double)w.z;
+        on_sphere(g, o, radius, t);
+        r = make_ray(o, t);
+        for (a = 0; a < 3; a++) len += (t[a] - o[a]) * (t[a] - o[a]);
+        /* tmin: 0, or +-2^-20 of a mesh radius along the ray */
+        if (i % 3 == 1) r.tmin = (real)(ldexp(radius, -20) / sqrt(len));
+        if (i % 3 == 2) r.tmin = (real)(-ldexp(radius, -20) / sqrt(len));
         return r;
     }
     default: /* INSIDE: origin in the bounding box, any direction */
