@@ -4444,6 +4444,11 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_
 {
     const float u = RTRI__TO_REAL(RTRI__UNIT_ROUNDOFF), tiny = RTRI__REAL_TINY;
     const RTRI__BVH_L vu12 = RTRI__BVH_LSET(12 * u), lift = RTRI__BVH_LSET(RTRI__TO_REAL(ldexp(1.0, -125)));
+#if defined(__GNUC__)
+    /* reload the vertices rather than keep the filter's registers live
+       across its branch (they spill: more instructions than the loads) */
+    __asm__("" : "+r"(leaf));
+#endif
     const RTRI__BVH_L t8 = RTRI__BVH_LSET(8 * tiny);
     const RTRI__BVH_L p0x = RTRI__BVH_LLOAD(leaf->v[kx]), p0y = RTRI__BVH_LLOAD(leaf->v[ky]);
     const RTRI__BVH_L p0z = RTRI__BVH_LLOAD(leaf->v[kz]);
