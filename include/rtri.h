@@ -4429,27 +4429,30 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
    two products, and |N_k| <= |n_k| + that.  The three products with q
    (within u of Q) and two sums add 4.02u |n_k||q_k| + 2T: |num - N| <=
    sum (9.1u B_k + 2.01T)|q_k| + 2T, and |den - D| <= sum (8.1u B_k +
-   2.01T)|d_k| + 2T (dir exact).  dnum = 12u sum (B_k + 2^-125)|q_k| + 8T
-   covers that with room for its own 7 roundings (12u 2^-125 = 12T),
-   dden likewise.  Then g = fl(num - fl(tmin den)) is within dg of N -
-   tmin D: dnum + |tmin|(dden + u|den|) + 2u|g| + T, with 1 + 8u for its
-   roundings.  |den| > dden gives D den's sign, and g sign(den) < -dg
-   means N / D < tmin: the scalar, which accepts only t_exact > tmin,
-   surely rejects the lane, whatever gcc fuses (fusing drops roundings).
-   An overflow makes a bound inf or a value NaN, and such a lane stays. */
+   2.01T)|d_k| + 2T (dir exact).  dnum = 12u sum B_k |q_k| + F (sum |q_k|
+   + 1) covers that with room for its own roundings, F = 2^-100 standing
+   for the T terms (and for those roundings' underflow): a normal number
+   however small q is, where subnormal products would cost a microcode
+   assist each.  dden likewise.  Then g = fl(num - fl(tmin den)) is
+   within dg of N - tmin D: dnum + |tmin|(dden + u|den|) + 2u|g| + T,
+   with 1 + 8u for its roundings (and F for T).  |den| > dden gives D
+   den's sign, and g sign(den) < -dg means N / D < tmin: the scalar,
+   which accepts only t_exact > tmin, surely rejects the lane, whatever
+   gcc fuses (fusing drops roundings).  An overflow makes a bound inf or a
+   value NaN, and such a lane stays. */
 RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                  const RTRI__TYPE(rtri__wtray) *r,
                                                  const RTRI__TYPE(rtri__bvh_ray) *br, int kx,
                                                  int ky, int kz)
 {
-    const float u = RTRI__TO_REAL(RTRI__UNIT_ROUNDOFF), tiny = RTRI__REAL_TINY;
-    const RTRI__BVH_L vu12 = RTRI__BVH_LSET(12 * u), lift = RTRI__BVH_LSET(RTRI__TO_REAL(ldexp(1.0, -125)));
+    const float u = RTRI__TO_REAL(RTRI__UNIT_ROUNDOFF);
+    const RTRI__BVH_L vu12 = RTRI__BVH_LSET(12 * u), one = RTRI__BVH_LSET(1.0f);
+    const RTRI__BVH_L absfloor = RTRI__BVH_LSET(RTRI__TO_REAL(ldexp(1.0, -100)));
 #if defined(__GNUC__)
     /* reload the vertices rather than keep the filter's registers live
        across its branch (they spill: more instructions than the loads) */
     __asm__("" : "+r"(leaf));
 #endif
-    const RTRI__BVH_L t8 = RTRI__BVH_LSET(8 * tiny);
     const RTRI__BVH_L p0x = RTRI__BVH_LLOAD(leaf->v[kx]), p0y = RTRI__BVH_LLOAD(leaf->v[ky]);
     const RTRI__BVH_L p0z = RTRI__BVH_LLOAD(leaf->v[kz]);
     const RTRI__BVH_L f1x = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[3 + kx]), p0x);
@@ -4468,24 +4471,23 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_
     const RTRI__BVH_L zx = RTRI__BVH_LMUL(f1z, f2x), xz = RTRI__BVH_LMUL(f1x, f2z);
     const RTRI__BVH_L xy = RTRI__BVH_LMUL(f1x, f2y), yx = RTRI__BVH_LMUL(f1y, f2x);
     const RTRI__BVH_L nx = RTRI__BVH_LSUB(yz, zy), ny = RTRI__BVH_LSUB(zx, xz), nz = RTRI__BVH_LSUB(xy, yx);
-    /* B_k + 2^-125 */
-    const RTRI__BVH_L bx = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LABS(yz), RTRI__BVH_LABS(zy)), lift);
-    const RTRI__BVH_L by = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LABS(zx), RTRI__BVH_LABS(xz)), lift);
-    const RTRI__BVH_L bz = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LABS(xy), RTRI__BVH_LABS(yx)), lift);
+    const RTRI__BVH_L bx = RTRI__BVH_LADD(RTRI__BVH_LABS(yz), RTRI__BVH_LABS(zy));
+    const RTRI__BVH_L by = RTRI__BVH_LADD(RTRI__BVH_LABS(zx), RTRI__BVH_LABS(xz));
+    const RTRI__BVH_L bz = RTRI__BVH_LADD(RTRI__BVH_LABS(xy), RTRI__BVH_LABS(yx));
+    const RTRI__BVH_L aqx = RTRI__BVH_LABS(qx), aqy = RTRI__BVH_LABS(qy), aqz = RTRI__BVH_LABS(qz);
+    const RTRI__BVH_L adx = RTRI__BVH_LABS(dx), ady = RTRI__BVH_LABS(dy), adz = RTRI__BVH_LABS(dz);
     const RTRI__BVH_L num = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(nx, qx), RTRI__BVH_LMUL(ny, qy)),
                                            RTRI__BVH_LMUL(nz, qz));
     const RTRI__BVH_L den = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(nx, dx), RTRI__BVH_LMUL(ny, dy)),
                                            RTRI__BVH_LMUL(nz, dz));
     const RTRI__BVH_L dnum = RTRI__BVH_LADD(
-        RTRI__BVH_LMUL(vu12, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(bx, RTRI__BVH_LABS(qx)),
-                                                           RTRI__BVH_LMUL(by, RTRI__BVH_LABS(qy))),
-                                            RTRI__BVH_LMUL(bz, RTRI__BVH_LABS(qz)))),
-        t8);
+        RTRI__BVH_LMUL(vu12, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(bx, aqx), RTRI__BVH_LMUL(by, aqy)),
+                                            RTRI__BVH_LMUL(bz, aqz))),
+        RTRI__BVH_LMUL(absfloor, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LADD(aqx, aqy), aqz), one)));
     const RTRI__BVH_L dden = RTRI__BVH_LADD(
-        RTRI__BVH_LMUL(vu12, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(bx, RTRI__BVH_LABS(dx)),
-                                                           RTRI__BVH_LMUL(by, RTRI__BVH_LABS(dy))),
-                                            RTRI__BVH_LMUL(bz, RTRI__BVH_LABS(dz)))),
-        t8);
+        RTRI__BVH_LMUL(vu12, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(bx, adx), RTRI__BVH_LMUL(by, ady)),
+                                            RTRI__BVH_LMUL(bz, adz))),
+        RTRI__BVH_LMUL(absfloor, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LADD(adx, ady), adz), one)));
     const RTRI__BVH_L tmin = RTRI__BVH_LSET(br->tmin), aden = RTRI__BVH_LABS(den);
     const RTRI__BVH_L g = RTRI__BVH_LSUB(num, RTRI__BVH_LMUL(tmin, den));
     const RTRI__BVH_L dg = RTRI__BVH_LADD(
@@ -4493,7 +4495,7 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_
                                                                           RTRI__BVH_LADD(dden, RTRI__BVH_LMUL(RTRI__BVH_LSET(u), aden)))),
                                       RTRI__BVH_LMUL(RTRI__BVH_LSET(2 * u), RTRI__BVH_LABS(g))),
                        RTRI__BVH_LSET(1 + 8 * u)),
-        RTRI__BVH_LSET(tiny));
+        absfloor);
     /* g sign(den): den's sign bit flipped into g */
     const RTRI__BVH_L gs = _mm_xor_ps(g, _mm_and_ps(_mm_set1_ps(-0.0f), den));
     const RTRI__BVH_M drop = RTRI__BVH_LAND(RTRI__BVH_LGT(aden, dden), RTRI__BVH_LLT(gs, RTRI__BVH_LNEG(dg)));
