@@ -4820,7 +4820,8 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
                 break;
             }
             node = bvh->nodes + ref;
-            mask = RTRI__FN(rtri__bvh_boxes)(node, &br, found ? cull : ray->tmax, tnear);
+            /* cull is tmax until a hit is found */
+            mask = RTRI__FN(rtri__bvh_boxes)(node, &br, cull, tnear);
             if (!mask) break;
             /* one child entered (the usual case): descend */
             k = rtri__bvh_lowest_bit(mask);
