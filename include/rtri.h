@@ -4588,13 +4588,14 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_
 RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_lanes_k)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                               const RTRI__TYPE(rtri__wtray) *wt,
                                               const RTRI__TYPE(rtri__bvh_ray) *br, unsigned count,
-                                              int kx, int ky, int kz)
+                                              int plane, int kx, int ky, int kz)
 {
     unsigned mask = RTRI__FN(rtri__bvh_leaf_filter_k)(leaf, wt, kx, ky, kz) & ((1u << count) - 1u);
 #if defined(RTRI__BVH_SIMD)
-    if (mask) mask &= RTRI__FN(rtri__bvh_leaf_plane)(leaf, wt, br, kx, ky, kz);
+    if (mask && plane) mask &= RTRI__FN(rtri__bvh_leaf_plane)(leaf, wt, br, kx, ky, kz);
 #else
     (void)br;
+    (void)plane;
 #endif
     return mask;
 }
@@ -4608,12 +4609,13 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_le
 
 RTRI__API unsigned RTRI__FN(rtri__bvh_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                          const RTRI__TYPE(rtri__wtray) *wt,
-                                         const RTRI__TYPE(rtri__bvh_ray) *br, unsigned count)
+                                         const RTRI__TYPE(rtri__bvh_ray) *br, unsigned count,
+                                         int plane)
 {
     switch (wt->kz) {
-    case 0: return RTRI__FN(rtri__bvh_lanes_k)(leaf, wt, br, count, 1, 2, 0);
-    case 1: return RTRI__FN(rtri__bvh_lanes_k)(leaf, wt, br, count, 2, 0, 1);
-    default: return RTRI__FN(rtri__bvh_lanes_k)(leaf, wt, br, count, 0, 1, 2);
+    case 0: return RTRI__FN(rtri__bvh_lanes_k)(leaf, wt, br, count, plane, 1, 2, 0);
+    case 1: return RTRI__FN(rtri__bvh_lanes_k)(leaf, wt, br, count, plane, 2, 0, 1);
+    default: return RTRI__FN(rtri__bvh_lanes_k)(leaf, wt, br, count, plane, 0, 1, 2);
     }
 }
 
@@ -4653,14 +4655,18 @@ RTRI__BVH_OUTLINE int RTRI__FN(rtri__bvh_confirm)(const RTRI__TYPE(rtri__bvh_lea
 /* The leaf: the lanes the filters keep go to the scalar test.  Returns 1
    when an any-hit query is done. */
 RTRI__KERNEL int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint32_t ref,
-                                      const RTRI__TYPE(rtri__wtray) *wt,
+                                      RTRI__REAL tn, const RTRI__TYPE(rtri__wtray) *wt,
                                       const RTRI__TYPE(rtri__bvh_ray) *br,
                                       RTRI__TYPE(rtri_ray) *test, unsigned flags,
                                       RTRI__TYPE(rtri_hit) *best, size_t *besti, int *found)
 {
     size_t block = (ref & ~RTRI__BVH_LEAF) >> 3;
     const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
-    unsigned mask = RTRI__FN(rtri__bvh_lanes)(leaf, wt, br, (ref & 7u) + 1);
+    /* The plane test only where the box was entered at tmin, so holds the
+       origin's end of the ray (a bounce ray's leaving triangle); elsewhere
+       the filter's lanes are nearly all hits, which it cannot drop.
+       Skipping it never changes an answer: the scalar test decides. */
+    unsigned mask = RTRI__FN(rtri__bvh_lanes)(leaf, wt, br, (ref & 7u) + 1, !(tn > br->tmin));
     if (!mask) return 0;
     return RTRI__FN(rtri__bvh_confirm)(leaf, bvh->index + block * RTRI__BVH_LANES, mask, wt, test,
                                        flags, best, besti, found);
@@ -4813,7 +4819,7 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
             int k, nhit = 0, order[RTRI__BVH_WIDTH];
             const RTRI__TYPE(rtri__bvh_node) *node;
             if (ref & RTRI__BVH_LEAF) {
-                if (RTRI__FN(rtri__bvh_leaf)(bvh, ref, &wt, &br, &test, flags, &best,
+                if (RTRI__FN(rtri__bvh_leaf)(bvh, ref, tn, &wt, &br, &test, flags, &best,
                                              &besti, &found))
                     goto done;
                 if (found) cull = RTRI__FN(rtri__bvh_cull_beyond)(best.t);
@@ -4828,6 +4834,7 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
             mask &= mask - 1;
             if (!mask) {
                 ref = node->child[k];
+                tn = tnear[k];
                 continue;
             }
             /* two: the farther onto the stack, descend into the nearer */
@@ -4840,6 +4847,7 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
                     stack_t[sp] = tnear[farther];
                     sp++;
                     ref = node->child[nearer];
+                    tn = tnear[nearer];
                     continue;
                 }
                 order[0] = k;
@@ -4865,6 +4873,7 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
                 sp++;
             }
             ref = node->child[order[0]];
+            tn = tnear[order[0]];
         }
     }
 done:
