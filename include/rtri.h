@@ -4185,7 +4185,7 @@ typedef struct RTRI__TYPE(rtri__bvh_ray) {
     RTRI__REAL tmin;
     RTRI__REAL org_reach; /* the largest |org| component */
     /* dir's (kx, ky, kz) components of the watertight frame, in double:
-       the plane test's, set by rtri__bvh_trace_setup */
+       the plane test's, set by rtri_bvh_intersect */
     double dk[3];
 } RTRI__TYPE(rtri__bvh_ray);
 
@@ -4420,9 +4420,9 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
    triangle it leaves, whose 2D test passes at t < tmin; the scalar test
    went as far as t to reject it (docs/bvh.md). */
 #if !RTRI__DOUBLE
-/* The float BVH's form: the same decision on N = n.q and D = n.dir in the
-   leaf's floats (four lanes of SSE, no conversions, no division), with
-   bounds derived for float.  u = 2^-24, T = the smallest subnormal.
+/* The float BVH's form (the double BVH's follows it): the same decision
+   on N = n.q and D = n.dir in the leaf's floats (four lanes of SSE, no
+   conversions, no division), with bounds derived for float.  u = 2^-24, T = the smallest subnormal.
    f = fl(p - p0) and q = fl(p0 - org) are within u of exact; a product
    of two is within gamma(3) of exact, or T/2 where it underflows; so
    |n_k - N_k| <= 5u B_k + 2T, B_k = |fl(f1 f2)| + |fl(f1 f2)| of n_k's
@@ -4619,12 +4619,9 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *l
     }
 }
 
-/* The leaf: the lanes the filter keeps, each by the scalar watertight
-   test; the closest hit, ties at equal t to the lowest input index (the
-   brute-force loop's answer).  Returns 1 when an any-hit query is done. */
 /* The scalar watertight test on the lanes of mask; the closest hit, ties at
-   equal t to the lowest input index.  Returns 1 when an any-hit query is
-   done. */
+   equal t to the lowest input index (the brute-force loop's answer).
+   Returns 1 when an any-hit query is done. */
 RTRI__BVH_OUTLINE int RTRI__FN(rtri__bvh_confirm)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                               const size_t *index, unsigned mask,
                                               const RTRI__TYPE(rtri__wtray) *wt,
