@@ -897,6 +897,10 @@ RTRI__API int rtri__orient2d(double ax, double ay, double bx, double by,
     /* an overflow makes the bound inf or NaN: both comparisons fail */
     if (det > bound) return 1;
     if (-det > bound) return -1;
+    /* a zero factor in both products (a ray through a vertex or along an
+       axis-aligned edge: a fan's triangles meet this twice each): exactly
+       0, as a difference is 0 iff the coordinates are equal */
+    if (((acx == 0) | (bcy == 0)) & ((acy == 0) | (bcx == 0))) return 0;
     /* an exact zero, common at ties (a ray through a vertex or an edge),
        without the expansion: the four differences exact (two-sum errors
        0), the two products exact as head + tail (no overflow, no
@@ -5027,7 +5031,10 @@ RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const 
     pd[0] = RTRI__TO_DOUBLE(p[0]);
     pd[1] = RTRI__TO_DOUBLE(p[1]);
     pd[2] = RTRI__TO_DOUBLE(p[2]);
-    r = RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, dir[best], 1, winding);
+#ifndef RTRI__TIE_RETRY
+#define RTRI__TIE_RETRY 1
+#endif
+    r = RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, dir[best], RTRI__TIE_RETRY, winding);
     if (r == -2) {
         /* a tie: the nearer of the other two axes, then the last */
         int u = (best + 1) % 3, v = (best + 2) % 3;
