@@ -1466,6 +1466,13 @@ RTRI__API int rtri__bvh_lowest_bit(unsigned mask)
 #endif
 }
 
+/* the bits set in m, 0 <= m < 16 (a table in a constant: no popcount
+   instruction at the x86-64 baseline) */
+RTRI__API int rtri__bvh_count4(unsigned m)
+{
+    return RTRI__CAST(int, (0x4332322132212110ull >> (4 * m)) & 15u);
+}
+
 /* x rounded up to a multiple of 64 (cache lines) */
 RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(size_t, 63); }
 #endif /* RTRI_NO_BVH */
@@ -4769,6 +4776,13 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
 #define RTRI__IN_MIN _mm_min_pd
 #define RTRI__IN_MAX _mm_max_pd
 #define RTRI__IN_MASK _mm_movemask_pd
+#define RTRI__IN_SUB _mm_sub_pd
+#define RTRI__IN_MUL _mm_mul_pd
+#define RTRI__IN_ADD _mm_add_pd
+#define RTRI__IN_OR _mm_or_pd
+#define RTRI__IN_ANDNOT _mm_andnot_pd
+#define RTRI__IN_O2_BOUND RTRI__O2_BOUND
+#define RTRI__IN_TINY RTRI__TINY
 #elif defined(RTRI__SSE2)
 #define RTRI__IN_V __m128
 #define RTRI__IN_STEP 4
@@ -4781,6 +4795,17 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
 #define RTRI__IN_MIN _mm_min_ps
 #define RTRI__IN_MAX _mm_max_ps
 #define RTRI__IN_MASK _mm_movemask_ps
+#define RTRI__IN_SUB _mm_sub_ps
+#define RTRI__IN_MUL _mm_mul_ps
+#define RTRI__IN_ADD _mm_add_ps
+#define RTRI__IN_OR _mm_or_ps
+#define RTRI__IN_ANDNOT _mm_andnot_ps
+/* rtri__orient2d's fast-path bound (4 + 64u)u with float's u = 2^-24
+   (its derivation holds for any precision; exact in float: 2^-22 + 2^-42),
+   and the underflow term: a product of floats below FLT_MIN errs by at
+   most 2^-150, differences and sums of subnormals are exact */
+#define RTRI__IN_O2_BOUND ((4.0f + 64.0f * (FLT_EPSILON * 0.5f)) * (FLT_EPSILON * 0.5f))
+#define RTRI__IN_TINY FLT_MIN
 #endif
 
 /* The ray from p along axis (0..5, as rtri__cross_bbox_d's), set up once
@@ -4866,8 +4891,19 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_nod
     return mask & node->used;
 }
 
-/* The lanes of a leaf block that rtri__cross_bbox_d along the ray keeps
-   (bits 0..3), and (bits 4..7) those of them wholly ahead of p */
+/* A leaf block against the ray, four bit fields of its lanes: bits 0..3
+   the lanes rtri__cross_bbox_d keeps that the exact test
+   (rtri__cross_core_d) must decide, bits 4..7 which of them are wholly
+   ahead of p; bits 8..11 and 12..15 the lanes decided here to be crossed
+   (p strictly inside the triangle's projection, the triangle wholly
+   ahead: rtri__cross_core_d's first case without orient3d), with
+   positive and negative edge functions.  The SIMD path decides them with
+   rtri__edges2d's fast path in the tree's precision, four floats or two
+   doubles a step: a sign it decides is exact (the bound holds in any
+   precision), so every lane it leaves (a sign within rounding of zero:
+   every tie; the triangle not wholly ahead: orient3d) gets the exact
+   test, and the answer is the exact test's.  The scalar build leaves them
+   all. */
 RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                   const RTRI__TYPE(rtri__axis_ray) *r)
 {
@@ -4875,23 +4911,78 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_lea
     unsigned mask = 0, ahead = 0;
     int n;
 #if defined(RTRI__IN_V)
+    unsigned allp = 0, alln = 0, dec = 0, done;
+    const RTRI__IN_V sign = RTRI__IN_SET(-RTRI__CAST(RTRI__REAL, 0));
+    const RTRI__IN_V bound = RTRI__IN_SET(RTRI__IN_O2_BOUND), tiny = RTRI__IN_SET(RTRI__IN_TINY);
     for (n = 0; n < RTRI__BVH_LANES; n += RTRI__IN_STEP) {
         RTRI__IN_V i0 = RTRI__IN_LOAD(leaf->v[i] + n), i1 = RTRI__IN_LOAD(leaf->v[3 + i] + n);
         RTRI__IN_V i2 = RTRI__IN_LOAD(leaf->v[6 + i] + n), j0 = RTRI__IN_LOAD(leaf->v[j] + n);
         RTRI__IN_V j1 = RTRI__IN_LOAD(leaf->v[3 + j] + n), j2 = RTRI__IN_LOAD(leaf->v[6 + j] + n);
-        RTRI__IN_V k0 = RTRI__IN_LOAD(leaf->v[k] + n), k1 = RTRI__IN_LOAD(leaf->v[3 + k] + n);
-        RTRI__IN_V k2 = RTRI__IN_LOAD(leaf->v[6 + k] + n);
-        RTRI__IN_V klo = RTRI__IN_MIN(RTRI__IN_MIN(k0, k1), k2);
-        RTRI__IN_V khi = RTRI__IN_MAX(RTRI__IN_MAX(k0, k1), k2);
+        /* along -e_k the coordinates negated (exact), so both directions
+           compare alike, without a branch on the direction */
+        RTRI__IN_V k0 = RTRI__IN_XOR(RTRI__IN_LOAD(leaf->v[k] + n), r->sk);
+        RTRI__IN_V k1 = RTRI__IN_XOR(RTRI__IN_LOAD(leaf->v[3 + k] + n), r->sk);
+        RTRI__IN_V k2 = RTRI__IN_XOR(RTRI__IN_LOAD(leaf->v[6 + k] + n), r->sk);
         RTRI__IN_V in = RTRI__IN_AND(
             RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(i0, i1), i2), r->vi),
                          RTRI__IN_LE(r->vi, RTRI__IN_MAX(RTRI__IN_MAX(i0, i1), i2))),
             RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(j0, j1), j2), r->vj),
                          RTRI__IN_LE(r->vj, RTRI__IN_MAX(RTRI__IN_MAX(j0, j1), j2))));
-        in = RTRI__IN_AND(in, r->neg ? RTRI__IN_LE(klo, r->vk) : RTRI__IN_LE(r->vk, khi));
+        in = RTRI__IN_AND(in, RTRI__IN_LE(r->vks, RTRI__IN_MAX(RTRI__IN_MAX(k0, k1), k2)));
         mask |= RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
-        ahead |= RTRI__CAST(unsigned, RTRI__IN_MASK(r->neg ? RTRI__IN_LT(khi, r->vk) : RTRI__IN_LT(r->vk, klo))) << n;
+        ahead |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_LT(r->vks, RTRI__IN_MIN(RTRI__IN_MIN(k0, k1), k2))))
+                 << n;
     }
+    /* the edge functions only where a lane is kept (one branch: one per
+       step of two doubles mispredicted) */
+    if (mask)
+    for (n = 0; n < RTRI__BVH_LANES; n += RTRI__IN_STEP) {
+        RTRI__IN_V ai, aj, bi, bj, ci, cj, l0, r0, l1, r1, l2, r2, d0, d1, d2, g0, g1, g2;
+        RTRI__IN_V p0, p1, p2, n0, n1, n2;
+        /* rtri__edges2d's operations, in its order: edges b -> c, c -> a,
+           a -> b; p0: d0 > g0, n0: -d0 > g0 (negation is exact) */
+        ai = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[i] + n), r->vi);
+        aj = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[j] + n), r->vj);
+        bi = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[3 + i] + n), r->vi);
+        bj = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[3 + j] + n), r->vj);
+        ci = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[6 + i] + n), r->vi);
+        cj = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[6 + j] + n), r->vj);
+        l0 = RTRI__IN_MUL(bi, cj);
+        r0 = RTRI__IN_MUL(bj, ci);
+        l1 = RTRI__IN_MUL(ci, aj);
+        r1 = RTRI__IN_MUL(cj, ai);
+        l2 = RTRI__IN_MUL(ai, bj);
+        r2 = RTRI__IN_MUL(aj, bi);
+        d0 = RTRI__IN_SUB(l0, r0);
+        d1 = RTRI__IN_SUB(l1, r1);
+        d2 = RTRI__IN_SUB(l2, r2);
+        g0 = RTRI__IN_ADD(RTRI__IN_MUL(bound, RTRI__IN_ADD(RTRI__IN_ANDNOT(sign, l0), RTRI__IN_ANDNOT(sign, r0))),
+                          tiny);
+        g1 = RTRI__IN_ADD(RTRI__IN_MUL(bound, RTRI__IN_ADD(RTRI__IN_ANDNOT(sign, l1), RTRI__IN_ANDNOT(sign, r1))),
+                          tiny);
+        g2 = RTRI__IN_ADD(RTRI__IN_MUL(bound, RTRI__IN_ADD(RTRI__IN_ANDNOT(sign, l2), RTRI__IN_ANDNOT(sign, r2))),
+                          tiny);
+        p0 = RTRI__IN_LT(g0, d0);
+        p1 = RTRI__IN_LT(g1, d1);
+        p2 = RTRI__IN_LT(g2, d2);
+        n0 = RTRI__IN_LT(d0, RTRI__IN_XOR(g0, sign));
+        n1 = RTRI__IN_LT(d1, RTRI__IN_XOR(g1, sign));
+        n2 = RTRI__IN_LT(d2, RTRI__IN_XOR(g2, sign));
+        allp |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_AND(RTRI__IN_AND(p0, p1), p2))) << n;
+        alln |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_AND(RTRI__IN_AND(n0, n1), n2))) << n;
+        dec |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_AND(RTRI__IN_AND(RTRI__IN_OR(p0, n0), RTRI__IN_OR(p1, n1)),
+                                                              RTRI__IN_OR(p2, n2))))
+               << n;
+    }
+    /* decided: missed (signs decided, not all alike: p strictly outside the
+       projection) or crossed (all alike, wholly ahead); the rest of the kept
+       lanes to the exact test */
+    done = (dec & ~(allp | alln)) | ((allp | alln) & ahead);
+    allp &= mask & ahead;
+    alln &= mask & ahead;
+    mask &= ~done;
+    return mask | (ahead & mask) << RTRI__BVH_LANES | allp << (2 * RTRI__BVH_LANES) |
+           alln << (3 * RTRI__BVH_LANES);
 #else
     const RTRI__REAL pi = r->pi, pj = r->pj, pk = r->pk;
     for (n = 0; n < RTRI__BVH_LANES; n++) {
@@ -4907,9 +4998,10 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_lea
             mask |= 1u << n;
         if (r->neg ? khi < pk : pk < klo) ahead |= 1u << n;
     }
-#endif
     return mask | (ahead & mask) << RTRI__BVH_LANES;
+#endif
 }
+
 
 /* The exact crossings of the ray from p along axis (0..5) through the BVH:
    rtri__cross_core_d on every triangle of every leaf the exact box tests
@@ -4934,9 +5026,14 @@ RTRI__API int RTRI__FN(rtri__bvh_cross_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
             if (ref & RTRI__BVH_LEAF) {
                 size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
                 const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
-                unsigned lanes = RTRI__FN(rtri__bvh_axis_lanes)(leaf, &ray);
-                unsigned ahead = lanes >> RTRI__BVH_LANES;
-                lanes &= (1u << count1) - 1u;
+                unsigned got = RTRI__FN(rtri__bvh_axis_lanes)(leaf, &ray) &
+                               RTRI__CAST(unsigned, (1u << count1) - 1u) * 0x1111u;
+                unsigned lanes = got & 15u, ahead = (got >> 4) & 15u;
+                int up = rtri__bvh_count4((got >> 8) & 15u), down = rtri__bvh_count4(got >> 12);
+                /* the crossings decided in the lane test, without branches
+                   (facing flips along -e_k, as in rtri__cross_core_d) */
+                count += up + down;
+                w += ray.neg ? down - up : up - down;
                 for (j = 0; lanes; j++, lanes >>= 1, ahead >>= 1) {
                     double a[3], b[3], c[3];
                     int r;
@@ -5031,10 +5128,7 @@ RTRI__API int RTRI__FN(rtri_bvh_winding)(const RTRI__TYPE(rtri_bvh) *bvh, const 
     pd[0] = RTRI__TO_DOUBLE(p[0]);
     pd[1] = RTRI__TO_DOUBLE(p[1]);
     pd[2] = RTRI__TO_DOUBLE(p[2]);
-#ifndef RTRI__TIE_RETRY
-#define RTRI__TIE_RETRY 1
-#endif
-    r = RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, dir[best], RTRI__TIE_RETRY, winding);
+    r = RTRI__FN(rtri__bvh_cross_axis)(bvh, p, pd, dir[best], 1, winding);
     if (r == -2) {
         /* a tie: the nearer of the other two axes, then the last */
         int u = (best + 1) % 3, v = (best + 2) % 3;
@@ -5064,6 +5158,13 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__IN_MIN
 #undef RTRI__IN_MAX
 #undef RTRI__IN_MASK
+#undef RTRI__IN_SUB
+#undef RTRI__IN_MUL
+#undef RTRI__IN_ADD
+#undef RTRI__IN_OR
+#undef RTRI__IN_ANDNOT
+#undef RTRI__IN_O2_BOUND
+#undef RTRI__IN_TINY
 #endif
 
 #if defined(RTRI__BVH_SIMD)

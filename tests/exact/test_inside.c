@@ -557,9 +557,10 @@ static long ref_selftest(const ref *R)
 
 /* ---- families ---- */
 
-enum { F_RANDOM, F_VERTEX, F_EDGE, F_NEAR6, F_NEAR8, F_ON, F_GRID, F_COUNT };
+enum { F_RANDOM, F_VERTEX, F_EDGE, F_ULPS, F_NEAR6, F_NEAR8, F_ON, F_GRID, F_COUNT };
 static const char *fam_name[F_COUNT] = {"random in box",   "ray through a vertex",
-                                        "ray through an edge point", "1e-6 diag off the surface",
+                                        "ray through an edge point", "axis ray ulps off an edge",
+                                        "1e-6 diag off the surface",
                                         "1e-8 diag off the surface", "exactly on the surface",
                                         "integer grid"};
 
@@ -622,6 +623,37 @@ static size_t gen_queries(const mesh *m, int fam, size_t n, query *q)
             double s = m->integer ? 0.5 : unif();
             for (k = 0; k < 3; k++) Q->p[k] = a[k] + s * (b[k] - a[k]);
             Q->p[ax] -= r;
+            break;
+        }
+        case F_ULPS: {
+            /* the ray along ax passes a few units in the last place (of
+               float on even i: the query is rounded to float; of double on
+               odd i) beside a point of the edge a-b: edge functions within
+               rounding of zero but not zero, which every fast path (the
+               scalar one, the BVH's SIMD lane test in the tree's precision)
+               must leave to the exact test.  Rounding errs by about u |p - a|
+               |p - b| and the edge function there is about |a - b| times the
+               distance, a few ulps of |p|: comparable where p is near a
+               vertex at the origin (the boxes' corner), so on half the
+               queries s is 2^-1 ... 2^-40 */
+            double s = (i & 2) ? unif() : ldexp(1.0, -(int)rint_in(1, 40));
+            for (k = 0; k < 3; k++) Q->p[k] = a[k] + s * (b[k] - a[k]);
+            Q->p[ax] -= r;
+            for (k = 0; k < 3; k++) {
+                /* (not from 0: a subnormal coordinate, which the general
+                   ray tests may miss, see the manual's contract) */
+                long steps = Q->p[k] == 0 ? 0 : rint_in(-3, 3);
+                if (i & 1) {
+                    for (; steps > 0; steps--) Q->p[k] = nextafter(Q->p[k], HUGE_VAL);
+                    for (; steps < 0; steps++) Q->p[k] = nextafter(Q->p[k], -HUGE_VAL);
+                } else {
+                    float x = (float)Q->p[k];
+                    for (; steps > 0; steps--) x = nextafterf(x, HUGE_VALF);
+                    for (; steps < 0; steps++) x = nextafterf(x, -HUGE_VALF);
+                    Q->p[k] = (double)x;
+                }
+                if ((int)k == ax) Q->p[k] = (i & 1) ? Q->p[k] : (double)(float)Q->p[k];
+            }
             break;
         }
         case F_NEAR6:

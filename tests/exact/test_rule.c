@@ -8,6 +8,7 @@
    triangle. */
 #include <rtri.h>
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -301,8 +302,115 @@ static void test_mesh_check(void)
     CHECK(rc == 0 && r.closed && r.edges == 0, "empty mesh: rc %d", rc);
 }
 
+/* The BVH's leaf lane test (rtri__bvh_axis_lanes_*) decides some lanes
+   itself, with rtri__edges2d's fast path in the tree's precision (SIMD):
+   every lane it calls crossed must be crossed with that sign by the exact
+   per-triangle test, every kept lane it neither calls crossed nor leaves
+   to the exact test must be missed by it, without a tie.  Triangles wholly
+   ahead (the only ones it decides) with p a few units in the last place
+   beside an edge (where rounding decides the computed sign: a fast path
+   without its bound gets about 0.5% of these wrong), near a vertex at the
+   origin on a third of them (s = 2^-1 ... 2^-30), and random ones.  The
+   scalar build leaves every kept lane to the exact test: nothing to check
+   but that. */
+static void lane_point(rtri_test_rng *g, const double *a, const double *b, int i, int j,
+                       double *pi, double *pj, int prec)
+{
+    double s = (rtri_test_next(g) & 1) ? rtri_test_uniform(g)
+                                       : ldexp(1.0, -(int)(1 + rtri_test_next(g) % 30));
+    double q[2];
+    int n;
+    q[0] = a[i] + s * (b[i] - a[i]);
+    q[1] = a[j] + s * (b[j] - a[j]);
+    for (n = 0; n < 2; n++) {
+        int steps = (int)(rtri_test_next(g) % 7) - 3;
+        if (prec == 0) {
+            float x = (float)q[n];
+            for (; steps > 0; steps--) x = nextafterf(x, HUGE_VALF);
+            for (; steps < 0; steps++) x = nextafterf(x, -HUGE_VALF);
+            q[n] = (double)x;
+        } else {
+            for (; steps > 0; steps--) q[n] = nextafter(q[n], HUGE_VAL);
+            for (; steps < 0; steps++) q[n] = nextafter(q[n], -HUGE_VAL);
+        }
+    }
+    *pi = q[0];
+    *pj = q[1];
+}
+
+static void test_lanes(void)
+{
+    rtri_test_rng g = {12345};
+    long decided = 0, left = 0, iter;
+    for (iter = 0; iter < 20000; iter++) {
+        int prec = (int)(iter & 1), axis = (int)(rtri_test_next(&g) % 6), k = axis % 3;
+        int i = (k + 1) % 3, j = (k + 2) % 3, n, c, sgn = axis >= 3 ? -1 : 1;
+        double tri[4][9], p[3];
+        rtri__bvh_leaff lf;
+        rtri__bvh_leafd ld;
+        rtri__axis_rayf rf;
+        rtri__axis_rayd rd;
+        float pf[3];
+        unsigned got;
+        for (n = 0; n < 4; n++) {
+            for (c = 0; c < 9; c++) {
+                double x = 2 * rtri_test_uniform(&g) - 1;
+                if (n < 3 && iter % 3 == 0 && c < 3) x *= 1e-3; /* a vertex near the origin */
+                if (c % 3 == k) x = sgn * (1 + rtri_test_uniform(&g)); /* wholly ahead of p */
+                tri[n][c] = prec == 0 ? (double)(float)x : x;
+            }
+        }
+        /* p beside an edge of lane iter % 4 (edge a -> b, b -> c or c -> a) */
+        n = (int)(iter % 4);
+        c = (int)(rtri_test_next(&g) % 3);
+        lane_point(&g, tri[n] + 3 * c, tri[n] + 3 * ((c + 1) % 3), i, j, &p[i], &p[j], prec);
+        p[k] = 0;
+        for (n = 0; n < 4; n++)
+            for (c = 0; c < 9; c++) {
+                lf.v[c][n] = (float)tri[n][c];
+                ld.v[c][n] = tri[n][c];
+            }
+        pf[0] = (float)p[0];
+        pf[1] = (float)p[1];
+        pf[2] = (float)p[2];
+        if (prec == 0) {
+            rtri__axis_ray_setup_f(&rf, pf, axis);
+            got = rtri__bvh_axis_lanes_f(&lf, &rf);
+        } else {
+            rtri__axis_ray_setup_d(&rd, p, axis);
+            got = rtri__bvh_axis_lanes_d(&ld, &rd);
+        }
+        for (n = 0; n < 4; n++) {
+            int tie = 0, want = rtri__cross_axis_tie_d(p, axis, tri[n], tri[n] + 3, tri[n] + 6, &tie);
+            int kept = rtri__cross_bbox_d(p, axis, tri[n], tri[n] + 3, tri[n] + 6);
+            unsigned bit = 1u << n;
+            int up = (got >> 8) & bit ? 1 : 0, down = (got >> 12) & bit ? 1 : 0, rest = got & bit ? 1 : 0;
+            if (up || down) {
+                decided++;
+                CHECK(!rest && !(up && down) && tie == 0 && want == (up ? sgn : -sgn),
+                      "lane test %s axis %d lane %d: decided %s, exact %d (tie %d)", prec ? "d" : "f", axis,
+                      n, up ? "up" : "down", want, tie);
+            } else if (rest) {
+                left++;
+                CHECK(kept, "lane test %s axis %d lane %d: left a lane the box test drops", prec ? "d" : "f",
+                      axis, n);
+            } else {
+                CHECK(want == 0 && tie == 0, "lane test %s axis %d lane %d: dropped, exact %d (tie %d, kept %d)",
+                      prec ? "d" : "f", axis, n, want, tie, kept);
+            }
+        }
+    }
+    printf("lane test: %ld lanes decided crossed, %ld left to the exact test\n", decided, left);
+#if defined(RTRI_NO_SIMD)
+    CHECK(decided == 0, "the scalar build decided %ld lanes", decided);
+#else
+    CHECK(decided > 1000, "only %ld lanes decided", decided);
+#endif
+}
+
 int main(void)
 {
+    test_lanes();
     test_shared_edge(0.0);
     test_shared_edge(-0.0);
     test_fan();
