@@ -5027,7 +5027,7 @@ RTRI__API int RTRI__FN(rtri__bvh_cross_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
                 size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
                 const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
                 unsigned got = RTRI__FN(rtri__bvh_axis_lanes)(leaf, &ray) &
-                               RTRI__CAST(unsigned, (1u << count1) - 1u) * 0x1111u;
+                               ((1u << count1) - 1u) * 0x1111u;
                 unsigned lanes = got & 15u, ahead = (got >> 4) & 15u;
                 int up = rtri__bvh_count4((got >> 8) & 15u), down = rtri__bvh_count4(got >> 12);
                 /* the crossings decided in the lane test, without branches

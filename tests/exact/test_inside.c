@@ -557,12 +557,13 @@ static long ref_selftest(const ref *R)
 
 /* ---- families ---- */
 
-enum { F_RANDOM, F_VERTEX, F_EDGE, F_ULPS, F_NEAR6, F_NEAR8, F_ON, F_GRID, F_COUNT };
+/* (F_ULPS last: the families before it draw the random numbers they drew
+   before it was added) */
+enum { F_RANDOM, F_VERTEX, F_EDGE, F_NEAR6, F_NEAR8, F_ON, F_GRID, F_ULPS, F_COUNT };
 static const char *fam_name[F_COUNT] = {"random in box",   "ray through a vertex",
-                                        "ray through an edge point", "axis ray ulps off an edge",
-                                        "1e-6 diag off the surface",
+                                        "ray through an edge point", "1e-6 diag off the surface",
                                         "1e-8 diag off the surface", "exactly on the surface",
-                                        "integer grid"};
+                                        "integer grid", "axis ray ulps off an edge"};
 
 typedef struct query {
     double p[3];
