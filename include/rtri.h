@@ -4829,10 +4829,13 @@ RTRI__API void RTRI__FN(rtri__axis_ray_setup)(RTRI__TYPE(rtri__axis_ray) *r, con
 #if defined(RTRI__IN_V)
     const RTRI__REAL zero = 0;
 #endif
-    r->k = axis % 3;
-    r->i = (r->k + 1) % 3;
-    r->j = (r->k + 2) % 3;
+    /* k, i, j from a table: the three remainders by 3 were a tenth of a
+       query's setup */
+    static const unsigned char next[5] = {0, 1, 2, 0, 1};
     r->neg = axis >= 3;
+    r->k = axis - 3 * r->neg;
+    r->i = next[r->k + 1];
+    r->j = next[r->k + 2];
     r->far = 2 * r->k + !r->neg;
     r->pi = p[r->i];
     r->pj = p[r->j];
@@ -4892,18 +4895,18 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_nod
 }
 
 /* A leaf block against the ray, four bit fields of its lanes: bits 0..3
-   the lanes rtri__cross_bbox_d keeps that the exact test
-   (rtri__cross_core_d) must decide, bits 4..7 which of them are wholly
-   ahead of p; bits 8..11 and 12..15 the lanes decided here to be crossed
-   (p strictly inside the triangle's projection, the triangle wholly
-   ahead: rtri__cross_core_d's first case without orient3d), with
-   positive and negative edge functions.  The SIMD path decides them with
+   the lanes the exact test (rtri__cross_axis_tie_d, its box test
+   included) must decide, bits 4..7 which of them are wholly ahead of p;
+   bits 8..11 and 12..15 the lanes decided here to be crossed (p strictly
+   inside the triangle's projection, the triangle wholly ahead:
+   rtri__cross_core_d's first case, without orient3d), with positive and
+   negative edge functions.  The SIMD path decides lanes with
    rtri__edges2d's fast path in the tree's precision, four floats or two
    doubles a step: a sign it decides is exact (the bound holds in any
    precision), so every lane it leaves (a sign within rounding of zero:
    every tie; the triangle not wholly ahead: orient3d) gets the exact
-   test, and the answer is the exact test's.  The scalar build leaves them
-   all. */
+   test, and the answer is the exact test's.  The scalar build decides
+   none: it leaves the lanes rtri__cross_bbox_d keeps. */
 RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                   const RTRI__TYPE(rtri__axis_ray) *r)
 {
@@ -4911,36 +4914,25 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_lea
     unsigned mask = 0, ahead = 0;
     int n;
 #if defined(RTRI__IN_V)
-    unsigned allp = 0, alln = 0, dec = 0, done;
+    unsigned allp = 0, alln = 0, opp = 0, behind = 0, done;
     const RTRI__IN_V sign = RTRI__IN_SET(-RTRI__CAST(RTRI__REAL, 0));
     const RTRI__IN_V bound = RTRI__IN_SET(RTRI__IN_O2_BOUND), tiny = RTRI__IN_SET(RTRI__IN_TINY);
     for (n = 0; n < RTRI__BVH_LANES; n += RTRI__IN_STEP) {
-        RTRI__IN_V i0 = RTRI__IN_LOAD(leaf->v[i] + n), i1 = RTRI__IN_LOAD(leaf->v[3 + i] + n);
-        RTRI__IN_V i2 = RTRI__IN_LOAD(leaf->v[6 + i] + n), j0 = RTRI__IN_LOAD(leaf->v[j] + n);
-        RTRI__IN_V j1 = RTRI__IN_LOAD(leaf->v[3 + j] + n), j2 = RTRI__IN_LOAD(leaf->v[6 + j] + n);
-        /* along -e_k the coordinates negated (exact), so both directions
-           compare alike, without a branch on the direction */
+        RTRI__IN_V ai, aj, bi, bj, ci, cj, l0, r0, l1, r1, l2, r2, d0, d1, d2, g0, g1, g2;
+        RTRI__IN_V p0, p1, p2, n0, n1, n2;
+        /* wholly ahead: along -e_k the coordinates negated (exact), so both
+           directions compare alike, without a branch on the direction */
         RTRI__IN_V k0 = RTRI__IN_XOR(RTRI__IN_LOAD(leaf->v[k] + n), r->sk);
         RTRI__IN_V k1 = RTRI__IN_XOR(RTRI__IN_LOAD(leaf->v[3 + k] + n), r->sk);
         RTRI__IN_V k2 = RTRI__IN_XOR(RTRI__IN_LOAD(leaf->v[6 + k] + n), r->sk);
-        RTRI__IN_V in = RTRI__IN_AND(
-            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(i0, i1), i2), r->vi),
-                         RTRI__IN_LE(r->vi, RTRI__IN_MAX(RTRI__IN_MAX(i0, i1), i2))),
-            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(j0, j1), j2), r->vj),
-                         RTRI__IN_LE(r->vj, RTRI__IN_MAX(RTRI__IN_MAX(j0, j1), j2))));
-        in = RTRI__IN_AND(in, RTRI__IN_LE(r->vks, RTRI__IN_MAX(RTRI__IN_MAX(k0, k1), k2)));
-        mask |= RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
         ahead |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_LT(r->vks, RTRI__IN_MIN(RTRI__IN_MIN(k0, k1), k2))))
                  << n;
-    }
-    /* the edge functions only where a lane is kept (one branch: one per
-       step of two doubles mispredicted) */
-    if (mask)
-    for (n = 0; n < RTRI__BVH_LANES; n += RTRI__IN_STEP) {
-        RTRI__IN_V ai, aj, bi, bj, ci, cj, l0, r0, l1, r1, l2, r2, d0, d1, d2, g0, g1, g2;
-        RTRI__IN_V p0, p1, p2, n0, n1, n2;
+        behind |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_LT(RTRI__IN_MAX(RTRI__IN_MAX(k0, k1), k2), r->vks)))
+                  << n;
         /* rtri__edges2d's operations, in its order: edges b -> c, c -> a,
-           a -> b; p0: d0 > g0, n0: -d0 > g0 (negation is exact) */
+           a -> b; p0: d0 > g0, n0: -d0 > g0 (negation is exact).  No box
+           test: p strictly inside the projection is inside its box, and a
+           lane decided outside is missed wherever its box is */
         ai = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[i] + n), r->vi);
         aj = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[j] + n), r->vj);
         bi = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[3 + i] + n), r->vi);
@@ -4970,17 +4962,20 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_lea
         n2 = RTRI__IN_LT(d2, RTRI__IN_XOR(g2, sign));
         allp |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_AND(RTRI__IN_AND(p0, p1), p2))) << n;
         alln |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_AND(RTRI__IN_AND(n0, n1), n2))) << n;
-        dec |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_AND(RTRI__IN_AND(RTRI__IN_OR(p0, n0), RTRI__IN_OR(p1, n1)),
-                                                              RTRI__IN_OR(p2, n2))))
+        opp |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_AND(RTRI__IN_OR(RTRI__IN_OR(p0, p1), p2),
+                                                              RTRI__IN_OR(RTRI__IN_OR(n0, n1), n2))))
                << n;
     }
-    /* decided: missed (signs decided, not all alike: p strictly outside the
-       projection) or crossed (all alike, wholly ahead); the rest of the kept
-       lanes to the exact test */
-    done = (dec & ~(allp | alln)) | ((allp | alln) & ahead);
-    allp &= mask & ahead;
-    alln &= mask & ahead;
-    mask &= ~done;
+    /* decided: missed (wholly behind p: rtri__cross_bbox_d's test; two
+       signs surely opposite, whatever the third: p outside the closed
+       projection, rtri__cross_core_d's second case, also for a triangle
+       seen edge on, whose projection repeats a vertex) or crossed (all
+       three surely alike, wholly ahead); the rest to the exact test, box
+       test included */
+    done = behind | opp | ((allp | alln) & ahead);
+    mask = ~done & ((1u << RTRI__BVH_LANES) - 1u);
+    allp &= ahead;
+    alln &= ahead;
     return mask | (ahead & mask) << RTRI__BVH_LANES | allp << (2 * RTRI__BVH_LANES) |
            alln << (3 * RTRI__BVH_LANES);
 #else
@@ -5043,8 +5038,7 @@ RTRI__API int RTRI__FN(rtri__bvh_cross_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
                     b[1] = RTRI__TO_DOUBLE(leaf->v[4][j]); b[2] = RTRI__TO_DOUBLE(leaf->v[5][j]);
                     c[0] = RTRI__TO_DOUBLE(leaf->v[6][j]); c[1] = RTRI__TO_DOUBLE(leaf->v[7][j]);
                     c[2] = RTRI__TO_DOUBLE(leaf->v[8][j]);
-                    r = rtri__cross_core_d(pd, ray.i, ray.j, ray.neg, RTRI__CAST(int, ahead & 1u), a, b, c,
-                                           &tie);
+                    r = rtri__cross_axis_tie_d(pd, ray.k + 3 * ray.neg, a, b, c, &tie);
                     if (r == RTRI_ON_SURFACE) return RTRI_ON_SURFACE;
                     /* the ray meets an edge or a vertex: correct by the tie
                        rule, but rays through vertices tend to meet many (a

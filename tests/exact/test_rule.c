@@ -311,8 +311,7 @@ static void test_mesh_check(void)
    beside an edge (where rounding decides the computed sign: a fast path
    without its bound gets about 0.5% of these wrong), near a vertex at the
    origin on a third of them (s = 2^-1 ... 2^-30), and random ones.  The
-   scalar build leaves every kept lane to the exact test: nothing to check
-   but that. */
+   scalar build leaves every lane its box test keeps to the exact test. */
 static void lane_point(rtri_test_rng *g, const double *a, const double *b, int i, int j,
                        double *pi, double *pj, int prec)
 {
@@ -391,9 +390,7 @@ static void test_lanes(void)
                       "lane test %s axis %d lane %d: decided %s, exact %d (tie %d)", prec ? "d" : "f", axis,
                       n, up ? "up" : "down", want, tie);
             } else if (rest) {
-                left++;
-                CHECK(kept, "lane test %s axis %d lane %d: left a lane the box test drops", prec ? "d" : "f",
-                      axis, n);
+                left++; /* the exact test's to decide */
             } else {
                 CHECK(want == 0 && tie == 0, "lane test %s axis %d lane %d: dropped, exact %d (tie %d, kept %d)",
                       prec ? "d" : "f", axis, n, want, tie, kept);
@@ -402,7 +399,7 @@ static void test_lanes(void)
     }
     printf("lane test: %ld lanes decided crossed, %ld left to the exact test\n", decided, left);
 #if defined(RTRI_NO_SIMD)
-    CHECK(decided == 0, "the scalar build decided %ld lanes", decided);
+    CHECK(decided == 0 && left > 0, "the scalar build decided %ld lanes, left %ld", decided, left);
 #else
     CHECK(decided > 1000, "only %ld lanes decided", decided);
 #endif
