@@ -375,7 +375,10 @@
        tend to meet many), and each triangle is decided by exact
        orientation predicates (float vertices convert to double exactly;
        adaptive filters, then expansion arithmetic; a triangle wholly ahead
-       of p along the ray needs no orient3d) with the symbolic perturbation
+       of p along the ray needs no orient3d; on x86-64 a leaf's four
+       triangles first get the edge functions' filter in SIMD, in the
+       tree's precision with that precision's error bound, which settles
+       the surely crossed and surely missed ones) with the symbolic perturbation
        rule above along that axis (the point moved by e, e^2 on the two
        other axes, whichever the ray's direction).  The
        BVH leaves out triangles of exactly zero area (checked exactly):
