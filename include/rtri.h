@@ -375,7 +375,10 @@
        tend to meet many), and each triangle is decided by exact
        orientation predicates (float vertices convert to double exactly;
        adaptive filters, then expansion arithmetic; a triangle wholly ahead
-       of p along the ray needs no orient3d) with the symbolic perturbation
+       of p along the ray needs no orient3d; on x86-64 a leaf's four
+       triangles first get the edge functions' filter in SIMD, in the
+       tree's precision with that precision's error bound, which settles
+       the surely crossed and surely missed ones) with the symbolic perturbation
        rule above along that axis (the point moved by e, e^2 on the two
        other axes, whichever the ray's direction).  The
        BVH leaves out triangles of exactly zero area (checked exactly):
@@ -916,6 +919,10 @@ RTRI__API int rtri__orient2d(double ax, double ay, double bx, double by,
     /* an overflow makes the bound inf or NaN: both comparisons fail */
     if (det > bound) return 1;
     if (-det > bound) return -1;
+    /* a zero factor in both products (a ray through a vertex or along an
+       axis-aligned edge: a fan's triangles meet this twice each): exactly
+       0, as a difference is 0 iff the coordinates are equal */
+    if (((acx == 0) | (bcy == 0)) & ((acy == 0) | (bcx == 0))) return 0;
     /* an exact zero, common at ties (a ray through a vertex or an edge),
        without the expansion: the four differences exact (two-sum errors
        0), the two products exact as head + tail (no overflow, no
@@ -1814,6 +1821,13 @@ RTRI__API int rtri__lowest_bit(unsigned mask)
 #else
 #define RTRI__BVH_OUTLINE static
 #endif
+
+/* the bits set in m, 0 <= m < 16 (a table in a constant: no popcount
+   instruction at the x86-64 baseline) */
+RTRI__API int rtri__bvh_count4(unsigned m)
+{
+    return RTRI__CAST(int, (0x4332322132212110ull >> (4 * m)) & 15u);
+}
 
 /* x rounded up to a multiple of 64 (cache lines) */
 RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(size_t, 63); }
@@ -5350,6 +5364,13 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
 #define RTRI__IN_MIN _mm_min_pd
 #define RTRI__IN_MAX _mm_max_pd
 #define RTRI__IN_MASK _mm_movemask_pd
+#define RTRI__IN_SUB _mm_sub_pd
+#define RTRI__IN_MUL _mm_mul_pd
+#define RTRI__IN_ADD _mm_add_pd
+#define RTRI__IN_OR _mm_or_pd
+#define RTRI__IN_ANDNOT _mm_andnot_pd
+#define RTRI__IN_O2_BOUND RTRI__O2_BOUND
+#define RTRI__IN_TINY RTRI__TINY
 #elif defined(RTRI__SSE2)
 #define RTRI__IN_V __m128
 #define RTRI__IN_STEP 4
@@ -5362,6 +5383,17 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
 #define RTRI__IN_MIN _mm_min_ps
 #define RTRI__IN_MAX _mm_max_ps
 #define RTRI__IN_MASK _mm_movemask_ps
+#define RTRI__IN_SUB _mm_sub_ps
+#define RTRI__IN_MUL _mm_mul_ps
+#define RTRI__IN_ADD _mm_add_ps
+#define RTRI__IN_OR _mm_or_ps
+#define RTRI__IN_ANDNOT _mm_andnot_ps
+/* rtri__orient2d's fast-path bound (4 + 64u)u with float's u = 2^-24
+   (its derivation holds for any precision; exact in float: 2^-22 + 2^-42),
+   and the underflow term: a product of floats below FLT_MIN errs by at
+   most 2^-150, differences and sums of subnormals are exact */
+#define RTRI__IN_O2_BOUND ((4.0f + 64.0f * (FLT_EPSILON * 0.5f)) * (FLT_EPSILON * 0.5f))
+#define RTRI__IN_TINY FLT_MIN
 #endif
 
 /* The ray from p along axis (0..5, as rtri__cross_bbox_d's), set up once
@@ -5385,10 +5417,13 @@ RTRI__API void RTRI__FN(rtri__axis_ray_setup)(RTRI__TYPE(rtri__axis_ray) *r, con
 #if defined(RTRI__IN_V)
     const RTRI__REAL zero = 0;
 #endif
-    r->k = axis % 3;
-    r->i = (r->k + 1) % 3;
-    r->j = (r->k + 2) % 3;
+    /* k, i, j from a table: the three remainders by 3 were a tenth of a
+       query's setup */
+    static const unsigned char next[5] = {0, 1, 2, 0, 1};
     r->neg = axis >= 3;
+    r->k = axis - 3 * r->neg;
+    r->i = next[r->k + 1];
+    r->j = next[r->k + 2];
     r->far = 2 * r->k + !r->neg;
     r->pi = p[r->i];
     r->pj = p[r->j];
@@ -5447,8 +5482,19 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_nod
     return mask & node->used;
 }
 
-/* The lanes of a leaf block that rtri__cross_bbox_d along the ray keeps
-   (bits 0..3), and (bits 4..7) those of them wholly ahead of p */
+/* A leaf block against the ray, four bit fields of its lanes: bits 0..3
+   the lanes the exact test (rtri__cross_axis_tie_d, its box test
+   included) must decide, bits 4..7 which of them are wholly ahead of p;
+   bits 8..11 and 12..15 the lanes decided here to be crossed (p strictly
+   inside the triangle's projection, the triangle wholly ahead:
+   rtri__cross_core_d's first case, without orient3d), with positive and
+   negative edge functions.  The SIMD path decides lanes with
+   rtri__edges2d's fast path in the tree's precision, four floats or two
+   doubles a step: a sign it decides is exact (the bound holds in any
+   precision), so every lane it leaves (a sign within rounding of zero:
+   every tie; the triangle not wholly ahead: orient3d) gets the exact
+   test, and the answer is the exact test's.  The scalar build decides
+   none: it leaves the lanes rtri__cross_bbox_d keeps. */
 RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                   const RTRI__TYPE(rtri__axis_ray) *r)
 {
@@ -5456,23 +5502,70 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_lea
     unsigned mask = 0, ahead = 0;
     int n;
 #if defined(RTRI__IN_V)
+    unsigned allp = 0, alln = 0, opp = 0, behind = 0, done;
+    const RTRI__IN_V sign = RTRI__IN_SET(-RTRI__CAST(RTRI__REAL, 0));
+    const RTRI__IN_V bound = RTRI__IN_SET(RTRI__IN_O2_BOUND), tiny = RTRI__IN_SET(RTRI__IN_TINY);
     for (n = 0; n < RTRI__BVH_LANES; n += RTRI__IN_STEP) {
-        RTRI__IN_V i0 = RTRI__IN_LOAD(leaf->v[i] + n), i1 = RTRI__IN_LOAD(leaf->v[3 + i] + n);
-        RTRI__IN_V i2 = RTRI__IN_LOAD(leaf->v[6 + i] + n), j0 = RTRI__IN_LOAD(leaf->v[j] + n);
-        RTRI__IN_V j1 = RTRI__IN_LOAD(leaf->v[3 + j] + n), j2 = RTRI__IN_LOAD(leaf->v[6 + j] + n);
-        RTRI__IN_V k0 = RTRI__IN_LOAD(leaf->v[k] + n), k1 = RTRI__IN_LOAD(leaf->v[3 + k] + n);
-        RTRI__IN_V k2 = RTRI__IN_LOAD(leaf->v[6 + k] + n);
-        RTRI__IN_V klo = RTRI__IN_MIN(RTRI__IN_MIN(k0, k1), k2);
-        RTRI__IN_V khi = RTRI__IN_MAX(RTRI__IN_MAX(k0, k1), k2);
-        RTRI__IN_V in = RTRI__IN_AND(
-            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(i0, i1), i2), r->vi),
-                         RTRI__IN_LE(r->vi, RTRI__IN_MAX(RTRI__IN_MAX(i0, i1), i2))),
-            RTRI__IN_AND(RTRI__IN_LE(RTRI__IN_MIN(RTRI__IN_MIN(j0, j1), j2), r->vj),
-                         RTRI__IN_LE(r->vj, RTRI__IN_MAX(RTRI__IN_MAX(j0, j1), j2))));
-        in = RTRI__IN_AND(in, r->neg ? RTRI__IN_LE(klo, r->vk) : RTRI__IN_LE(r->vk, khi));
-        mask |= RTRI__CAST(unsigned, RTRI__IN_MASK(in)) << n;
-        ahead |= RTRI__CAST(unsigned, RTRI__IN_MASK(r->neg ? RTRI__IN_LT(khi, r->vk) : RTRI__IN_LT(r->vk, klo))) << n;
+        RTRI__IN_V ai, aj, bi, bj, ci, cj, l0, r0, l1, r1, l2, r2, d0, d1, d2, g0, g1, g2;
+        RTRI__IN_V p0, p1, p2, n0, n1, n2;
+        /* wholly ahead: along -e_k the coordinates negated (exact), so both
+           directions compare alike, without a branch on the direction */
+        RTRI__IN_V k0 = RTRI__IN_XOR(RTRI__IN_LOAD(leaf->v[k] + n), r->sk);
+        RTRI__IN_V k1 = RTRI__IN_XOR(RTRI__IN_LOAD(leaf->v[3 + k] + n), r->sk);
+        RTRI__IN_V k2 = RTRI__IN_XOR(RTRI__IN_LOAD(leaf->v[6 + k] + n), r->sk);
+        ahead |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_LT(r->vks, RTRI__IN_MIN(RTRI__IN_MIN(k0, k1), k2))))
+                 << n;
+        behind |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_LT(RTRI__IN_MAX(RTRI__IN_MAX(k0, k1), k2), r->vks)))
+                  << n;
+        /* rtri__edges2d's operations, in its order: edges b -> c, c -> a,
+           a -> b; p0: d0 > g0, n0: -d0 > g0 (negation is exact).  No box
+           test: p strictly inside the projection is inside its box, and a
+           lane decided outside is missed wherever its box is */
+        ai = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[i] + n), r->vi);
+        aj = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[j] + n), r->vj);
+        bi = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[3 + i] + n), r->vi);
+        bj = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[3 + j] + n), r->vj);
+        ci = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[6 + i] + n), r->vi);
+        cj = RTRI__IN_SUB(RTRI__IN_LOAD(leaf->v[6 + j] + n), r->vj);
+        l0 = RTRI__IN_MUL(bi, cj);
+        r0 = RTRI__IN_MUL(bj, ci);
+        l1 = RTRI__IN_MUL(ci, aj);
+        r1 = RTRI__IN_MUL(cj, ai);
+        l2 = RTRI__IN_MUL(ai, bj);
+        r2 = RTRI__IN_MUL(aj, bi);
+        d0 = RTRI__IN_SUB(l0, r0);
+        d1 = RTRI__IN_SUB(l1, r1);
+        d2 = RTRI__IN_SUB(l2, r2);
+        g0 = RTRI__IN_ADD(RTRI__IN_MUL(bound, RTRI__IN_ADD(RTRI__IN_ANDNOT(sign, l0), RTRI__IN_ANDNOT(sign, r0))),
+                          tiny);
+        g1 = RTRI__IN_ADD(RTRI__IN_MUL(bound, RTRI__IN_ADD(RTRI__IN_ANDNOT(sign, l1), RTRI__IN_ANDNOT(sign, r1))),
+                          tiny);
+        g2 = RTRI__IN_ADD(RTRI__IN_MUL(bound, RTRI__IN_ADD(RTRI__IN_ANDNOT(sign, l2), RTRI__IN_ANDNOT(sign, r2))),
+                          tiny);
+        p0 = RTRI__IN_LT(g0, d0);
+        p1 = RTRI__IN_LT(g1, d1);
+        p2 = RTRI__IN_LT(g2, d2);
+        n0 = RTRI__IN_LT(d0, RTRI__IN_XOR(g0, sign));
+        n1 = RTRI__IN_LT(d1, RTRI__IN_XOR(g1, sign));
+        n2 = RTRI__IN_LT(d2, RTRI__IN_XOR(g2, sign));
+        allp |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_AND(RTRI__IN_AND(p0, p1), p2))) << n;
+        alln |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_AND(RTRI__IN_AND(n0, n1), n2))) << n;
+        opp |= RTRI__CAST(unsigned, RTRI__IN_MASK(RTRI__IN_AND(RTRI__IN_OR(RTRI__IN_OR(p0, p1), p2),
+                                                              RTRI__IN_OR(RTRI__IN_OR(n0, n1), n2))))
+               << n;
     }
+    /* decided: missed (wholly behind p: rtri__cross_bbox_d's test; two
+       signs surely opposite, whatever the third: p outside the closed
+       projection, rtri__cross_core_d's second case, also for a triangle
+       seen edge on, whose projection repeats a vertex) or crossed (all
+       three surely alike, wholly ahead); the rest to the exact test, box
+       test included */
+    done = behind | opp | ((allp | alln) & ahead);
+    mask = ~done & ((1u << RTRI__BVH_LANES) - 1u);
+    allp &= ahead;
+    alln &= ahead;
+    return mask | (ahead & mask) << RTRI__BVH_LANES | allp << (2 * RTRI__BVH_LANES) |
+           alln << (3 * RTRI__BVH_LANES);
 #else
     const RTRI__REAL pi = r->pi, pj = r->pj, pk = r->pk;
     for (n = 0; n < RTRI__BVH_LANES; n++) {
@@ -5488,9 +5581,10 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_lanes)(const RTRI__TYPE(rtri__bvh_lea
             mask |= 1u << n;
         if (r->neg ? khi < pk : pk < klo) ahead |= 1u << n;
     }
-#endif
     return mask | (ahead & mask) << RTRI__BVH_LANES;
+#endif
 }
+
 
 /* The exact crossings of the ray from p along axis (0..5) through the BVH:
    rtri__cross_core_d on every triangle of every leaf the exact box tests
@@ -5515,9 +5609,14 @@ RTRI__API int RTRI__FN(rtri__bvh_cross_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
             if (ref & RTRI__BVH_LEAF) {
                 size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
                 const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
-                unsigned lanes = RTRI__FN(rtri__bvh_axis_lanes)(leaf, &ray);
-                unsigned ahead = lanes >> RTRI__BVH_LANES;
-                lanes &= (1u << count1) - 1u;
+                unsigned got = RTRI__FN(rtri__bvh_axis_lanes)(leaf, &ray) &
+                               ((1u << count1) - 1u) * 0x1111u;
+                unsigned lanes = got & 15u, ahead = (got >> 4) & 15u;
+                int up = rtri__bvh_count4((got >> 8) & 15u), down = rtri__bvh_count4(got >> 12);
+                /* the crossings decided in the lane test, without branches
+                   (facing flips along -e_k, as in rtri__cross_core_d) */
+                count += up + down;
+                w += ray.neg ? down - up : up - down;
                 for (j = 0; lanes; j++, lanes >>= 1, ahead >>= 1) {
                     double a[3], b[3], c[3];
                     int r;
@@ -5527,8 +5626,7 @@ RTRI__API int RTRI__FN(rtri__bvh_cross_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
                     b[1] = RTRI__TO_DOUBLE(leaf->v[4][j]); b[2] = RTRI__TO_DOUBLE(leaf->v[5][j]);
                     c[0] = RTRI__TO_DOUBLE(leaf->v[6][j]); c[1] = RTRI__TO_DOUBLE(leaf->v[7][j]);
                     c[2] = RTRI__TO_DOUBLE(leaf->v[8][j]);
-                    r = rtri__cross_core_d(pd, ray.i, ray.j, ray.neg, RTRI__CAST(int, ahead & 1u), a, b, c,
-                                           &tie);
+                    r = rtri__cross_axis_tie_d(pd, ray.k + 3 * ray.neg, a, b, c, &tie);
                     if (r == RTRI_ON_SURFACE) return RTRI_ON_SURFACE;
                     /* the ray meets an edge or a vertex: correct by the tie
                        rule, but rays through vertices tend to meet many (a
@@ -5642,6 +5740,13 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__IN_MIN
 #undef RTRI__IN_MAX
 #undef RTRI__IN_MASK
+#undef RTRI__IN_SUB
+#undef RTRI__IN_MUL
+#undef RTRI__IN_ADD
+#undef RTRI__IN_OR
+#undef RTRI__IN_ANDNOT
+#undef RTRI__IN_O2_BOUND
+#undef RTRI__IN_TINY
 #endif
 
 #if defined(RTRI__BVH_SIMD)

@@ -559,11 +559,13 @@ static long ref_selftest(const ref *R)
 
 /* ---- families ---- */
 
-enum { F_RANDOM, F_VERTEX, F_EDGE, F_NEAR6, F_NEAR8, F_ON, F_GRID, F_COUNT };
+/* (F_ULPS last: the families before it draw the random numbers they drew
+   before it was added) */
+enum { F_RANDOM, F_VERTEX, F_EDGE, F_NEAR6, F_NEAR8, F_ON, F_GRID, F_ULPS, F_COUNT };
 static const char *fam_name[F_COUNT] = {"random in box",   "ray through a vertex",
                                         "ray through an edge point", "1e-6 diag off the surface",
                                         "1e-8 diag off the surface", "exactly on the surface",
-                                        "integer grid"};
+                                        "integer grid", "axis ray ulps off an edge"};
 
 typedef struct query {
     double p[3];
@@ -626,6 +628,37 @@ static size_t gen_queries(const mesh *m, int fam, size_t n, query *q)
             Q->p[ax] -= r;
             break;
         }
+        case F_ULPS: {
+            /* the ray along ax passes a few units in the last place (of
+               float on even i: the query is rounded to float; of double on
+               odd i) beside a point of the edge a-b: edge functions within
+               rounding of zero but not zero, which every fast path (the
+               scalar one, the BVH's SIMD lane test in the tree's precision)
+               must leave to the exact test.  Rounding errs by about u |p - a|
+               |p - b| and the edge function there is about |a - b| times the
+               distance, a few ulps of |p|: comparable where p is near a
+               vertex at the origin (the boxes' corner), so on half the
+               queries s is 2^-1 ... 2^-40 */
+            double s = (i & 2) ? unif() : ldexp(1.0, -(int)rint_in(1, 40));
+            for (k = 0; k < 3; k++) Q->p[k] = a[k] + s * (b[k] - a[k]);
+            Q->p[ax] -= r;
+            for (k = 0; k < 3; k++) {
+                /* (not from 0: a subnormal coordinate, which the general
+                   ray tests may miss, see the manual's contract) */
+                long steps = Q->p[k] == 0 ? 0 : rint_in(-3, 3);
+                if (i & 1) {
+                    for (; steps > 0; steps--) Q->p[k] = nextafter(Q->p[k], HUGE_VAL);
+                    for (; steps < 0; steps++) Q->p[k] = nextafter(Q->p[k], -HUGE_VAL);
+                } else {
+                    float x = (float)Q->p[k];
+                    for (; steps > 0; steps--) x = nextafterf(x, HUGE_VALF);
+                    for (; steps < 0; steps++) x = nextafterf(x, -HUGE_VALF);
+                    Q->p[k] = (double)x;
+                }
+                if ((int)k == ax) Q->p[k] = (i & 1) ? Q->p[k] : (double)(float)Q->p[k];
+            }
+            break;
+        }
         case F_NEAR6:
         case F_NEAR8: {
             double u = unif(), v = unif(), nx, ny, nz, l, off;
@@ -679,6 +712,14 @@ static void round_to_float(const double *p, float *pf, double *pfd)
 
 static long total_errors = 0;
 
+/* A ray the watertight-based crossings of before the exact test got wrong
+   on the float icosphere 2 (1 crossing, winding 1; exact 2, winding 0),
+   found by a query family drawn in another order: kept as a fixed case on
+   every mesh, checked against the GMP count on that very ray. */
+static const double regress_ray[6] = {-1.5127602319000686, 0.66843431214844962,
+                                      0.72445980834611168, 1.5235668809153757,
+                                      -0.049131604445261101, 0.043446567146701809};
+
 static void run_mesh(const mesh *m, size_t per_family)
 {
     query *qs[F_COUNT];
@@ -712,12 +753,26 @@ static void run_mesh(const mesh *m, size_t per_family)
     }
     for (i = 0; i < 3 * m->nv; i++)
         if (shift_of(m->v[i]) > S) S = shift_of(m->v[i]);
+    for (k = 0; k < 6; k++)
+        if (shift_of(regress_ray[k]) > S) S = shift_of(regress_ray[k]);
     ref_init(&R, m, S);
     total_errors += ref_selftest(&R);
     if (rtri_bvh_build_d(&bvh_d, m->v, m->nv, 0, m->t, 0, m->nt, 0) != 0 ||
         rtri_bvh_build_f(&bvh_f, m->vf, m->nv, 0, m->t, 0, m->nt, 0) != 0) {
         printf("  FAIL: BVH build\n");
         total_errors++;
+    }
+    {
+        long xc, xw;
+        int gw = 0, gc;
+        rtri_rayd ray = rtri_ray_d(rtri_vec3_d(regress_ray[0], regress_ray[1], regress_ray[2]),
+                                   rtri_vec3_d(regress_ray[3], regress_ray[4], regress_ray[5]));
+        ray.tmin = 0;
+        gc = rtri_bvh_crossings_d(&bvh_d, &ray, &gw);
+        if (ref_count(&R, regress_ray, regress_ray + 3, &xc, &xw) == 0 && (gc != xc || gw != xw)) {
+            printf("  FAIL: crossings_d on the fixed ray: %d (w %d), exact %ld (w %ld)\n", gc, gw, xc, xw);
+            total_errors++;
+        }
     }
     for (i = 0; i < m->nt; i++) {
         const double *ta = m->v + 3 * m->t[3 * i], *tb = m->v + 3 * m->t[3 * i + 1],
