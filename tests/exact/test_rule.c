@@ -598,7 +598,9 @@ static void test_lanes(void)
         }
     }
     printf("lane test: %ld lanes decided crossed, %ld left to the exact test\n", decided, left);
-#if defined(RTRI_NO_SIMD)
+    /* the header's condition for its SIMD lane test: SSE2 on x86 (aarch64
+       and RTRI_NO_SIMD builds take the scalar one) */
+#if defined(RTRI_NO_SIMD) || !(defined(__SSE2__) || defined(_M_X64))
     CHECK(decided == 0 && left > 0, "the scalar build decided %ld lanes, left %ld", decided, left);
 #else
     CHECK(decided > 1000, "only %ld lanes decided", decided);
