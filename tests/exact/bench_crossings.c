@@ -18,23 +18,11 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_util.h"
+
 #include "../../tools/mesh.h"
 
 #define NR 20000
-static uint64_t s = 88172645463325252ull;
-static double unif(void)
-{
-    s ^= s << 13;
-    s ^= s >> 7;
-    s ^= s << 17;
-    return (double)(s >> 11) / 9007199254740992.0;
-}
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 static int cmp(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
