@@ -1883,6 +1883,9 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__BVH_WIDTH
 #undef RTRI__BVH_LANES
 #undef RTRI__BVH_LEAF
+#undef RTRI__BVH_RAISED
+#undef RTRI__BVH_SCALED
+#undef RTRI__BVH_FUSED
 #undef RTRI__BVH_MAX_TRIS
 #undef RTRI__BVH_NODE_COST
 #undef RTRI__BVH_BINS
@@ -3440,6 +3443,7 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_VSTORE _mm512_storeu_pd
 #define RTRI__BVH_VSET _mm512_set1_pd
 #define RTRI__BVH_VSUB _mm512_sub_pd
+#define RTRI__BVH_VFMSUB _mm512_fmsub_pd
 #define RTRI__BVH_VMUL _mm512_mul_pd
 #define RTRI__BVH_VADD _mm512_add_pd
 #define RTRI__BVH_VMAX _mm512_max_pd
@@ -3455,6 +3459,9 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_VSTORE _mm256_storeu_pd
 #define RTRI__BVH_VSET _mm256_set1_pd
 #define RTRI__BVH_VSUB _mm256_sub_pd
+#if defined(__FMA__)
+#define RTRI__BVH_VFMSUB _mm256_fmsub_pd
+#endif
 #define RTRI__BVH_VMUL _mm256_mul_pd
 #define RTRI__BVH_VADD _mm256_add_pd
 #define RTRI__BVH_VMAX _mm256_max_pd
@@ -3469,6 +3476,9 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_VSTORE _mm256_storeu_ps
 #define RTRI__BVH_VSET _mm256_set1_ps
 #define RTRI__BVH_VSUB _mm256_sub_ps
+#if defined(__FMA__)
+#define RTRI__BVH_VFMSUB _mm256_fmsub_ps
+#endif
 #define RTRI__BVH_VMUL _mm256_mul_ps
 #define RTRI__BVH_VADD _mm256_add_ps
 #define RTRI__BVH_VMAX _mm256_max_ps
@@ -3490,6 +3500,21 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMUL _mm256_mul_pd
 #define RTRI__BVH_LADD _mm256_add_pd
 #define RTRI__BVH_LMAX _mm256_max_pd
+/* the ray setup's: x, y, z and a spare lane; compares as all-ones lanes
+   on every path (blend reads their sign bit, as it reads a number's) */
+#define RTRI__BVH_RSETR _mm256_setr_pd
+#define RTRI__BVH_RSTORE _mm256_storeu_pd
+#define RTRI__BVH_RDIV _mm256_div_pd
+#define RTRI__BVH_RSWAP2(a) _mm256_permute4x64_pd(a, 0x4E) /* lanes 2 3 0 1 */
+#define RTRI__BVH_RSWAP1(a) _mm256_permute_pd(a, 5)        /* lanes 1 0 3 2 */
+#define RTRI__BVH_RFIRST _mm256_cvtsd_f64
+#define RTRI__BVH_RLE(a, b) _mm256_cmp_pd(a, b, _CMP_LE_OQ)
+#define RTRI__BVH_REQ(a, b) _mm256_cmp_pd(a, b, _CMP_EQ_OQ)
+#define RTRI__BVH_RNE(a, b) _mm256_cmp_pd(a, b, _CMP_NEQ_UQ)
+#define RTRI__BVH_ROR _mm256_or_pd
+#define RTRI__BVH_RBLEND _mm256_blendv_pd
+#define RTRI__BVH_RSIGNS _mm256_movemask_pd
+#define RTRI__BVH_RZERO _mm256_setzero_pd
 #define RTRI__BVH_LABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
 #define RTRI__BVH_LNEG(a) _mm256_xor_pd(_mm256_set1_pd(-0.0), a)
 #if defined(RTRI__BVH_VL)
@@ -3511,6 +3536,19 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMUL _mm_mul_ps
 #define RTRI__BVH_LADD _mm_add_ps
 #define RTRI__BVH_LMAX _mm_max_ps
+#define RTRI__BVH_RSETR _mm_setr_ps
+#define RTRI__BVH_RSTORE _mm_storeu_ps
+#define RTRI__BVH_RDIV _mm_div_ps
+#define RTRI__BVH_RSWAP2(a) _mm_shuffle_ps(a, a, 0x4E)
+#define RTRI__BVH_RSWAP1(a) _mm_shuffle_ps(a, a, 0xB1)
+#define RTRI__BVH_RFIRST _mm_cvtss_f32
+#define RTRI__BVH_RLE(a, b) _mm_cmp_ps(a, b, _CMP_LE_OQ)
+#define RTRI__BVH_REQ(a, b) _mm_cmp_ps(a, b, _CMP_EQ_OQ)
+#define RTRI__BVH_RNE(a, b) _mm_cmp_ps(a, b, _CMP_NEQ_UQ)
+#define RTRI__BVH_ROR _mm_or_ps
+#define RTRI__BVH_RBLEND _mm_blendv_ps
+#define RTRI__BVH_RSIGNS _mm_movemask_ps
+#define RTRI__BVH_RZERO _mm_setzero_ps
 #define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
 #define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
 #if defined(RTRI__BVH_VL)
@@ -4563,13 +4601,25 @@ RTRI__API int RTRI__FN(rtri_bvh_refit)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
     return RTRI_BVH_OK;
 }
 
+/* the box tests' three forms (rtri__bvh_boxes) */
+#ifndef RTRI__BVH_RAISED
+#define RTRI__BVH_RAISED 0 /* (plane - org) * inv, the exit raised by its error */
+#define RTRI__BVH_SCALED 1 /* inverses scaled by 1 -+ 8u, no raise (tmin >= 0) */
+#define RTRI__BVH_FUSED 2  /* the same in one FMA a plane (finite products) */
+#endif
+
 /* Per-ray state of the box tests. */
 typedef struct RTRI__TYPE(rtri__bvh_ray) {
     RTRI__REAL org[3];
-    RTRI__REAL inv[3]; /* 1/dir; NaN where |dir| is below 1/RTRI__REAL_MAX (see below) */
+    /* 1/dir for the planes entered (inv) and left (ifar); NaN where |dir|
+       is below 1/RTRI__REAL_MAX (see below); in the SCALED and FUSED forms
+       scaled by 1 - 8u and 1 + 8u */
+    RTRI__REAL inv[3], ifar[3];
     /* org moved by the ray's part of the box widening (see rtri__bvh_boxes)
-       against dir (onear, for the planes entered) and along it (ofar) */
+       against dir (onear, for the planes entered) and along it (ofar); in
+       the FUSED form times inv and ifar */
     RTRI__REAL onear[3], ofar[3];
+    int form; /* RTRI__BVH_RAISED, _SCALED or _FUSED */
     /* the rows of bounds[][] of the planes entered and left on each axis
        (the low row for a positive dir) */
     size_t near_row[3], far_row[3];
@@ -4639,17 +4689,33 @@ RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_cull_beyond)(RTRI__REAL t)
    widened plane: the NaN-ignoring max/min (a > b ? a : b keeps b when a is
    NaN) then leave that slab open, as it is for a closed box.  A component
    so small that 1/dir overflows has inv = NaN, which skips that slab:
-   conservative.  Returns the mask of children entered; tnear[k] their
-   entry parameters. */
-
-RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
-                                            const RTRI__TYPE(rtri__bvh_ray) *r,
-                                            RTRI__REAL tfar, RTRI__REAL *tnear)
+   conservative.
+   The SCALED and FUSED forms (SIMD builds, rays with tmin >= 0; set up by
+   rtri__bvh_ray_setup) drop the raise.  A hit at t > tmin >= 0 in a box
+   has every exact entry parameter <= t and every exact exit >= t > 0, so
+   only nonnegative exits matter, and those computed with 1/dir scaled by
+   1 + 16u are never below the exact ones: 1/dir (within 4u, subnormal or
+   not, as |dir| <= RTRI__REAL_MAX), the scaling and the product (or the
+   FMA) lose less than 16u; entries with 1/dir scaled by 1 - 16u are never
+   above the exact ones, or stay negative, below tmin.  FUSED computes
+   plane * inv - fl(org' * inv) in one FMA: the rounded product moves org'
+   by at most 1.01u of the largest |org| component, which the 8u of the
+   widening kept for roundings covers.  Products that underflow err by
+   half a subnormal unit (two of them a parameter in FUSED): the exit gains
+   rtri__bvh_pad.  Per node that is 6 FMAs (or 6 subtractions and 6
+   products), 6 max/min and one add and compare per eight boxes, as
+   Embree's; the raise's |x|, product and two sums cost 7-14% of the trace
+   time (docs/bvh.md).  Returns the mask of children entered; tnear[k]
+   their entry parameters. */
+RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes_k)(const RTRI__TYPE(rtri__bvh_node) *node,
+                                              const RTRI__TYPE(rtri__bvh_ray) *r,
+                                              RTRI__REAL tfar, RTRI__REAL *tnear, int form)
 {
     const RTRI__REAL *nx = node->bounds[r->near_row[0]], *fx = node->bounds[r->far_row[0]];
     const RTRI__REAL *ny = node->bounds[r->near_row[1]], *fy = node->bounds[r->far_row[1]];
     const RTRI__REAL *nz = node->bounds[r->near_row[2]], *fz = node->bounds[r->far_row[2]];
     const RTRI__REAL ix = r->inv[0], iy = r->inv[1], iz = r->inv[2];
+    const RTRI__REAL jx = r->ifar[0], jy = r->ifar[1], jz = r->ifar[2];
     /* the widened planes relative to org: the stored boxes carry the
        node's part of the widening, 16u reach (rtri__bvh_collapse), the ray
        adds 16u |org|: together 16u (reach + |org|) >= 16u M */
@@ -4662,30 +4728,47 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node)
     /* the loop below, eight lanes (float) or four (double; AVX-512: eight)
        per instruction, the mask by movemask or a mask compare */
     for (k = 0; k < RTRI__BVH_WIDTH; k += RTRI__BVH_VLANES) {
-        RTRI__BVH_V a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(onx)), RTRI__BVH_VSET(ix));
-        RTRI__BVH_V b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(ony)), RTRI__BVH_VSET(iy));
-        RTRI__BVH_V c = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nz + k), RTRI__BVH_VSET(onz)), RTRI__BVH_VSET(iz));
-        RTRI__BVH_V d = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(ofx)), RTRI__BVH_VSET(ix));
-        RTRI__BVH_V e = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(ofy)), RTRI__BVH_VSET(iy));
-        RTRI__BVH_V f = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(ofz)), RTRI__BVH_VSET(iz));
+        RTRI__BVH_V a, b, c, d, e, f, n, x;
+#if defined(RTRI__BVH_VFMSUB)
+        if (form == RTRI__BVH_FUSED) {
+            a = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(ix), RTRI__BVH_VSET(onx));
+            b = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(iy), RTRI__BVH_VSET(ony));
+            c = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(nz + k), RTRI__BVH_VSET(iz), RTRI__BVH_VSET(onz));
+            d = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(jx), RTRI__BVH_VSET(ofx));
+            e = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(jy), RTRI__BVH_VSET(ofy));
+            f = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(jz), RTRI__BVH_VSET(ofz));
+        } else
+#endif
+        {
+            a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(onx)), RTRI__BVH_VSET(ix));
+            b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(ony)), RTRI__BVH_VSET(iy));
+            c = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nz + k), RTRI__BVH_VSET(onz)), RTRI__BVH_VSET(iz));
+            d = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(ofx)), RTRI__BVH_VSET(jx));
+            e = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(ofy)), RTRI__BVH_VSET(jy));
+            f = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(ofz)), RTRI__BVH_VSET(jz));
+        }
         /* max(a, n) keeps n when a is NaN, min likewise: as a > n ? a : n */
-        RTRI__BVH_V n = RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin));
-        RTRI__BVH_V x = RTRI__BVH_VMIN(d, RTRI__BVH_VSET(tfar));
+        n = RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin));
+        x = RTRI__BVH_VMIN(d, RTRI__BVH_VSET(tfar));
         n = RTRI__BVH_VMAX(b, n);
         n = RTRI__BVH_VMAX(c, n);
         x = RTRI__BVH_VMIN(e, x);
         x = RTRI__BVH_VMIN(f, x);
-        /* rtri__bvh_raise */
-        x = RTRI__BVH_VADD(RTRI__BVH_VADD(x, RTRI__BVH_VMUL(RTRI__BVH_VABS(x), RTRI__BVH_VSET(RTRI__FN(rtri__bvh_slack)()))),
-                           RTRI__BVH_VSET(RTRI__FN(rtri__bvh_pad)()));
+        if (form == RTRI__BVH_RAISED) /* rtri__bvh_raise */
+            x = RTRI__BVH_VADD(RTRI__BVH_VADD(x, RTRI__BVH_VMUL(RTRI__BVH_VABS(x), RTRI__BVH_VSET(RTRI__FN(rtri__bvh_slack)()))),
+                               RTRI__BVH_VSET(RTRI__FN(rtri__bvh_pad)()));
+        else
+            x = RTRI__BVH_VADD(x, RTRI__BVH_VSET(RTRI__FN(rtri__bvh_pad)()));
         RTRI__BVH_VSTORE(tnear + k, n);
         mask |= RTRI__CAST(unsigned, RTRI__BVH_VMASK(RTRI__BVH_VLE(n, x))) << k;
     }
 #else
+    /* the RAISED form only (rtri__bvh_ray_setup) */
     RTRI__REAL tn[RTRI__BVH_WIDTH], tf[RTRI__BVH_WIDTH];
+    (void)form;
     for (k = 0; k < RTRI__BVH_WIDTH; k++) {
         RTRI__REAL a = (nx[k] - onx) * ix, b = (ny[k] - ony) * iy, c = (nz[k] - onz) * iz;
-        RTRI__REAL d = (fx[k] - ofx) * ix, e = (fy[k] - ofy) * iy, f = (fz[k] - ofz) * iz;
+        RTRI__REAL d = (fx[k] - ofx) * jx, e = (fy[k] - ofy) * jy, f = (fz[k] - ofz) * jz;
         RTRI__REAL n = r->tmin, x = tfar;
         n = a > n ? a : n;
         n = b > n ? b : n;
@@ -4702,6 +4785,21 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node)
     }
 #endif
     return mask & node->used;
+}
+
+/* one specialization of the box test per form: the form is the ray's, so
+   the branch is predicted after the first node */
+RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node) *node,
+                                            const RTRI__TYPE(rtri__bvh_ray) *r,
+                                            RTRI__REAL tfar, RTRI__REAL *tnear)
+{
+#if defined(RTRI__BVH_SIMD)
+    if (r->form == RTRI__BVH_FUSED)
+        return RTRI__FN(rtri__bvh_boxes_k)(node, r, tfar, tnear, RTRI__BVH_FUSED);
+    if (r->form == RTRI__BVH_SCALED)
+        return RTRI__FN(rtri__bvh_boxes_k)(node, r, tfar, tnear, RTRI__BVH_SCALED);
+#endif
+    return RTRI__FN(rtri__bvh_boxes_k)(node, r, tfar, tnear, RTRI__BVH_RAISED);
 }
 
 /* Which lanes of a leaf may hit: the watertight test's edge functions in
@@ -5073,6 +5171,7 @@ RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis,
        |d| >= 1/RTRI__REAL_MAX) */
     if (!(RTRI__FN(rtri__bvh_abs)(inv) <= RTRI__REAL_MAX) && d != 0) inv = RTRI__MATH(nan)("");
     br->inv[axis] = inv;
+    br->ifar[axis] = inv;
     br->onear[axis] = neg ? lo : hi;
     br->ofar[axis] = neg ? hi : lo;
     br->near_row[axis] = RTRI__CAST(size_t, 2 * axis) + neg;
@@ -5089,55 +5188,58 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br,
        lane divides 1 by 1), and the origin's check and reach there too:
        the same operations on each lane, so the same bits, but for the sign
        of a zero reach (a zero delta: the same boxes) */
-    RTRI__REAL inv[4], onear[4], ofar[4];
+    const RTRI__REAL not_a_number = RTRI__MATH(nan)("");
+    const RTRI__BVH_L d = RTRI__BVH_RSETR(ray->dir.x, ray->dir.y, ray->dir.z, 1);
+    const RTRI__BVH_L o = RTRI__BVH_RSETR(ray->org.x, ray->org.y, ray->org.z, 0);
+    const RTRI__BVH_L ao = RTRI__BVH_LABS(o);
+    RTRI__BVH_L m = RTRI__BVH_LMAX(ao, RTRI__BVH_RSWAP2(ao)), w, q, jq, on, of, ok;
+    RTRI__REAL inv[4], ifar[4], onear[4], ofar[4];
     unsigned neg;
     int a;
-#if RTRI__DOUBLE
-    const __m256d d = _mm256_setr_pd(ray->dir.x, ray->dir.y, ray->dir.z, 1.0);
-    const __m256d o = _mm256_setr_pd(ray->org.x, ray->org.y, ray->org.z, 0.0);
-    const __m256d ao = _mm256_andnot_pd(_mm256_set1_pd(-0.0), o);
     /* o - o is 0 exactly when o is finite */
-    __m256d m = _mm256_max_pd(ao, _mm256_permute4x64_pd(ao, 0x4E)), w, lo, hi, q, ok;
-    if (_mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(o, o), _mm256_setzero_pd(), _CMP_NEQ_UQ))) return 0;
-    m = _mm256_max_pd(m, _mm256_permute_pd(m, 5));
-    w = _mm256_mul_pd(m, _mm256_set1_pd(RTRI__FN(rtri__bvh_widen)()));
-    lo = _mm256_sub_pd(o, w);
-    hi = _mm256_add_pd(o, w);
-    q = _mm256_div_pd(_mm256_set1_pd(1.0), d);
-    ok = _mm256_or_pd(
-        _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), q), _mm256_set1_pd(RTRI__REAL_MAX), _CMP_LE_OQ),
-        _mm256_cmp_pd(d, _mm256_setzero_pd(), _CMP_EQ_OQ));
-    _mm256_storeu_pd(inv, _mm256_blendv_pd(_mm256_set1_pd(RTRI__MATH(nan)("")), q, ok));
-    /* blendv selects by the sign bit of dir, as copysign does (-0 too) */
-    _mm256_storeu_pd(onear, _mm256_blendv_pd(hi, lo, d));
-    _mm256_storeu_pd(ofar, _mm256_blendv_pd(lo, hi, d));
-    neg = RTRI__CAST(unsigned, _mm256_movemask_pd(d));
-    br->org_reach = _mm256_cvtsd_f64(m);
-#else
-    const __m128 d = _mm_setr_ps(ray->dir.x, ray->dir.y, ray->dir.z, 1.0f);
-    const __m128 o = _mm_setr_ps(ray->org.x, ray->org.y, ray->org.z, 0.0f);
-    const __m128 ao = _mm_andnot_ps(_mm_set1_ps(-0.0f), o);
-    /* o - o is 0 exactly when o is finite */
-    __m128 m = _mm_max_ps(ao, _mm_shuffle_ps(ao, ao, 0x4E)), w, lo, hi, q, ok;
-    if (_mm_movemask_ps(_mm_cmpneq_ps(_mm_sub_ps(o, o), _mm_setzero_ps()))) return 0;
-    m = _mm_max_ps(m, _mm_shuffle_ps(m, m, 0xB1));
-    w = _mm_mul_ps(m, _mm_set1_ps(RTRI__FN(rtri__bvh_widen)()));
-    lo = _mm_sub_ps(o, w);
-    hi = _mm_add_ps(o, w);
-    q = _mm_div_ps(_mm_set1_ps(1.0f), d);
-    ok = _mm_or_ps(_mm_cmp_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), q), _mm_set1_ps(RTRI__REAL_MAX), _CMP_LE_OQ),
-                   _mm_cmp_ps(d, _mm_setzero_ps(), _CMP_EQ_OQ));
-    _mm_storeu_ps(inv, _mm_blendv_ps(_mm_set1_ps(RTRI__MATH(nan)("")), q, ok));
-    /* blendv selects by the sign bit of dir, as copysign does (-0 too) */
-    _mm_storeu_ps(onear, _mm_blendv_ps(hi, lo, d));
-    _mm_storeu_ps(ofar, _mm_blendv_ps(lo, hi, d));
-    neg = RTRI__CAST(unsigned, _mm_movemask_ps(d));
-    br->org_reach = _mm_cvtss_f32(m);
+    if (RTRI__BVH_RSIGNS(RTRI__BVH_RNE(RTRI__BVH_LSUB(o, o), RTRI__BVH_RZERO()))) return 0;
+    m = RTRI__BVH_LMAX(m, RTRI__BVH_RSWAP1(m));
+    w = RTRI__BVH_LMUL(m, RTRI__BVH_LSET(RTRI__FN(rtri__bvh_widen)()));
+    q = RTRI__BVH_RDIV(RTRI__BVH_LSET(1), d);
+    ok = RTRI__BVH_ROR(RTRI__BVH_RLE(RTRI__BVH_LABS(q), RTRI__BVH_LSET(RTRI__REAL_MAX)),
+                       RTRI__BVH_REQ(d, RTRI__BVH_RZERO()));
+    q = RTRI__BVH_RBLEND(RTRI__BVH_LSET(not_a_number), q, ok);
+    /* blend selects by the sign bit of dir, as copysign does (-0 too) */
+    on = RTRI__BVH_RBLEND(RTRI__BVH_LADD(o, w), RTRI__BVH_LSUB(o, w), d);
+    of = RTRI__BVH_RBLEND(RTRI__BVH_LSUB(o, w), RTRI__BVH_LADD(o, w), d);
+    neg = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(d));
+    br->org_reach = RTRI__BVH_RFIRST(m);
+    br->form = RTRI__BVH_RAISED;
+    jq = q;
+    if (ray->tmin >= 0) {
+        /* the scaled forms (rtri__bvh_boxes); 1 -+ 16u are exact */
+        const RTRI__REAL s = RTRI__TO_REAL(16.0 * RTRI__UNIT_ROUNDOFF);
+        q = RTRI__BVH_LMUL(q, RTRI__BVH_LSET(1 - s));
+        jq = RTRI__BVH_LMUL(jq, RTRI__BVH_LSET(1 + s));
+        br->form = RTRI__BVH_SCALED;
+#if defined(RTRI__BVH_VFMSUB)
+        {
+            /* FUSED where the products are finite: not for a zero
+               component (inf * org') or one whose 1/dir is NaN */
+            RTRI__BVH_L pn = RTRI__BVH_LMUL(on, q), pf = RTRI__BVH_LMUL(of, jq);
+            RTRI__BVH_L z = RTRI__BVH_LADD(RTRI__BVH_LSUB(pn, pn), RTRI__BVH_LSUB(pf, pf));
+            if (!RTRI__BVH_RSIGNS(RTRI__BVH_RNE(z, RTRI__BVH_RZERO()))) {
+                on = pn;
+                of = pf;
+                br->form = RTRI__BVH_FUSED;
+            }
+        }
 #endif
+    }
+    RTRI__BVH_RSTORE(inv, q);
+    RTRI__BVH_RSTORE(ifar, jq);
+    RTRI__BVH_RSTORE(onear, on);
+    RTRI__BVH_RSTORE(ofar, of);
     for (a = 0; a < 3; a++) {
         size_t bit = (neg >> a) & 1u;
         br->org[a] = RTRI__FN(rtri__component)(ray->org, a);
         br->inv[a] = inv[a];
+        br->ifar[a] = ifar[a];
         br->onear[a] = onear[a];
         br->ofar[a] = ofar[a];
         br->near_row[a] = RTRI__CAST(size_t, 2 * a) + bit;
@@ -5157,6 +5259,7 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br,
     RTRI__FN(rtri__bvh_axis)(br, 0, ray->dir.x, delta);
     RTRI__FN(rtri__bvh_axis)(br, 1, ray->dir.y, delta);
     RTRI__FN(rtri__bvh_axis)(br, 2, ray->dir.z, delta);
+    br->form = RTRI__BVH_RAISED;
 #endif
     br->tmin = ray->tmin;
     return 1;
@@ -5780,6 +5883,20 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__BVH_LMASK
 #undef RTRI__BVH_LABS
 #undef RTRI__BVH_LNEG
+#undef RTRI__BVH_VFMSUB
+#undef RTRI__BVH_RSETR
+#undef RTRI__BVH_RSTORE
+#undef RTRI__BVH_RDIV
+#undef RTRI__BVH_RSWAP2
+#undef RTRI__BVH_RSWAP1
+#undef RTRI__BVH_RFIRST
+#undef RTRI__BVH_RLE
+#undef RTRI__BVH_REQ
+#undef RTRI__BVH_RNE
+#undef RTRI__BVH_ROR
+#undef RTRI__BVH_RBLEND
+#undef RTRI__BVH_RSIGNS
+#undef RTRI__BVH_RZERO
 
 #endif
 #endif /* RTRI_NO_BVH */
