@@ -3515,6 +3515,11 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_RBLEND _mm256_blendv_pd
 #define RTRI__BVH_RSIGNS _mm256_movemask_pd
 #define RTRI__BVH_RZERO _mm256_setzero_pd
+#define RTRI__BVH_RGT(a, b) _mm256_cmp_pd(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_RSHUF(a, imm) _mm256_permute4x64_pd(a, imm)
+/* lanes by a run-time order: as pairs of 32-bit halves */
+#define RTRI__BVH_RCTL __m256i
+#define RTRI__BVH_RPERMV(a, ctl) _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(a), ctl))
 #define RTRI__BVH_LABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
 #define RTRI__BVH_LNEG(a) _mm256_xor_pd(_mm256_set1_pd(-0.0), a)
 #if defined(RTRI__BVH_VL)
@@ -3549,6 +3554,10 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_RBLEND _mm_blendv_ps
 #define RTRI__BVH_RSIGNS _mm_movemask_ps
 #define RTRI__BVH_RZERO _mm_setzero_ps
+#define RTRI__BVH_RGT(a, b) _mm_cmp_ps(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_RSHUF(a, imm) _mm_shuffle_ps(a, a, imm)
+#define RTRI__BVH_RCTL __m128i
+#define RTRI__BVH_RPERMV(a, ctl) _mm_permutevar_ps(a, ctl)
 #define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
 #define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
 #if defined(RTRI__BVH_VL)
@@ -5178,9 +5187,11 @@ RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis,
     br->far_row[axis] = RTRI__CAST(size_t, 2 * axis + 1) - neg;
 }
 
-/* the box tests' ray; returns 0 for a NaN or infinite origin (a NaN or
-   infinite dir the caller's rtri__wt_setup refused) */
-RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br,
+/* The box tests' ray, and with wt the watertight test's frame
+   (rtri__wt_setup's bits) and dk.  Returns 0 for a NaN or infinite origin
+   and, with wt, for a zero, NaN or infinite direction (without wt the
+   caller has refused those). */
+RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI__TYPE(rtri__wtray) *wt,
                                          const RTRI__TYPE(rtri_ray) *ray)
 {
 #if defined(RTRI__BVH_SIMD)
@@ -5201,6 +5212,50 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br,
     m = RTRI__BVH_LMAX(m, RTRI__BVH_RSWAP1(m));
     w = RTRI__BVH_LMUL(m, RTRI__BVH_LSET(RTRI__FN(rtri__bvh_widen)()));
     q = RTRI__BVH_RDIV(RTRI__BVH_LSET(1), d);
+    if (wt) {
+        /* The watertight frame from these registers, without a branch on
+           the direction: a bounce ray's dominant axis is random, and
+           rtri__wt_setup's two branches on it mispredicted on most such
+           rays (fandisk's bounce rays, most of which leave at the root
+           box: 33 ns a ray, 19 ns with the rays sorted by dominant axis;
+           docs/bvh.md).  kz for (x > y) + 2 (x > z) + 4 (y > z) of the
+           magnitudes, as rtri__wt_setup picks it: x when it beats both, else
+           y when it beats z, else z; the lanes permuted to (kx, ky, kz);
+           1/dz is q's lane, the same division. */
+        static const unsigned char kz_of[8] = {2, 2, 2, 0, 1, 1, 1, 0};
+#if RTRI__DOUBLE
+        static const int32_t order[3][8] = {{2, 3, 4, 5, 0, 1, 6, 7}, {4, 5, 0, 1, 2, 3, 6, 7},
+                                            {0, 1, 2, 3, 4, 5, 6, 7}};
+#else
+        static const int32_t order[3][4] = {{1, 2, 0, 3}, {2, 0, 1, 3}, {0, 1, 2, 3}};
+#endif
+        const RTRI__BVH_L ad = RTRI__BVH_LABS(d);
+        /* lanes x, y, z against y, z, x and against z, x, y */
+        const unsigned beats_next = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(RTRI__BVH_RGT(ad, RTRI__BVH_RSHUF(ad, 0xC9))));
+        const unsigned beats_prev = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(RTRI__BVH_RGT(ad, RTRI__BVH_RSHUF(ad, 0xD2))));
+        const unsigned kz = kz_of[(beats_next & 1u) | (beats_prev & 1u) << 1 | (beats_next & 2u) << 1];
+        RTRI__BVH_RCTL ctl;
+        RTRI__REAL dk[4], ok3[4], shear[4];
+        memcpy(&ctl, order[kz], sizeof ctl); /* one vector load */
+        RTRI__BVH_RSTORE(dk, RTRI__BVH_RPERMV(d, ctl));
+        /* zero, NaN or infinite dominant component */
+        if (!(RTRI__FN(rtri__bvh_abs)(dk[2]) > 0 && RTRI__FN(rtri__bvh_abs)(dk[2]) <= RTRI__REAL_MAX)) return 0;
+        RTRI__BVH_RSTORE(ok3, RTRI__BVH_RPERMV(o, ctl));
+        RTRI__BVH_RSTORE(shear, RTRI__BVH_LMUL(RTRI__BVH_RPERMV(d, ctl),
+                                               RTRI__BVH_RSHUF(RTRI__BVH_RPERMV(q, ctl), 0xAA)));
+        wt->kz = RTRI__CAST(int, kz);
+        wt->kx = kz == 2 ? 0 : RTRI__CAST(int, kz) + 1;
+        wt->ky = wt->kx == 2 ? 0 : wt->kx + 1;
+        wt->flip = dk[2] < 0;
+        wt->sx = shear[0];
+        wt->sy = shear[1];
+        wt->ox = ok3[0];
+        wt->oy = ok3[1];
+        wt->oz = ok3[2];
+        br->dk[0] = RTRI__TO_DOUBLE(dk[0]);
+        br->dk[1] = RTRI__TO_DOUBLE(dk[1]);
+        br->dk[2] = RTRI__TO_DOUBLE(dk[2]);
+    }
     ok = RTRI__BVH_ROR(RTRI__BVH_RLE(RTRI__BVH_LABS(q), RTRI__BVH_LSET(RTRI__REAL_MAX)),
                        RTRI__BVH_REQ(d, RTRI__BVH_RZERO()));
     q = RTRI__BVH_RBLEND(RTRI__BVH_LSET(not_a_number), q, ok);
@@ -5247,6 +5302,14 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br,
     }
 #else
     RTRI__REAL delta;
+    if (wt) {
+        /* indexed loads, not the selects of rtri__component */
+        const RTRI__REAL dir[3] = {ray->dir.x, ray->dir.y, ray->dir.z};
+        if (!RTRI__FN(rtri__wt_setup)(wt, ray)) return 0;
+        br->dk[0] = RTRI__TO_DOUBLE(dir[wt->kx]);
+        br->dk[1] = RTRI__TO_DOUBLE(dir[wt->ky]);
+        br->dk[2] = RTRI__TO_DOUBLE(dir[wt->kz]);
+    }
     br->org[0] = ray->org.x;
     br->org[1] = ray->org.y;
     br->org[2] = ray->org.z;
@@ -5279,17 +5342,9 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
     RTRI__REAL cull = ray->tmax; /* boxes entered beyond this are skipped */
     int found = 0;
     if (!bvh || !ray || !hit || !bvh->nodes) return 0;
-    if (!RTRI__FN(rtri__wt_setup)(&wt, ray)) return 0;
     if (!(ray->tmin <= ray->tmax)) return 0; /* also NaN */
-    /* NaN or infinite origin: a miss (the direction was checked above) */
-    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, ray)) return 0;
-    {
-        /* indexed loads, not the selects of rtri__component */
-        const RTRI__REAL dir[3] = {ray->dir.x, ray->dir.y, ray->dir.z};
-        br.dk[0] = RTRI__TO_DOUBLE(dir[wt.kx]);
-        br.dk[1] = RTRI__TO_DOUBLE(dir[wt.ky]);
-        br.dk[2] = RTRI__TO_DOUBLE(dir[wt.kz]);
-    }
+    /* NaN or infinite origin, zero, NaN or infinite direction: a miss */
+    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, &wt, ray)) return 0;
     test = *ray;
     best.t = best.u = best.v = 0;
     best.front = 0;
@@ -5411,7 +5466,7 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
         return RTRI_BVH_EARG;
     if (!(ray->tmin <= ray->tmax)) return RTRI_BVH_EARG;
     if (!bvh->nodes) return 0;
-    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, ray)) return RTRI_BVH_EARG; /* (checked above) */
+    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, NULL, ray)) return RTRI_BVH_EARG; /* (checked above) */
     stack[sp++] = 0;
     while (sp) {
         uint32_t ref = stack[--sp];
@@ -5897,6 +5952,10 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__BVH_RBLEND
 #undef RTRI__BVH_RSIGNS
 #undef RTRI__BVH_RZERO
+#undef RTRI__BVH_RGT
+#undef RTRI__BVH_RSHUF
+#undef RTRI__BVH_RCTL
+#undef RTRI__BVH_RPERMV
 
 #endif
 #endif /* RTRI_NO_BVH */
