@@ -5244,8 +5244,10 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
         RTRI__BVH_RSTORE(shear, RTRI__BVH_LMUL(RTRI__BVH_RPERMV(d, ctl),
                                                RTRI__BVH_RSHUF(RTRI__BVH_RPERMV(q, ctl), 0xAA)));
         wt->kz = RTRI__CAST(int, kz);
-        wt->kx = kz == 2 ? 0 : RTRI__CAST(int, kz) + 1;
-        wt->ky = wt->kx == 2 ? 0 : wt->kx + 1;
+        /* kx, ky for kz = 0, 1, 2: (1, 2), (2, 0), (0, 1), from 2-bit
+           fields (a select compiled to a branch) */
+        wt->kx = RTRI__CAST(int, (0x09u >> (2 * kz)) & 3u);
+        wt->ky = RTRI__CAST(int, (0x12u >> (2 * kz)) & 3u);
         wt->flip = dk[2] < 0;
         wt->sx = shear[0];
         wt->sy = shear[1];
@@ -5388,7 +5390,11 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
                 int j = rtri__lowest_bit(mask);
                 mask &= mask - 1;
                 if (!mask) {
-                    int nearer = tnear[j] < tnear[k] ? j : k, farther = j + k - nearer;
+                    /* by arithmetic: which is nearer depends on the ray's
+                       direction, and a branch on it mispredicted on half
+                       the bounce rays */
+                    int j_nearer = tnear[j] < tnear[k];
+                    int nearer = k ^ ((j ^ k) & -j_nearer), farther = j ^ k ^ nearer;
                     stack_ref[sp] = node->child[farther];
                     stack_t[sp] = tnear[farther];
                     sp++;
