@@ -10,11 +10,13 @@
        gcc -std=c99 -O3 -march=native -ffp-contract=off -DTA_OBJECT=${s%%:*} -I${s#*:} -c bench/trace_ab.c -o ${s%%:*}.o
      done
      gcc ... -DTA_BASE -Iinclude -Itools -Ibench bench/trace_ab.c cur.o base.o -o trace_ab -lembree3 -lm
-   Usage: trace_ab [--reps N] [--side R] MESH...   (R x R rays a set, 256)
+   Usage: trace_ab [--reps N] [--side R] MESH...   (R x R rays a set, 256;
+   MESH: an OBJ/PLY file or gen:noisy[:N], the bench's generated sphere)
    Prints per mesh and set the median ns per ray and the medians [min ..
    max] of the per-repetition ratios (speed: > 1 is faster than the other)
-   of rtri against Embree and against the base copy; the hit checksums of
-   rtri and the base copy must match (the trees and answers are equal). */
+   of rtri against Embree and against the base copy, and how many answers
+   of the two copies differ (closest hits: the triangle; any hit: the
+   verdict), which is 0 while both copies are correct. */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
 #include <stdint.h>
@@ -33,7 +35,7 @@
 #define ta_base_free TA_CAT(TA_OBJECT, _free)
 void *ta_base_build(const float *v, size_t nv, const unsigned *t, size_t nt);
 size_t ta_base_trace(const void *b, const float *rf, const double *tmin, const double *tmax, size_t n, int any,
-                     uint32_t *prim);
+                     uint32_t *prim, float *t);
 void ta_base_free(void *b);
 void *ta_base_build(const float *v, size_t nv, const unsigned *t, size_t nt)
 {
@@ -42,7 +44,7 @@ void *ta_base_build(const float *v, size_t nv, const unsigned *t, size_t nt)
     return b;
 }
 size_t ta_base_trace(const void *b, const float *rf, const double *tmin, const double *tmax, size_t n, int any,
-                     uint32_t *prim)
+                     uint32_t *prim, float *t)
 {
     size_t r, nh = 0;
     for (r = 0; r < n; r++) {
@@ -53,8 +55,10 @@ size_t ta_base_trace(const void *b, const float *rf, const double *tmin, const d
         ray.tmin = (float)tmin[r];
         ray.tmax = tmax[r] < HUGE_VAL ? (float)tmax[r] : HUGE_VALF;
         prim[r] = UINT32_MAX;
+        t[r] = HUGE_VALF;
         if (rtri_bvh_intersect_f((const rtri_bvhf *)b, &ray, any ? RTRI_ANY_HIT : 0u, &h, &idx)) {
             prim[r] = (uint32_t)idx;
+            t[r] = h.t;
             nh++;
         }
     }
@@ -65,6 +69,7 @@ void ta_base_free(void *b) { rtri_bvh_free_f((rtri_bvhf *)b); free(b); }
 #include <embree3/rtcore.h>
 #include "rtri.h"
 #include "mesh.h"
+#include "gen_mesh.h"
 #include "bench.h"
 #include "rays.h"
 
@@ -80,7 +85,7 @@ void *rb_alloc(size_t n, size_t size)
 #define TA_DECLARE(side)                                                                                  \
     void *side##_build(const float *v, size_t nv, const unsigned *t, size_t nt);                          \
     size_t side##_trace(const void *b, const float *rf, const double *tmin, const double *tmax, size_t n, \
-                        int any, uint32_t *prim);                                                         \
+                        int any, uint32_t *prim, float *t);                                               \
     void side##_free(void *b);
 TA_DECLARE(cur)
 #ifdef TA_BASE
@@ -88,25 +93,6 @@ TA_DECLARE(base)
 #endif
 
 #define TA_NOINLINE __attribute__((noinline))
-static TA_NOINLINE size_t ta_trace(const rtri_bvhf *b, const rb_rayset *s, rb_bvh_hit *out)
-{
-    size_t r, nh = 0;
-    for (r = 0; r < s->n; r++) {
-        const float *q = s->rf + 6 * r;
-        rtri_rayf ray = rtri_ray_f(rtri_vec3_f(q[0], q[1], q[2]), rtri_vec3_f(q[3], q[4], q[5]));
-        rtri_hitf h;
-        size_t idx;
-        ray.tmin = (float)s->tmin[r];
-        ray.tmax = s->tmax[r] < HUGE_VAL ? (float)s->tmax[r] : HUGE_VALF;
-        out[r].prim = RB_MISS;
-        if (rtri_bvh_intersect_f(b, &ray, s->any ? RTRI_ANY_HIT : 0u, &h, &idx)) {
-            out[r].prim = (uint32_t)idx;
-            out[r].t = h.t;
-            nh++;
-        }
-    }
-    return nh;
-}
 static TA_NOINLINE size_t ta_trace_embree(RTCScene scene, const rb_rayset *s)
 {
     size_t r, nh = 0;
@@ -168,12 +154,12 @@ int main(int argc, char **argv)
         rb_mesh_view view;
         rb_rayset sets[3];
         rb_bvh_hit *hit;
-        rtri_bvhf bf;
         RTCScene scene;
         RTCGeometry g;
         float *vpad;
         double tr[3][TA_MAXREPS], te[3][TA_MAXREPS], qe[3][TA_MAXREPS];
         uint32_t *cprim;
+        float *ct;
         void *cur;
 #ifdef TA_BASE
         double tb[3][TA_MAXREPS], qb[3][TA_MAXREPS];
@@ -185,17 +171,32 @@ int main(int argc, char **argv)
         if (!strcmp(argv[ai], "--reps") && ai + 1 < argc) { reps = atoi(argv[++ai]); continue; }
         if (!strcmp(argv[ai], "--side") && ai + 1 < argc) { side = atoi(argv[++ai]); continue; }
         if (reps < 1 || reps > TA_MAXREPS || side < 1) { fprintf(stderr, "bad --reps or --side\n"); return 2; }
-        if (!rtri_mesh_load(&m, argv[ai])) { fprintf(stderr, "%s: %s\n", argv[ai], m.error); return 2; }
+        if (!strncmp(argv[ai], "gen:noisy", 9)) {
+            /* the bench's generated mesh: gen:noisy[:N] */
+            size_t nt = argv[ai][9] == ':' ? (size_t)atol(argv[ai] + 10) : 1500000;
+            if (!rtri_gen_noisy_sphere(&m, nt, 1)) { fprintf(stderr, "%s: %s\n", argv[ai], m.error); return 2; }
+        } else if (!rtri_mesh_load(&m, argv[ai])) {
+            fprintf(stderr, "%s: %s\n", argv[ai], m.error);
+            return 2;
+        }
         nv = m.nverts;
         vpad = (float *)rb_alloc(3 * nv + 4, sizeof *vpad);
         for (i = 0; i < 3 * nv; i++) vpad[i] = (float)m.pos[i];
         memset(&view, 0, sizeof view);
         view.v = vpad; view.nverts = nv; view.tri = m.tri; view.ntris = m.ntris;
-        if (!rb_rays_view(&view) || rtri_bvh_build_f(&bf, vpad, nv, 0, m.tri, 0, m.ntris, 0)) return 1;
+        cur = cur_build(vpad, nv, m.tri, m.ntris);
+        if (!rb_rays_view(&view) || !cur) return 1;
         (void)rb_rays_leak;
         rb_rays_primary(&view, side, &sets[0]);
         hit = (rb_bvh_hit *)rb_alloc(sets[0].n, sizeof *hit);
-        ta_trace(&bf, &sets[0], hit);
+        cprim = (uint32_t *)rb_alloc(sets[0].n, sizeof *cprim);
+        ct = (float *)rb_alloc(sets[0].n, sizeof *ct);
+        /* the bounce rays start at the primary hits (rtri's, with this header) */
+        cur_trace(cur, sets[0].rf, sets[0].tmin, sets[0].tmax, sets[0].n, 0, cprim, ct);
+        for (i = 0; i < sets[0].n; i++) {
+            hit[i].prim = cprim[i];
+            hit[i].t = ct[i];
+        }
         rb_rays_bounce(&view, &sets[0], hit, side, 1, &sets[1], &sets[2]);
         scene = rtcNewScene(dev);
         g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -206,9 +207,6 @@ int main(int argc, char **argv)
         rtcAttachGeometry(scene, g);
         rtcReleaseGeometry(g);
         rtcCommitScene(scene);
-        cur = cur_build(vpad, nv, m.tri, m.ntris);
-        if (!cur) return 1;
-        cprim = (uint32_t *)rb_alloc(sets[0].n, sizeof *cprim);
 #ifdef TA_BASE
         base = base_build(vpad, nv, m.tri, m.ntris);
         if (!base) return 1;
@@ -222,11 +220,11 @@ int main(int argc, char **argv)
                 for (pass = 0; pass < 2; pass++) {
                     double t0 = now();
                     if (pass == (r & 1)) {
-                        cur_trace(cur, sets[k].rf, sets[k].tmin, sets[k].tmax, sets[k].n, sets[k].any, cprim);
+                        cur_trace(cur, sets[k].rf, sets[k].tmin, sets[k].tmax, sets[k].n, sets[k].any, cprim, ct);
                         tr[k][r] = (now() - t0) * 1e9 / (double)sets[k].n;
                     } else {
 #ifdef TA_BASE
-                        base_trace(base, sets[k].rf, sets[k].tmin, sets[k].tmax, sets[k].n, sets[k].any, bprim);
+                        base_trace(base, sets[k].rf, sets[k].tmin, sets[k].tmax, sets[k].n, sets[k].any, bprim, ct);
                         tb[k][r] = (now() - t0) * 1e9 / (double)sets[k].n;
                         t0 = now();
 #endif
@@ -240,14 +238,14 @@ int main(int argc, char **argv)
 #endif
             }
         for (k = 0; k < 3; k++) {
-            size_t nh = cur_trace(cur, sets[k].rf, sets[k].tmin, sets[k].tmax, sets[k].n, sets[k].any, cprim);
+            size_t nh = cur_trace(cur, sets[k].rf, sets[k].tmin, sets[k].tmax, sets[k].n, sets[k].any, cprim, ct);
             printf("%-28s %-8s rtri %7.1f ns  embree %7.1f ns", argv[ai], sets[k].name, median(tr[k], reps),
                    median(te[k], reps));
             print_ratio("x embree", qe[k], reps);
 #ifdef TA_BASE
             {
                 size_t j, differ = 0;
-                base_trace(base, sets[k].rf, sets[k].tmin, sets[k].tmax, sets[k].n, sets[k].any, bprim);
+                base_trace(base, sets[k].rf, sets[k].tmin, sets[k].tmax, sets[k].n, sets[k].any, bprim, ct);
                 /* any-hit answers may differ in the triangle, not in the verdict */
                 for (j = 0; j < sets[k].n; j++)
                     differ += sets[k].any ? ((bprim[j] == RB_MISS) != (cprim[j] == RB_MISS)) : bprim[j] != cprim[j];
@@ -265,9 +263,9 @@ int main(int argc, char **argv)
         base_free(base);
 #endif
         free(cprim);
+        free(ct);
         cur_free(cur);
         rtcReleaseScene(scene);
-        rtri_bvh_free_f(&bf);
         free(vpad);
         rtri_mesh_free(&m);
     }
