@@ -4713,9 +4713,10 @@ RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_cull_beyond)(RTRI__REAL t)
    half a subnormal unit (two of them a parameter in FUSED): the exit gains
    rtri__bvh_pad.  Per node that is 6 FMAs (or 6 subtractions and 6
    products), 6 max/min and one add and compare per eight boxes, as
-   Embree's; the raise's |x|, product and two sums cost 7-14% of the trace
-   time (docs/bvh.md).  Returns the mask of children entered; tnear[k]
-   their entry parameters. */
+   Embree's; the raise's |x|, product and two sums cost up to 14% of the
+   trace time (docs/bvh.md).  tests/bvh/test_boxes checks every form against
+   exact rationals.  Returns the mask of children entered; tnear[k] their
+   entry parameters. */
 RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes_k)(const RTRI__TYPE(rtri__bvh_node) *node,
                                               const RTRI__TYPE(rtri__bvh_ray) *r,
                                               RTRI__REAL tfar, RTRI__REAL *tnear, int form)
