@@ -3560,6 +3560,8 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_RPERMV(a, ctl) _mm_permutevar_ps(a, ctl)
 #define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
 #define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
+#define RTRI__BVH_LXOR _mm_xor_ps
+#define RTRI__BVH_LSIGNBIT(a) _mm_and_ps(_mm_set1_ps(-0.0f), a)
 #if defined(RTRI__BVH_VL)
 #define RTRI__BVH_LGT(a, b) _mm_cmp_ps_mask(a, b, _CMP_GT_OQ)
 #define RTRI__BVH_LLT(a, b) _mm_cmp_ps_mask(a, b, _CMP_LT_OQ)
@@ -4831,8 +4833,9 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node)
    of a radius wide, the batch's 80 u m^2 (m = max |a|,|b|,|c|) was as
    large as the edge functions (docs/bvh.md). */
 RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
-                                                     const RTRI__TYPE(rtri__wtray) *r, int kx,
-                                                     int ky, int kz)
+                                                     const RTRI__TYPE(rtri__wtray) *r,
+                                                     const RTRI__TYPE(rtri__bvh_ray) *br, int t_test,
+                                                     int kx, int ky, int kz)
 {
     const RTRI__REAL gam_ss = RTRI__TO_REAL(13.0 * RTRI__UNIT_ROUNDOFF);
     const RTRI__REAL gam_cs = RTRI__TO_REAL(5.0 * RTRI__UNIT_ROUNDOFF);
@@ -4872,12 +4875,76 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
     nbound = RTRI__BVH_LNEG(bound);
     pos = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LGT(e0, bound), RTRI__BVH_LGT(e1, bound)), RTRI__BVH_LGT(e2, bound));
     neg = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LLT(e0, nbound), RTRI__BVH_LLT(e1, nbound)), RTRI__BVH_LLT(e2, nbound));
+#if !RTRI__DOUBLE
+    if (t_test) {
+        /* The plane test from these registers (float; the double BVH's
+           is rtri__bvh_leaf_plane, which says what it is for; an earlier
+           float form rebuilt the plane's normal from the vertices, slower:
+           docs/bvh.md): a lane whose exact t
+           is surely <= tmin is dropped.  In exact arithmetic the ray is
+           the sheared z axis, which meets the triangle's plane at
+           z = sum E_i C_i / sum E_i (barycentric weights E_i / sum E_i,
+           C_i = Z_i - oz), so t - tmin = (T - K D) / (dz D) with T =
+           sum E_i C_i, D = sum E_i, K = tmin dz: the lane goes when D's
+           sign is sure and (T - K D) sign(dz D) < 0 surely.  Errors
+           (u = 2^-24): a, c within 1.01u; |sx - dx/dz| <= 2.01u (|sx| <=
+           1); so |x_i - X_i| <= 2.04u s + 5.06u C (exact shear X_i, fused
+           or not), and |e_i - E_i| <= s(13u s + 21u C) + 104u^2 C^2 = be
+           (4 s d + 2 d^2 + 4.01u s^2).  Then |t - T| <= C (3.01 be +
+           24.2u s^2) <= C (64u s (s + C) + 320u^2 C^2) = dt (|e_i| <=
+           2.01 s^2, 3 products and 2 sums rounded), |d - D| <= 3 be +
+           12.1u s^2 <= s (52u s + 64u C) + 320u^2 C^2 = dd, and g =
+           fl(t - fl(k d)), k = fl(tmin dz), is within dt + |k| (1.01 dd +
+           2.02u |d|) + 1.01u |g| of T - K D; 1 + 8u for the bounds' own
+           roundings, F = 2^-100 for products that underflow (a normal
+           number: subnormal ones cost a microcode assist; as in
+           rtri__bvh_leaf_plane).  NaN or inf keeps a lane. */
+        const float u = RTRI__TO_REAL(RTRI__UNIT_ROUNDOFF);
+        const RTRI__BVH_L fl = RTRI__BVH_LSET(RTRI__TO_REAL(ldexp(1.0, -100)));
+        const RTRI__BVH_L k = RTRI__BVH_LSET(br->tmin * RTRI__TO_REAL(br->dk[2]));
+        const RTRI__BVH_L t = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(e0, c0), RTRI__BVH_LMUL(e1, c1)),
+                                             RTRI__BVH_LMUL(e2, c2));
+        const RTRI__BVH_L d = RTRI__BVH_LADD(RTRI__BVH_LADD(e0, e1), e2);
+        const RTRI__BVH_L g = RTRI__BVH_LSUB(t, RTRI__BVH_LMUL(k, d));
+        const RTRI__BVH_L cc = RTRI__BVH_LMUL(RTRI__BVH_LSET(320 * u * u), RTRI__BVH_LMUL(cm, cm));
+        const RTRI__BVH_L dd = RTRI__BVH_LADD(
+            RTRI__BVH_LADD(RTRI__BVH_LMUL(sh, RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(52 * u), sh),
+                                                             RTRI__BVH_LMUL(RTRI__BVH_LSET(64 * u), cm))),
+                           cc),
+            fl);
+        const RTRI__BVH_L dt = RTRI__BVH_LMUL(
+            cm, RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LMUL(RTRI__BVH_LSET(64 * u), sh), RTRI__BVH_LADD(sh, cm)), cc));
+        const RTRI__BVH_L dg = RTRI__BVH_LADD(
+            RTRI__BVH_LMUL(
+                RTRI__BVH_LADD(
+                    RTRI__BVH_LADD(dt, RTRI__BVH_LMUL(RTRI__BVH_LABS(k),
+                                                      RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(1.01f), dd),
+                                                                     RTRI__BVH_LMUL(RTRI__BVH_LSET(2.02f * u),
+                                                                                    RTRI__BVH_LABS(d))))),
+                    RTRI__BVH_LMUL(RTRI__BVH_LSET(1.01f * u), RTRI__BVH_LABS(g))),
+                RTRI__BVH_LSET(1 + 8 * u)),
+            fl);
+        /* g sign(dz D): d's sign bit, flipped where dz < 0 */
+        const RTRI__BVH_L q = RTRI__BVH_LXOR(RTRI__BVH_LXOR(g, RTRI__BVH_LSIGNBIT(d)),
+                                             RTRI__BVH_LSET(r->flip ? -0.0f : 0.0f));
+        /* before tmin: fails like a lane of surely mixed edge signs */
+        const RTRI__BVH_M before = RTRI__BVH_LAND(RTRI__BVH_LGT(RTRI__BVH_LABS(d), dd),
+                                                  RTRI__BVH_LLT(q, RTRI__BVH_LNEG(dg)));
+        return ~RTRI__CAST(unsigned, RTRI__BVH_LMASK(RTRI__BVH_LOR(RTRI__BVH_LAND(pos, neg), before))) &
+               ((1u << RTRI__BVH_LANES) - 1u);
+    }
+#else
+    (void)br;
+    (void)t_test;
+#endif
     /* a lane fails when it surely has edge functions of both signs */
     return ~RTRI__CAST(unsigned, RTRI__BVH_LMASK(RTRI__BVH_LAND(pos, neg))) & ((1u << RTRI__BVH_LANES) - 1u);
 #else
     int pass[RTRI__BVH_LANES];
     unsigned mask = 0;
     int k;
+    (void)br;
+    (void)t_test;
     for (k = 0; k < RTRI__BVH_LANES; k++) {
         RTRI__REAL a0 = X0[k] - ox, b0 = Y0[k] - oy, c0 = Z0[k] - oz;
         RTRI__REAL a1 = X1[k] - ox, b1 = Y1[k] - oy, c1 = Z1[k] - oz;
@@ -4903,7 +4970,7 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
 #endif
 }
 
-#if defined(RTRI__BVH_SIMD)
+#if defined(RTRI__BVH_SIMD) && RTRI__DOUBLE
 /* Which of the filter's lanes can pass the watertight test's hit path, by
    the t it reports: rtri__plane_t for four lanes at once in AVX doubles
    (float vertices convert to double exactly), the same operations in the
@@ -4917,95 +4984,10 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
    tmax as well needs a bound on dt_s, and cost more than it saved.)
    What this saves: a diffuse or shadow ray's origin lies just off the
    triangle it leaves, whose 2D test passes at t < tmin; the scalar test
-   went as far as t to reject it (docs/bvh.md). */
-#if !RTRI__DOUBLE
-/* The float BVH's form (the double BVH's follows it): the same decision
-   on N = n.q and D = n.dir in the leaf's floats (four lanes of SSE, no
-   conversions, no division), with bounds derived for float.  u = 2^-24, T = the smallest subnormal.
-   f = fl(p - p0) and q = fl(p0 - org) are within u of exact; a product
-   of two is within gamma(3) of exact, or T/2 where it underflows; so
-   |n_k - N_k| <= 5u B_k + 2T, B_k = |fl(f1 f2)| + |fl(f1 f2)| of n_k's
-   two products, and |N_k| <= |n_k| + that.  The three products with q
-   (within u of Q) and two sums add 4.02u |n_k||q_k| + 2T: |num - N| <=
-   sum (9.1u B_k + 2.01T)|q_k| + 2T, and |den - D| <= sum (8.1u B_k +
-   2.01T)|d_k| + 2T (dir exact).  dnum = 12u sum B_k |q_k| + F (sum |q_k|
-   + 1) covers that with room for its own roundings, F = 2^-100 standing
-   for the T terms (and for those roundings' underflow): a normal number
-   however small q is, where subnormal products would cost a microcode
-   assist each.  dden likewise.  Then g = fl(num - fl(tmin den)) is
-   within dg of N - tmin D: dnum + |tmin|(dden + u|den|) + 2u|g| + T,
-   with 1 + 8u for its roundings (and F for T).  |den| > dden gives D
-   den's sign, and g sign(den) < -dg means N / D < tmin: the scalar,
-   which accepts only t_exact > tmin, surely rejects the lane, whatever
-   gcc fuses (fusing drops roundings).  An overflow makes a bound inf or a
-   value NaN, and such a lane stays. */
-RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
-                                                 const RTRI__TYPE(rtri__wtray) *r,
-                                                 const RTRI__TYPE(rtri__bvh_ray) *br, int kx,
-                                                 int ky, int kz)
-{
-    const float u = RTRI__TO_REAL(RTRI__UNIT_ROUNDOFF);
-    const RTRI__BVH_L vu12 = RTRI__BVH_LSET(12 * u), one = RTRI__BVH_LSET(1.0f);
-    const RTRI__BVH_L absfloor = RTRI__BVH_LSET(RTRI__TO_REAL(ldexp(1.0, -100)));
-#if defined(__GNUC__)
-    /* reload the vertices rather than keep the filter's registers live
-       across its branch (they spill: more instructions than the loads) */
-    __asm__("" : "+r"(leaf));
-#endif
-    const RTRI__BVH_L p0x = RTRI__BVH_LLOAD(leaf->v[kx]), p0y = RTRI__BVH_LLOAD(leaf->v[ky]);
-    const RTRI__BVH_L p0z = RTRI__BVH_LLOAD(leaf->v[kz]);
-    const RTRI__BVH_L f1x = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[3 + kx]), p0x);
-    const RTRI__BVH_L f1y = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[3 + ky]), p0y);
-    const RTRI__BVH_L f1z = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[3 + kz]), p0z);
-    const RTRI__BVH_L f2x = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[6 + kx]), p0x);
-    const RTRI__BVH_L f2y = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[6 + ky]), p0y);
-    const RTRI__BVH_L f2z = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(leaf->v[6 + kz]), p0z);
-    const RTRI__BVH_L qx = RTRI__BVH_LSUB(p0x, RTRI__BVH_LSET(r->ox));
-    const RTRI__BVH_L qy = RTRI__BVH_LSUB(p0y, RTRI__BVH_LSET(r->oy));
-    const RTRI__BVH_L qz = RTRI__BVH_LSUB(p0z, RTRI__BVH_LSET(r->oz));
-    const RTRI__BVH_L dx = RTRI__BVH_LSET(RTRI__TO_REAL(br->dk[0]));
-    const RTRI__BVH_L dy = RTRI__BVH_LSET(RTRI__TO_REAL(br->dk[1]));
-    const RTRI__BVH_L dz = RTRI__BVH_LSET(RTRI__TO_REAL(br->dk[2]));
-    const RTRI__BVH_L yz = RTRI__BVH_LMUL(f1y, f2z), zy = RTRI__BVH_LMUL(f1z, f2y);
-    const RTRI__BVH_L zx = RTRI__BVH_LMUL(f1z, f2x), xz = RTRI__BVH_LMUL(f1x, f2z);
-    const RTRI__BVH_L xy = RTRI__BVH_LMUL(f1x, f2y), yx = RTRI__BVH_LMUL(f1y, f2x);
-    const RTRI__BVH_L nx = RTRI__BVH_LSUB(yz, zy), ny = RTRI__BVH_LSUB(zx, xz), nz = RTRI__BVH_LSUB(xy, yx);
-    const RTRI__BVH_L bx = RTRI__BVH_LADD(RTRI__BVH_LABS(yz), RTRI__BVH_LABS(zy));
-    const RTRI__BVH_L by = RTRI__BVH_LADD(RTRI__BVH_LABS(zx), RTRI__BVH_LABS(xz));
-    const RTRI__BVH_L bz = RTRI__BVH_LADD(RTRI__BVH_LABS(xy), RTRI__BVH_LABS(yx));
-    const RTRI__BVH_L aqx = RTRI__BVH_LABS(qx), aqy = RTRI__BVH_LABS(qy), aqz = RTRI__BVH_LABS(qz);
-    const RTRI__BVH_L adx = RTRI__BVH_LABS(dx), ady = RTRI__BVH_LABS(dy), adz = RTRI__BVH_LABS(dz);
-    const RTRI__BVH_L num = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(nx, qx), RTRI__BVH_LMUL(ny, qy)),
-                                           RTRI__BVH_LMUL(nz, qz));
-    const RTRI__BVH_L den = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(nx, dx), RTRI__BVH_LMUL(ny, dy)),
-                                           RTRI__BVH_LMUL(nz, dz));
-    const RTRI__BVH_L dnum = RTRI__BVH_LADD(
-        RTRI__BVH_LMUL(vu12, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(bx, aqx), RTRI__BVH_LMUL(by, aqy)),
-                                            RTRI__BVH_LMUL(bz, aqz))),
-        RTRI__BVH_LMUL(absfloor, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LADD(aqx, aqy), aqz), one)));
-    const RTRI__BVH_L dden = RTRI__BVH_LADD(
-        RTRI__BVH_LMUL(vu12, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(bx, adx), RTRI__BVH_LMUL(by, ady)),
-                                            RTRI__BVH_LMUL(bz, adz))),
-        RTRI__BVH_LMUL(absfloor, RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LADD(adx, ady), adz), one)));
-    const RTRI__BVH_L tmin = RTRI__BVH_LSET(br->tmin), aden = RTRI__BVH_LABS(den);
-    const RTRI__BVH_L g = RTRI__BVH_LSUB(num, RTRI__BVH_LMUL(tmin, den));
-    const RTRI__BVH_L dg = RTRI__BVH_LADD(
-        RTRI__BVH_LMUL(RTRI__BVH_LADD(RTRI__BVH_LADD(dnum, RTRI__BVH_LMUL(RTRI__BVH_LABS(tmin),
-                                                                          RTRI__BVH_LADD(dden, RTRI__BVH_LMUL(RTRI__BVH_LSET(u), aden)))),
-                                      RTRI__BVH_LMUL(RTRI__BVH_LSET(2 * u), RTRI__BVH_LABS(g))),
-                       RTRI__BVH_LSET(1 + 8 * u)),
-        absfloor);
-    /* g sign(den): den's sign bit flipped into g */
-    const RTRI__BVH_L gs = _mm_xor_ps(g, _mm_and_ps(_mm_set1_ps(-0.0f), den));
-    const RTRI__BVH_M drop = RTRI__BVH_LAND(RTRI__BVH_LGT(aden, dden), RTRI__BVH_LLT(gs, RTRI__BVH_LNEG(dg)));
-    return ~RTRI__CAST(unsigned, RTRI__BVH_LMASK(drop)) & 15u;
-}
-#else
-#if RTRI__DOUBLE
+   went as far as t to reject it (docs/bvh.md).  This is the double BVH's
+   form; the float BVH decides the same in its filter, on the filter's
+   registers (rtri__bvh_leaf_filter_k). */
 #define RTRI__BVH_PLOAD(p) _mm256_loadu_pd(p)
-#else
-#define RTRI__BVH_PLOAD(p) _mm256_cvtps_pd(_mm_loadu_ps(p))
-#endif
 RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                  const RTRI__TYPE(rtri__wtray) *r,
                                                  const RTRI__TYPE(rtri__bvh_ray) *br, int kx,
@@ -5059,7 +5041,6 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_
     __m256d before = _mm256_cmp_pd(_mm256_add_pd(t, dt), _mm256_set1_pd(RTRI__TO_DOUBLE(br->tmin)), _CMP_LE_OQ);
     __m256d drop = _mm256_and_pd(_mm256_cmp_pd(aden, dden, _CMP_GT_OQ), before);
     unsigned mask = ~RTRI__CAST(unsigned, _mm256_movemask_pd(drop)) & 15u;
-#if RTRI__DOUBLE
     {
         /* the scalar test's scale rescue (rtri__wt_wide) reruns a lane on the
            scene scaled by a power of two when the largest |coordinate| of
@@ -5073,11 +5054,9 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_
             _mm256_cmp_pd(m, _mm256_set1_pd(ldexp(1.0, -RTRI__SCALE_EXP - 1)), _CMP_LT_OQ),
             _mm256_cmp_pd(m, _mm256_set1_pd(ldexp(1.0, RTRI__SCALE_EXP)), _CMP_GE_OQ))));
     }
-#endif
     return mask;
 }
 #undef RTRI__BVH_PLOAD
-#endif /* !RTRI__DOUBLE */
 #endif
 
 /* The lanes of a leaf's first count that the filters keep, for the
@@ -5089,7 +5068,11 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_lanes_k)(const RTRI__TYPE(rtri__bvh_lea
                                               const RTRI__TYPE(rtri__bvh_ray) *br, unsigned count,
                                               int plane, int kx, int ky, int kz)
 {
-    unsigned mask = RTRI__FN(rtri__bvh_leaf_filter_k)(leaf, wt, kx, ky, kz) & ((1u << count) - 1u);
+#if defined(RTRI__BVH_SIMD) && !RTRI__DOUBLE
+    /* float: the plane test inside the filter, on its registers */
+    return RTRI__FN(rtri__bvh_leaf_filter_k)(leaf, wt, br, plane, kx, ky, kz) & ((1u << count) - 1u);
+#else
+    unsigned mask = RTRI__FN(rtri__bvh_leaf_filter_k)(leaf, wt, br, 0, kx, ky, kz) & ((1u << count) - 1u);
 #if defined(RTRI__BVH_SIMD)
     if (mask && plane) mask &= RTRI__FN(rtri__bvh_leaf_plane)(leaf, wt, br, kx, ky, kz);
 #else
@@ -5097,13 +5080,14 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_lanes_k)(const RTRI__TYPE(rtri__bvh_lea
     (void)plane;
 #endif
     return mask;
+#endif
 }
 
 /* the filter alone (the mesh queries'), on the frame's axes */
 RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_filter)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                const RTRI__TYPE(rtri__wtray) *r)
 {
-    return RTRI__FN(rtri__bvh_leaf_filter_k)(leaf, r, r->kx, r->ky, r->kz);
+    return RTRI__FN(rtri__bvh_leaf_filter_k)(leaf, r, NULL, 0, r->kx, r->ky, r->kz);
 }
 
 RTRI__API unsigned RTRI__FN(rtri__bvh_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
@@ -5945,6 +5929,8 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__BVH_LMASK
 #undef RTRI__BVH_LABS
 #undef RTRI__BVH_LNEG
+#undef RTRI__BVH_LXOR
+#undef RTRI__BVH_LSIGNBIT
 #undef RTRI__BVH_VFMSUB
 #undef RTRI__BVH_RSETR
 #undef RTRI__BVH_RSTORE
