@@ -4615,7 +4615,7 @@ RTRI__API int RTRI__FN(rtri_bvh_refit)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
 /* the box tests' three forms (rtri__bvh_boxes) */
 #ifndef RTRI__BVH_RAISED
 #define RTRI__BVH_RAISED 0 /* (plane - org) * inv, the exit raised by its error */
-#define RTRI__BVH_SCALED 1 /* inverses scaled by 1 -+ 8u, no raise (tmin >= 0) */
+#define RTRI__BVH_SCALED 1 /* inverses scaled by 1 -+ 16u, no raise (tmin >= 0) */
 #define RTRI__BVH_FUSED 2  /* the same in one FMA a plane (finite products) */
 #endif
 
@@ -4624,7 +4624,7 @@ typedef struct RTRI__TYPE(rtri__bvh_ray) {
     RTRI__REAL org[3];
     /* 1/dir for the planes entered (inv) and left (ifar); NaN where |dir|
        is below 1/RTRI__REAL_MAX (see below); in the SCALED and FUSED forms
-       scaled by 1 - 8u and 1 + 8u */
+       scaled by 1 - 16u and 1 + 16u */
     RTRI__REAL inv[3], ifar[3];
     /* org moved by the ray's part of the box widening (see rtri__bvh_boxes)
        against dir (onear, for the planes entered) and along it (ofar); in
@@ -4877,11 +4877,11 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
     neg = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LLT(e0, nbound), RTRI__BVH_LLT(e1, nbound)), RTRI__BVH_LLT(e2, nbound));
 #if !RTRI__DOUBLE
     if (t_test) {
-        /* The plane test from these registers (float; the double BVH's
-           is rtri__bvh_leaf_plane, which says what it is for; an earlier
-           float form rebuilt the plane's normal from the vertices, slower:
-           docs/bvh.md): a lane whose exact t
-           is surely <= tmin is dropped.  In exact arithmetic the ray is
+        /* The float BVH's plane test, from these registers (the double
+           BVH's is rtri__bvh_leaf_plane, which says what it is for; an
+           earlier float form rebuilt the plane's normal from the
+           vertices, slower: docs/bvh.md): a lane whose exact t is surely
+           <= tmin is dropped.  In exact arithmetic the ray is
            the sheared z axis, which meets the triangle's plane at
            z = sum E_i C_i / sum E_i (barycentric weights E_i / sum E_i,
            C_i = Z_i - oz), so t - tmin = (T - K D) / (dz D) with T =
@@ -4897,8 +4897,8 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
            fl(t - fl(k d)), k = fl(tmin dz), is within dt + |k| (1.01 dd +
            2.02u |d|) + 1.01u |g| of T - K D; 1 + 8u for the bounds' own
            roundings, F = 2^-100 for products that underflow (a normal
-           number: subnormal ones cost a microcode assist; as in
-           rtri__bvh_leaf_plane).  NaN or inf keeps a lane. */
+           number: subnormal bound terms cost a microcode assist each,
+           docs/bvh.md).  NaN or inf keeps a lane. */
         const float u = RTRI__TO_REAL(RTRI__UNIT_ROUNDOFF);
         const RTRI__BVH_L fl = RTRI__BVH_LSET(RTRI__TO_REAL(ldexp(1.0, -100)));
         const RTRI__BVH_L k = RTRI__BVH_LSET(br->tmin * RTRI__TO_REAL(br->dk[2]));
@@ -5220,14 +5220,16 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
         const unsigned beats_prev = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(RTRI__BVH_RGT(ad, RTRI__BVH_RSHUF(ad, 0xD2))));
         const unsigned kz = kz_of[(beats_next & 1u) | (beats_prev & 1u) << 1 | (beats_next & 2u) << 1];
         RTRI__BVH_RCTL ctl;
-        RTRI__REAL dk[4], ok3[4], shear[4];
+        RTRI__BVH_L dirk;
+        RTRI__REAL dk[4], orgk[4], shear[4];
         memcpy(&ctl, order[kz], sizeof ctl); /* one vector load */
-        RTRI__BVH_RSTORE(dk, RTRI__BVH_RPERMV(d, ctl));
+        dirk = RTRI__BVH_RPERMV(d, ctl);     /* dir's (kx, ky, kz, 1) */
+        RTRI__BVH_RSTORE(dk, dirk);
         /* zero, NaN or infinite dominant component */
         if (!(RTRI__FN(rtri__bvh_abs)(dk[2]) > 0 && RTRI__FN(rtri__bvh_abs)(dk[2]) <= RTRI__REAL_MAX)) return 0;
-        RTRI__BVH_RSTORE(ok3, RTRI__BVH_RPERMV(o, ctl));
-        RTRI__BVH_RSTORE(shear, RTRI__BVH_LMUL(RTRI__BVH_RPERMV(d, ctl),
-                                               RTRI__BVH_RSHUF(RTRI__BVH_RPERMV(q, ctl), 0xAA)));
+        RTRI__BVH_RSTORE(orgk, RTRI__BVH_RPERMV(o, ctl));
+        /* (dx, dy) * (1 / dz) */
+        RTRI__BVH_RSTORE(shear, RTRI__BVH_LMUL(dirk, RTRI__BVH_RSHUF(RTRI__BVH_RPERMV(q, ctl), 0xAA)));
         wt->kz = RTRI__CAST(int, kz);
         /* kx, ky for kz = 0, 1, 2: (1, 2), (2, 0), (0, 1), from 2-bit
            fields (a select compiled to a branch) */
@@ -5236,9 +5238,9 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
         wt->flip = dk[2] < 0;
         wt->sx = shear[0];
         wt->sy = shear[1];
-        wt->ox = ok3[0];
-        wt->oy = ok3[1];
-        wt->oz = ok3[2];
+        wt->ox = orgk[0];
+        wt->oy = orgk[1];
+        wt->oz = orgk[2];
         br->dk[0] = RTRI__TO_DOUBLE(dk[0]);
         br->dk[1] = RTRI__TO_DOUBLE(dk[1]);
         br->dk[2] = RTRI__TO_DOUBLE(dk[2]);
