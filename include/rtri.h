@@ -5372,6 +5372,29 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
                 tn = tnear[k];
                 continue;
             }
+            if (flags & RTRI_ANY_HIT) {
+                /* An occlusion ray ends at its first hit, so the order of
+                   the children does not matter: all but the last entered
+                   onto the stack, descend into the last.  Sorting them as
+                   below took 1.10-1.14x as long on the bench's shadow rays
+                   (docs/bvh.md). */
+                stack_ref[sp] = node->child[k];
+                stack_t[sp] = tnear[k];
+                sp++;
+                for (;;) {
+                    int j = rtri__lowest_bit(mask);
+                    mask &= mask - 1;
+                    if (!mask) {
+                        ref = node->child[j];
+                        tn = tnear[j];
+                        break;
+                    }
+                    stack_ref[sp] = node->child[j];
+                    stack_t[sp] = tnear[j];
+                    sp++;
+                }
+                continue;
+            }
             /* two: the farther onto the stack, descend into the nearer */
             {
                 int j = rtri__lowest_bit(mask);
