@@ -5121,10 +5121,8 @@ typedef struct RTRI__TYPE(rtri__bvh_exact) {
    and let the scalar test redo the 2D part.  The scalar's early exits (the
    projected vertices' box) change no verdict.  With RTRI_TIE_BREAK a lane
    with an exactly zero edge function goes to the scalar test whole
-   (ex->tie).  Not for a leaf whose box holds the origin's end of the ray
-   (rtri__bvh_leaf): there the conservative filter and its plane test,
-   which drops the triangle a bounce ray leaves, cost less than this test,
-   whose double edge functions give no such test for free (docs/bvh.md). */
+   (ex->tie).  rtri__bvh_leaf runs it on the leaves where the conservative
+   filter (and its plane test) kept a lane. */
 RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_exact_k)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                                    const RTRI__TYPE(rtri__wtray) *r, unsigned count,
                                                    unsigned flags, int kx, int ky, int kz,
@@ -5295,24 +5293,25 @@ RTRI__KERNEL int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint3
     /* The plane test only where the box was entered at tmin, so holds the
        origin's end of the ray (a bounce ray's leaving triangle); elsewhere
        the filter's lanes are nearly all hits, which it cannot drop.
-       Skipping it never changes an answer: the scalar test decides.  Those
-       other leaves, where it exists, get the exact 2D test in the lanes
-       (rtri__bvh_leaf_exact_k) instead of the filter, the scalar its hit
-       path only. */
-    unsigned mask;
+       Skipping it never changes an answer: the scalar test decides.  Where
+       the lanes can repeat the scalar's 2D part (RTRI__BVH_EXACT), they do
+       for the lanes the filter keeps, and the scalar runs its hit path
+       only: the filter first, because it rejects most leaves for less
+       than the exact test costs (on the bunny and the dragon the exact
+       test alone took 1.03-1.04x as long on primary rays, docs/bvh.md). */
+    unsigned mask = RTRI__FN(rtri__bvh_lanes)(leaf, wt, br, (ref & 7u) + 1, !(tn > br->tmin));
 #if defined(RTRI__BVH_EXACT)
-    if (tn > br->tmin) {
-        RTRI__TYPE(rtri__bvh_exact) ex;
-        mask = RTRI__FN(rtri__bvh_leaf_exact)(leaf, wt, (ref & 7u) + 1, flags, &ex);
-        if (!mask) return 0;
-        return RTRI__FN(rtri__bvh_confirm)(leaf, bvh->index + block * RTRI__BVH_LANES, mask, &ex, wt,
-                                           test, flags, best, besti, found);
-    }
-#endif
-    mask = RTRI__FN(rtri__bvh_lanes)(leaf, wt, br, (ref & 7u) + 1, !(tn > br->tmin));
+    RTRI__TYPE(rtri__bvh_exact) ex;
+    if (!mask) return 0;
+    mask &= RTRI__FN(rtri__bvh_leaf_exact)(leaf, wt, (ref & 7u) + 1, flags, &ex);
+    if (!mask) return 0;
+    return RTRI__FN(rtri__bvh_confirm)(leaf, bvh->index + block * RTRI__BVH_LANES, mask, &ex, wt, test,
+                                       flags, best, besti, found);
+#else
     if (!mask) return 0;
     return RTRI__FN(rtri__bvh_confirm)(leaf, bvh->index + block * RTRI__BVH_LANES, mask, NULL, wt, test,
                                        flags, best, besti, found);
+#endif
 }
 
 /* the box tests' view of one axis of the ray direction d; delta: the
