@@ -631,21 +631,6 @@ RTRI__API void rtri__two_sum(double a, double b, double *x, double *y)
 #else
 #define RTRI__EXACT_FMA 0
 #endif
-/* RTRI__ROUNDED(x): x, a product, is kept as the rounded value it is (an
-   empty asm the compiler cannot see through), never fused with what
-   follows into an FMA: gcc's and clang's contraction then cannot make one
-   build's arithmetic differ from another's.  Elsewhere: nothing. */
-#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__)) && \
-    defined(__SSE2__)
-#define RTRI__ROUNDED(x) __asm__("" : "+x"(x))
-#define RTRI__HAS_ROUNDED 1
-#elif (defined(__GNUC__) || defined(__clang__)) && defined(__aarch64__)
-#define RTRI__ROUNDED(x) __asm__("" : "+w"(x))
-#define RTRI__HAS_ROUNDED 1
-#else
-#define RTRI__ROUNDED(x) ((void)0)
-#define RTRI__HAS_ROUNDED 0
-#endif
 RTRI__API void rtri__two_prod(double a, double b, double *x, double *y)
 {
 #if RTRI__EXACT_FMA
@@ -1912,8 +1897,6 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__SIMD_NEON
 #undef RTRI__SSE2
 #undef RTRI__EXACT_FMA
-#undef RTRI__ROUNDED
-#undef RTRI__HAS_ROUNDED
 #undef RTRI__O2_BOUND
 #undef RTRI__O3_BOUND
 #undef RTRI__TINY
@@ -2363,18 +2346,6 @@ RTRI__API int RTRI__FN(rtri_plane)(const RTRI__TYPE(rtri_ray) *ray, const RTRI__
 }
 
 /* ---------------- watertight (Woop, Benthin & Wald 2013) ---------------- */
-/* a - s c: a coordinate of the sheared frame, with two roundings whatever
-   the compiler's contraction setting (RTRI__ROUNDED: the product is not
-   fused into the difference), so the float BVH's leaf lanes
-   (rtri__bvh_leaf_exact_k) compute the same bits, in every build of any
-   instruction set. */
-RTRI__API RTRI__REAL RTRI__FN(rtri__shear)(RTRI__REAL a, RTRI__REAL s, RTRI__REAL c)
-{
-    RTRI__REAL p = s * c;
-    RTRI__ROUNDED(p);
-    return a - p;
-}
-
 /* per-ray part: returns 0 for a zero, NaN or infinite direction */
 RTRI__API int RTRI__FN(rtri__wt_setup)(RTRI__TYPE(rtri__wtray) *r, const RTRI__TYPE(rtri_ray) *ray)
 {
@@ -2531,9 +2502,9 @@ RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
 {
     /* vertices relative to the origin, sheared: the ray is the +z axis */
     RTRI__REAL c0 = pz0 - r->oz, c1 = pz1 - r->oz, c2 = pz2 - r->oz;
-    RTRI__REAL x0 = RTRI__FN(rtri__shear)(px0 - r->ox, r->sx, c0);
-    RTRI__REAL x1 = RTRI__FN(rtri__shear)(px1 - r->ox, r->sx, c1);
-    RTRI__REAL x2 = RTRI__FN(rtri__shear)(px2 - r->ox, r->sx, c2), y0, y1, y2;
+    RTRI__REAL x0 = (px0 - r->ox) - r->sx * c0;
+    RTRI__REAL x1 = (px1 - r->ox) - r->sx * c1;
+    RTRI__REAL x2 = (px2 - r->ox) - r->sx * c2, y0, y1, y2;
     RTRI__REAL blo = x0 < x1 ? x0 : x1, bhi = x0 > x1 ? x0 : x1;
     double e0, e1, e2, det, lo, hi;
     int front, ok;
@@ -2543,9 +2514,9 @@ RTRI__KERNEL int RTRI__FN(rtri__wt_core)(const RTRI__TYPE(rtri__wtray) *r,
        the projected vertices, which holds the triangle; exact, so no
        verdict changes, and taken on most tests (predictable branches) */
     if ((blo > 0) + (bhi < 0) != 0) return 0;
-    y0 = RTRI__FN(rtri__shear)(py0 - r->oy, r->sy, c0);
-    y1 = RTRI__FN(rtri__shear)(py1 - r->oy, r->sy, c1);
-    y2 = RTRI__FN(rtri__shear)(py2 - r->oy, r->sy, c2);
+    y0 = (py0 - r->oy) - r->sy * c0;
+    y1 = (py1 - r->oy) - r->sy * c1;
+    y2 = (py2 - r->oy) - r->sy * c2;
     blo = y0 < y1 ? y0 : y1;
     bhi = y0 > y1 ? y0 : y1;
     blo = y2 < blo ? y2 : blo;
@@ -5088,102 +5059,6 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_
 #undef RTRI__BVH_PLOAD
 #endif
 
-/* The float BVH's leaf test where the scalar test's 2D part can be
-   repeated in the lanes bit for bit: SIMD builds where rtri__shear's
-   product is kept rounded (RTRI__ROUNDED: gcc and clang on x86) and float
-   arithmetic is plain float (FLT_EVAL_METHOD 0): RTRI__BVH_EXACT. */
-#if defined(RTRI__BVH_SIMD) && !RTRI__DOUBLE && RTRI__HAS_ROUNDED && defined(FLT_EVAL_METHOD) && \
-    FLT_EVAL_METHOD == 0
-#define RTRI__BVH_EXACT
-/* rtri__shear in four lanes */
-RTRI__KERNEL __m128 RTRI__FN(rtri__bvh_shear)(__m128 a, __m128 s, __m128 c)
-{
-    __m128 p = _mm_mul_ps(s, c);
-    RTRI__ROUNDED(p);
-    return _mm_sub_ps(a, p);
-}
-#define RTRI__BVH_SHEAR RTRI__FN(rtri__bvh_shear)
-/* what rtri__wt_finish needs of the lanes that pass */
-typedef struct RTRI__TYPE(rtri__bvh_exact) {
-    double e1[RTRI__BVH_LANES], e2[RTRI__BVH_LANES], det[RTRI__BVH_LANES];
-    unsigned front; /* bit k: lane k's front verdict */
-    unsigned tie;   /* lanes the scalar test decides whole (RTRI_TIE_BREAK, a zero edge) */
-} RTRI__TYPE(rtri__bvh_exact);
-
-/* rtri__wt_core's 2D part for the four lanes of a leaf, with its own bits:
-   a = p - o and c in float, x = rtri__shear(a, sx, c) (two roundings,
-   never fused), the edge functions'
-   products exact in double and one rounding each, det their sum in the
-   scalar's order.  So the lanes that pass are exactly those whose scalar
-   test reaches its hit path, which is all that is left to it
-   (rtri__bvh_confirm); no error bound as in the conservative filter
-   (rtri__bvh_leaf_filter_k), which rejected by edge signs that were sure
-   and let the scalar test redo the 2D part.  The scalar's early exits (the
-   projected vertices' box) change no verdict.  With RTRI_TIE_BREAK a lane
-   with an exactly zero edge function goes to the scalar test whole
-   (ex->tie).  rtri__bvh_leaf runs it on the leaves where the conservative
-   filter (and its plane test) kept a lane. */
-RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_exact_k)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
-                                                   const RTRI__TYPE(rtri__wtray) *r, unsigned count,
-                                                   unsigned flags, int kx, int ky, int kz,
-                                                   RTRI__TYPE(rtri__bvh_exact) *ex)
-{
-    const __m128 ox = _mm_set1_ps(r->ox), oy = _mm_set1_ps(r->oy), oz = _mm_set1_ps(r->oz);
-    const __m128 sx = _mm_set1_ps(r->sx), sy = _mm_set1_ps(r->sy);
-    const __m128 c0 = _mm_sub_ps(_mm_loadu_ps(leaf->v[kz]), oz);
-    const __m128 c1 = _mm_sub_ps(_mm_loadu_ps(leaf->v[3 + kz]), oz);
-    const __m128 c2 = _mm_sub_ps(_mm_loadu_ps(leaf->v[6 + kz]), oz);
-    const __m256d x0 = _mm256_cvtps_pd(RTRI__BVH_SHEAR(_mm_sub_ps(_mm_loadu_ps(leaf->v[kx]), ox), sx, c0));
-    const __m256d y0 = _mm256_cvtps_pd(RTRI__BVH_SHEAR(_mm_sub_ps(_mm_loadu_ps(leaf->v[ky]), oy), sy, c0));
-    const __m256d x1 = _mm256_cvtps_pd(RTRI__BVH_SHEAR(_mm_sub_ps(_mm_loadu_ps(leaf->v[3 + kx]), ox), sx, c1));
-    const __m256d y1 = _mm256_cvtps_pd(RTRI__BVH_SHEAR(_mm_sub_ps(_mm_loadu_ps(leaf->v[3 + ky]), oy), sy, c1));
-    const __m256d x2 = _mm256_cvtps_pd(RTRI__BVH_SHEAR(_mm_sub_ps(_mm_loadu_ps(leaf->v[6 + kx]), ox), sx, c2));
-    const __m256d y2 = _mm256_cvtps_pd(RTRI__BVH_SHEAR(_mm_sub_ps(_mm_loadu_ps(leaf->v[6 + ky]), oy), sy, c2));
-    /* rtri__edge(x2, y1, y2, x1), (x0, y2, y0, x2), (x1, y0, y1, x0) */
-    const __m256d e0 = _mm256_sub_pd(_mm256_mul_pd(x2, y1), _mm256_mul_pd(y2, x1));
-    const __m256d e1 = _mm256_sub_pd(_mm256_mul_pd(x0, y2), _mm256_mul_pd(y0, x2));
-    const __m256d e2 = _mm256_sub_pd(_mm256_mul_pd(x1, y0), _mm256_mul_pd(y1, x0));
-    const __m256d det = _mm256_add_pd(_mm256_add_pd(e0, e1), e2);
-    const __m256d lo = _mm256_min_pd(_mm256_min_pd(e0, e1), e2);
-    const __m256d hi = _mm256_max_pd(_mm256_max_pd(e0, e1), e2);
-    const __m256d zero = _mm256_setzero_pd();
-    const __m256d adet = _mm256_andnot_pd(_mm256_set1_pd(-0.0), det);
-    /* inside (all edges of one sign; a NaN edge makes det NaN, which fails),
-       det nonzero and finite: rtri__wt_core's ok */
-    const __m256d inside = _mm256_and_pd(
-        _mm256_or_pd(_mm256_cmp_pd(lo, zero, _CMP_GE_OQ), _mm256_cmp_pd(hi, zero, _CMP_LE_OQ)),
-        _mm256_and_pd(_mm256_cmp_pd(adet, zero, _CMP_GT_OQ), _mm256_cmp_pd(adet, _mm256_set1_pd(DBL_MAX), _CMP_LE_OQ)));
-    unsigned ok = RTRI__CAST(unsigned, _mm256_movemask_pd(inside)) & ((1u << count) - 1u);
-    unsigned tie = 0;
-    if (!ok) return 0;
-    ex->front = RTRI__CAST(unsigned, _mm256_movemask_pd(_mm256_cmp_pd(det, zero, _CMP_GT_OQ))) ^ (r->flip ? 15u : 0u);
-    if (flags & RTRI_TIE_BREAK)
-        tie = RTRI__CAST(unsigned, _mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(lo, zero, _CMP_EQ_OQ),
-                                                                    _mm256_cmp_pd(hi, zero, _CMP_EQ_OQ)))) & ok;
-    /* culling after the tie rule, as the scalar: those lanes are its */
-    if (flags & RTRI_CULL_BACK) ok &= ex->front | tie;
-    if (flags & RTRI_CULL_FRONT) ok &= ~ex->front | tie;
-    ex->tie = tie & ok;
-    _mm256_storeu_pd(ex->e1, e1);
-    _mm256_storeu_pd(ex->e2, e2);
-    _mm256_storeu_pd(ex->det, det);
-    return ok;
-}
-
-/* rtri__bvh_leaf_exact_k for the frame's dominant axis (as rtri__bvh_lanes) */
-RTRI__API unsigned RTRI__FN(rtri__bvh_leaf_exact)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
-                                              const RTRI__TYPE(rtri__wtray) *wt, unsigned count,
-                                              unsigned flags, RTRI__TYPE(rtri__bvh_exact) *ex)
-{
-    switch (wt->kz) {
-    case 0: return RTRI__FN(rtri__bvh_leaf_exact_k)(leaf, wt, count, flags, 1, 2, 0, ex);
-    case 1: return RTRI__FN(rtri__bvh_leaf_exact_k)(leaf, wt, count, flags, 2, 0, 1, ex);
-    default: return RTRI__FN(rtri__bvh_leaf_exact_k)(leaf, wt, count, flags, 0, 1, 2, ex);
-    }
-}
-#undef RTRI__BVH_SHEAR
-#endif
-
 /* The lanes of a leaf's first count that the filters keep, for the
    watertight frame's axes (kx, ky, kz); one specialization per dominant
    axis (the same for every leaf a ray meets), so the rows are constant
@@ -5227,47 +5102,24 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *l
     }
 }
 
-#if defined(RTRI__BVH_EXACT)
-#define RTRI__BVH_EXACT_ARG RTRI__TYPE(rtri__bvh_exact)
-#else
-#define RTRI__BVH_EXACT_ARG void
-#endif
 /* The scalar watertight test on the lanes of mask; the closest hit, ties at
    equal t to the lowest input index (the brute-force loop's answer).
    Returns 1 when an any-hit query is done. */
 RTRI__BVH_OUTLINE int RTRI__FN(rtri__bvh_confirm)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
                                               const size_t *index, unsigned mask,
-                                              const RTRI__BVH_EXACT_ARG *ex,
                                               const RTRI__TYPE(rtri__wtray) *wt,
                                               RTRI__TYPE(rtri_ray) *test, unsigned flags,
                                               RTRI__TYPE(rtri_hit) *best, size_t *besti, int *found)
 {
     size_t k;
-#if !defined(RTRI__BVH_EXACT)
-    (void)ex;
-#endif
     for (k = 0; mask; k++, mask >>= 1) {
         RTRI__TYPE(rtri_hit) h;
         RTRI__TYPE(rtri_vec3) a, b, c;
         if (!(mask & 1u)) continue;
-#if defined(RTRI__BVH_EXACT)
-        if (ex && !((ex->tie >> k) & 1u)) {
-            /* the 2D part done in the lanes (rtri__bvh_leaf_exact_k) */
-            const int kx = wt->kx, ky = wt->ky, kz = wt->kz;
-            if (!RTRI__FN(rtri__wt_finish)(wt, test, leaf->v[kx][k], leaf->v[ky][k], leaf->v[kz][k],
-                                           leaf->v[3 + kx][k], leaf->v[3 + ky][k], leaf->v[3 + kz][k],
-                                           leaf->v[6 + kx][k], leaf->v[6 + ky][k], leaf->v[6 + kz][k],
-                                           ex->e1[k], ex->e2[k], ex->det[k], RTRI__CAST(int, (ex->front >> k) & 1u),
-                                           &h))
-                continue;
-        } else
-#endif
-        {
-            a.x = leaf->v[0][k]; a.y = leaf->v[1][k]; a.z = leaf->v[2][k];
-            b.x = leaf->v[3][k]; b.y = leaf->v[4][k]; b.z = leaf->v[5][k];
-            c.x = leaf->v[6][k]; c.y = leaf->v[7][k]; c.z = leaf->v[8][k];
-            if (!RTRI__FN(rtri__wt_test)(wt, test, a, b, c, flags, &h)) continue;
-        }
+        a.x = leaf->v[0][k]; a.y = leaf->v[1][k]; a.z = leaf->v[2][k];
+        b.x = leaf->v[3][k]; b.y = leaf->v[4][k]; b.z = leaf->v[5][k];
+        c.x = leaf->v[6][k]; c.y = leaf->v[7][k]; c.z = leaf->v[8][k];
+        if (!RTRI__FN(rtri__wt_test)(wt, test, a, b, c, flags, &h)) continue;
         if (*found && !(h.t < best->t || index[k] < *besti)) continue;
         *best = h;
         *besti = index[k];
@@ -5293,25 +5145,11 @@ RTRI__KERNEL int RTRI__FN(rtri__bvh_leaf)(const RTRI__TYPE(rtri_bvh) *bvh, uint3
     /* The plane test only where the box was entered at tmin, so holds the
        origin's end of the ray (a bounce ray's leaving triangle); elsewhere
        the filter's lanes are nearly all hits, which it cannot drop.
-       Skipping it never changes an answer: the scalar test decides.  Where
-       the lanes can repeat the scalar's 2D part (RTRI__BVH_EXACT), they do
-       for the lanes the filter keeps, and the scalar runs its hit path
-       only: the filter first, because it rejects most leaves for less
-       than the exact test costs (on the bunny and the dragon the exact
-       test alone took 1.03-1.04x as long on primary rays, docs/bvh.md). */
+       Skipping it never changes an answer: the scalar test decides. */
     unsigned mask = RTRI__FN(rtri__bvh_lanes)(leaf, wt, br, (ref & 7u) + 1, !(tn > br->tmin));
-#if defined(RTRI__BVH_EXACT)
-    RTRI__TYPE(rtri__bvh_exact) ex;
     if (!mask) return 0;
-    mask &= RTRI__FN(rtri__bvh_leaf_exact)(leaf, wt, (ref & 7u) + 1, flags, &ex);
-    if (!mask) return 0;
-    return RTRI__FN(rtri__bvh_confirm)(leaf, bvh->index + block * RTRI__BVH_LANES, mask, &ex, wt, test,
+    return RTRI__FN(rtri__bvh_confirm)(leaf, bvh->index + block * RTRI__BVH_LANES, mask, wt, test,
                                        flags, best, besti, found);
-#else
-    if (!mask) return 0;
-    return RTRI__FN(rtri__bvh_confirm)(leaf, bvh->index + block * RTRI__BVH_LANES, mask, NULL, wt, test,
-                                       flags, best, besti, found);
-#endif
 }
 
 /* the box tests' view of one axis of the ray direction d; delta: the
@@ -6205,8 +6043,6 @@ inline RTRI__REAL hit_distance(const RTRI__TYPE(rtri_ray) &ray, const RTRI__TYPE
 #undef RTRI__FN
 #undef RTRI__TYPE
 #undef RTRI__MATH
-#undef RTRI__BVH_EXACT
-#undef RTRI__BVH_EXACT_ARG
 #undef RTRI__REAL_MAX
 #undef RTRI__REAL_INF
 #undef RTRI__UNIT_ROUNDOFF
