@@ -5376,7 +5376,7 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
                 /* An occlusion ray ends at its first hit, so the order of
                    the children does not matter: all but the last entered
                    onto the stack, descend into the last.  Sorting them as
-                   below took 1.10-1.14x as long on the bench's shadow rays
+                   below took 1.10-1.16x as long on the bench's shadow rays
                    (docs/bvh.md). */
                 stack_ref[sp] = node->child[k];
                 stack_t[sp] = tnear[k];
