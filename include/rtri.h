@@ -4864,7 +4864,7 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
     RTRI__BVH_L sh = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(x0), RTRI__BVH_LABS(y0)),
                                     RTRI__BVH_LMAX(RTRI__BVH_LABS(x1), RTRI__BVH_LABS(y1)));
     RTRI__BVH_L bound, nbound;
-    RTRI__BVH_M pos, neg;
+    RTRI__BVH_M pos, neg, fail;
     sh = RTRI__BVH_LMAX(sh, RTRI__BVH_LMAX(RTRI__BVH_LABS(x2), RTRI__BVH_LABS(y2)));
     /* s (gam_ss s + gam_cs C) + gam_cc C C + tiny */
     bound = RTRI__BVH_LADD(
@@ -4875,6 +4875,8 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
     nbound = RTRI__BVH_LNEG(bound);
     pos = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LGT(e0, bound), RTRI__BVH_LGT(e1, bound)), RTRI__BVH_LGT(e2, bound));
     neg = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LLT(e0, nbound), RTRI__BVH_LLT(e1, nbound)), RTRI__BVH_LLT(e2, nbound));
+    /* a lane fails when it surely has edge functions of both signs */
+    fail = RTRI__BVH_LAND(pos, neg);
 #if !RTRI__DOUBLE
     if (t_test) {
         /* The float BVH's plane test, from these registers (the double
@@ -4928,17 +4930,14 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
         const RTRI__BVH_L q = RTRI__BVH_LXOR(RTRI__BVH_LXOR(g, RTRI__BVH_LSIGNBIT(d)),
                                              RTRI__BVH_LSET(r->flip ? -0.0f : 0.0f));
         /* before tmin: fails like a lane of surely mixed edge signs */
-        const RTRI__BVH_M before = RTRI__BVH_LAND(RTRI__BVH_LGT(RTRI__BVH_LABS(d), dd),
-                                                  RTRI__BVH_LLT(q, RTRI__BVH_LNEG(dg)));
-        return ~RTRI__CAST(unsigned, RTRI__BVH_LMASK(RTRI__BVH_LOR(RTRI__BVH_LAND(pos, neg), before))) &
-               ((1u << RTRI__BVH_LANES) - 1u);
+        fail = RTRI__BVH_LOR(fail, RTRI__BVH_LAND(RTRI__BVH_LGT(RTRI__BVH_LABS(d), dd),
+                                                  RTRI__BVH_LLT(q, RTRI__BVH_LNEG(dg))));
     }
 #else
     (void)br;
     (void)t_test;
 #endif
-    /* a lane fails when it surely has edge functions of both signs */
-    return ~RTRI__CAST(unsigned, RTRI__BVH_LMASK(RTRI__BVH_LAND(pos, neg))) & ((1u << RTRI__BVH_LANES) - 1u);
+    return ~RTRI__CAST(unsigned, RTRI__BVH_LMASK(fail)) & ((1u << RTRI__BVH_LANES) - 1u);
 #else
     int pass[RTRI__BVH_LANES];
     unsigned mask = 0;

@@ -56,10 +56,15 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT CMAKE_CROSSCO
   check_c_compiler_flag("-mavx2 -mfma" RTRI_HAS_AVX2_FLAGS)
   check_c_compiler_flag("-mavx512f -mavx512vl" RTRI_HAS_AVX512_FLAGS)
 endif()
-# rtri_gated_test(<name> <avx2|avx512f|avx512vl>): add_test for target <name> behind cpu_gate
+# rtri_gated_test(<name> <avx2|avx512f|avx512vl|"">): add_test for target <name>
+# behind cpu_gate (exit 77: skipped), or plainly when the feature is empty
 function(rtri_gated_test name feature)
-  add_test(NAME ${name} COMMAND cpu_gate ${feature} $<TARGET_FILE:${name}>)
-  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+  if(feature)
+    add_test(NAME ${name} COMMAND cpu_gate ${feature} $<TARGET_FILE:${name}>)
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
 endfunction()
 
 # Further suites (accuracy, fuzz, batch, loaders, consume) live in their own folders.

@@ -80,11 +80,7 @@ function(rtri_batch_test name prec nosimd)
     target_compile_definitions(${name} PRIVATE "RTRI_TEST_DATA_MESHES=\"${RTRI_DATA_MESHES}\""
                                                "RTRI_TEST_MESH_DIR=\"${RTRI_MESH_DIR}\"")
   endif()
-  if(RTRI_BATCH_GATE)
-    rtri_gated_test(${name} ${RTRI_BATCH_GATE})
-  else()
-    add_test(NAME ${name} COMMAND ${name})
-  endif()
+  rtri_gated_test(${name} "${RTRI_BATCH_GATE}")
 endfunction()
 
 foreach(p f d)
