@@ -2051,6 +2051,11 @@ RTRI__API int RTRI__FN(rtri__finite3)(RTRI__TYPE(rtri_vec3) v)
            RTRI__FN(rtri__finite)(v.z);
 }
 
+/* the smaller and the larger of two numbers, as selects (minss / maxss on
+   x86): for NaN neither rule is needed where these are used */
+RTRI__API RTRI__REAL RTRI__FN(rtri__min)(RTRI__REAL a, RTRI__REAL b) { return a < b ? a : b; }
+RTRI__API RTRI__REAL RTRI__FN(rtri__max)(RTRI__REAL a, RTRI__REAL b) { return a > b ? a : b; }
+
 /* component k (0, 1, 2) of v */
 RTRI__API RTRI__REAL RTRI__FN(rtri__component)(RTRI__TYPE(rtri_vec3) v, int k)
 {
@@ -2388,20 +2393,25 @@ RTRI__API int RTRI__FN(rtri__wt_near)(const RTRI__TYPE(rtri__wtray) *r,
                                       RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
                                       RTRI__REAL py2, RTRI__REAL pz2, double t, double dt)
 {
-    const double v[3][3] = {{RTRI__TO_DOUBLE(px0), RTRI__TO_DOUBLE(py0), RTRI__TO_DOUBLE(pz0)},
-                            {RTRI__TO_DOUBLE(px1), RTRI__TO_DOUBLE(py1), RTRI__TO_DOUBLE(pz1)},
-                            {RTRI__TO_DOUBLE(px2), RTRI__TO_DOUBLE(py2), RTRI__TO_DOUBLE(pz2)}};
+    const RTRI__REAL v[3][3] = {{px0, py0, pz0}, {px1, py1, pz1}, {px2, py2, pz2}};
     const double o[3] = {RTRI__TO_DOUBLE(r->ox), RTRI__TO_DOUBLE(r->oy), RTRI__TO_DOUBLE(r->oz)};
     const double d[3] = {RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kx)),
                          RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->ky)),
                          RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kz))};
-    double m = 0, dmax = 0, margin;
-    int a, i;
+    double m = 0, dmax = 0, margin, lo[3], hi[3];
+    int a, inside = 0;
     for (a = 0; a < 3; a++) {
-        for (i = 0; i < 3; i++) {
-            double e = fabs(v[i][a] - o[a]);
-            m = e > m ? e : m;
-        }
+        /* the triangle's box, as selects (minss, maxss): gcc compiled the
+           comparisons to branches, which callgrind's branch simulation
+           saw mispredict on many hits.  The largest |v - o| of
+           the axis is that of its low or high end (a rounded difference is
+           monotonic in v). */
+        double l = RTRI__TO_DOUBLE(RTRI__FN(rtri__min)(RTRI__FN(rtri__min)(v[0][a], v[1][a]), v[2][a]));
+        double h = RTRI__TO_DOUBLE(RTRI__FN(rtri__max)(RTRI__FN(rtri__max)(v[0][a], v[1][a]), v[2][a]));
+        double e = fabs(l - o[a]) > fabs(h - o[a]) ? fabs(l - o[a]) : fabs(h - o[a]);
+        lo[a] = l;
+        hi[a] = h;
+        m = e > m ? e : m;
         dmax = fabs(d[a]) > dmax ? fabs(d[a]) : dmax;
     }
     /* 16u m (the 2D test), t's error along dir, 4 roundings of p */
@@ -2409,13 +2419,9 @@ RTRI__API int RTRI__FN(rtri__wt_near)(const RTRI__TYPE(rtri__wtray) *r,
              4.0 * RTRI__UNIT_ROUNDOFF_D * (m + fabs(t) * dmax);
     for (a = 0; a < 3; a++) {
         double p = o[a] + t * d[a];
-        double lo = v[0][a] < v[1][a] ? v[0][a] : v[1][a];
-        double hi = v[0][a] > v[1][a] ? v[0][a] : v[1][a];
-        lo = v[2][a] < lo ? v[2][a] : lo;
-        hi = v[2][a] > hi ? v[2][a] : hi;
-        if (!(p >= lo - margin && p <= hi + margin)) return 0;
+        inside += (p >= lo[a] - margin) + (p <= hi[a] + margin);
     }
-    return 1;
+    return inside == 6;
 }
 
 /* the hit path of the watertight test: t, its bound, the stores */
@@ -3582,8 +3588,7 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMASK(m) (m)
 #endif
 #endif
-/* max and |x| of numbers (no NaN rule needed where these are used) */
-RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_max)(RTRI__REAL a, RTRI__REAL b) { return a > b ? a : b; }
+/* |x| of a number (no NaN rule needed where it is used) */
 RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_abs)(RTRI__REAL a) { return a < 0 ? -a : a; }
 /* the box test's margin per unit of coordinate magnitude (see rtri__bvh_boxes) */
 RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_widen)(void) { return RTRI__TO_REAL(16.0 * RTRI__UNIT_ROUNDOFF); }
@@ -4331,7 +4336,7 @@ RTRI__API int RTRI__FN(rtri__bvh_build_wide)(RTRI__TYPE(rtri__bvh_builder) *bld,
     node->reach = 0;
     for (k = 0; k < nk; k++)
         for (a = 0; a < 3; a++)
-            node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(kids[k].box.lo[a]), RTRI__FN(rtri__bvh_abs)(kids[k].box.hi[a])));
+            node->reach = RTRI__FN(rtri__max)(node->reach, RTRI__FN(rtri__max)(RTRI__FN(rtri__bvh_abs)(kids[k].box.lo[a]), RTRI__FN(rtri__bvh_abs)(kids[k].box.hi[a])));
     for (k = 0; k < nk; k++) RTRI__FN(rtri__bvh_set_box)(node, k, kids[k].box.lo, kids[k].box.hi);
     for (k = 0; k < nk; k++) {
         const RTRI__TYPE(rtri__bvh_range) *c = kids + k;
@@ -4551,7 +4556,7 @@ RTRI__API void RTRI__FN(rtri__bvh_refit_node)(RTRI__TYPE(rtri_bvh) *bvh, size_t 
             RTRI__FN(rtri__bvh_refit_node)(bvh, c, verts, vs, idx, is, clo[k], chi[k]);
         RTRI__FN(rtri__bvh_box_grow)(lo, hi, clo[k], chi[k]);
         for (a = 0; a < 3; a++)
-            node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(clo[k][a]), RTRI__FN(rtri__bvh_abs)(chi[k][a])));
+            node->reach = RTRI__FN(rtri__max)(node->reach, RTRI__FN(rtri__max)(RTRI__FN(rtri__bvh_abs)(clo[k][a]), RTRI__FN(rtri__bvh_abs)(chi[k][a])));
     }
     for (k = 0; k < RTRI__BVH_WIDTH; k++)
         if ((node->used >> k) & 1u) RTRI__FN(rtri__bvh_set_box)(node, k, clo[k], chi[k]);
@@ -4713,11 +4718,13 @@ RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_cull_beyond)(RTRI__REAL t)
    by at most 1.01u of the largest |org| component, which the 8u of the
    widening kept for roundings covers.  Products that underflow err by
    half a subnormal unit (two of them a parameter in FUSED): the exit gains
-   rtri__bvh_pad.  Per node that is 6 FMAs (or 6 subtractions and 6
-   products), 6 max/min and one add and compare per eight boxes, as
+   rtri__bvh_pad (the ray's products moved a step outward instead take the
+   add off the node's path but lengthen the setup: 0.95x on fandisk's
+   bounce rays, docs/bvh.md).  Per node that is 6 FMAs (or 6 subtractions
+   and 6 products), 6 max/min and one add and compare per eight boxes, as
    Embree's; the raise's |x|, product and two sums cost up to 14% of the
-   trace time (docs/bvh.md).  tests/bvh/test_boxes checks every form against
-   exact rationals.  Returns the mask of children entered; tnear[k] their
+   trace time (docs/bvh.md).  tests/bvh/test_boxes checks every form
+   against exact rationals, down to parameters in the subnormal range.  Returns the mask of children entered; tnear[k] their
    entry parameters. */
 RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes_k)(const RTRI__TYPE(rtri__bvh_node) *node,
                                               const RTRI__TYPE(rtri__bvh_ray) *r,
@@ -4759,13 +4766,13 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes_k)(const RTRI__TYPE(rtri__bvh_nod
             e = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(ofy)), RTRI__BVH_VSET(jy));
             f = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(ofz)), RTRI__BVH_VSET(jz));
         }
-        /* max(a, n) keeps n when a is NaN, min likewise: as a > n ? a : n */
-        n = RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin));
-        x = RTRI__BVH_VMIN(d, RTRI__BVH_VSET(tfar));
-        n = RTRI__BVH_VMAX(b, n);
-        n = RTRI__BVH_VMAX(c, n);
-        x = RTRI__BVH_VMIN(e, x);
-        x = RTRI__BVH_VMIN(f, x);
+        /* max(p, q) returns q when either is NaN: a NaN slab parameter is
+           ignored (as a > n ? a : n) or, as the first operand's partner,
+           takes the other slab with it (max(b, c) with c NaN): both leave
+           the box open, conservative.  Two levels, not a chain of three:
+           the node's latency */
+        n = RTRI__BVH_VMAX(RTRI__BVH_VMAX(b, c), RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin)));
+        x = RTRI__BVH_VMIN(RTRI__BVH_VMIN(e, f), RTRI__BVH_VMIN(d, RTRI__BVH_VSET(tfar)));
         if (form == RTRI__BVH_RAISED) /* rtri__bvh_raise */
             x = RTRI__BVH_VADD(RTRI__BVH_VADD(x, RTRI__BVH_VMUL(RTRI__BVH_VABS(x), RTRI__BVH_VSET(RTRI__FN(rtri__bvh_slack)()))),
                                RTRI__BVH_VSET(RTRI__FN(rtri__bvh_pad)()));
@@ -5110,11 +5117,13 @@ RTRI__BVH_OUTLINE int RTRI__FN(rtri__bvh_confirm)(const RTRI__TYPE(rtri__bvh_lea
                                               RTRI__TYPE(rtri_ray) *test, unsigned flags,
                                               RTRI__TYPE(rtri_hit) *best, size_t *besti, int *found)
 {
-    size_t k;
-    for (k = 0; mask; k++, mask >>= 1) {
+    while (mask) {
+        /* lane by lane, lowest first: a test of each bit mispredicted on
+           the filter's random masks */
+        int k = rtri__lowest_bit(mask);
         RTRI__TYPE(rtri_hit) h;
         RTRI__TYPE(rtri_vec3) a, b, c;
-        if (!(mask & 1u)) continue;
+        mask &= mask - 1;
         a.x = leaf->v[0][k]; a.y = leaf->v[1][k]; a.z = leaf->v[2][k];
         b.x = leaf->v[3][k]; b.y = leaf->v[4][k]; b.z = leaf->v[5][k];
         c.x = leaf->v[6][k]; c.y = leaf->v[7][k]; c.z = leaf->v[8][k];
@@ -5303,8 +5312,8 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
     br->org[2] = ray->org.z;
     if (!((br->org[0] - br->org[0]) + (br->org[1] - br->org[1]) + (br->org[2] - br->org[2]) == 0))
         return 0;
-    br->org_reach = RTRI__FN(rtri__bvh_max)(
-        RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br->org[0]), RTRI__FN(rtri__bvh_abs)(br->org[1])),
+    br->org_reach = RTRI__FN(rtri__max)(
+        RTRI__FN(rtri__max)(RTRI__FN(rtri__bvh_abs)(br->org[0]), RTRI__FN(rtri__bvh_abs)(br->org[1])),
         RTRI__FN(rtri__bvh_abs)(br->org[2]));
     delta = br->org_reach * RTRI__FN(rtri__bvh_widen)();
     RTRI__FN(rtri__bvh_axis)(br, 0, ray->dir.x, delta);

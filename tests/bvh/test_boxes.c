@@ -6,13 +6,14 @@
    origin (where the ray's part of the widening is zero and only the
    parameter margins keep such rays in), with zero and -0 components running
    in a box's face plane, flat boxes, scales from 2^-40 to 2^40 (float) or
-   2^-300 to 2^300 (double), tmin 0, positive or negative and tfar at the
-   aimed point.  Each build takes the box test's forms its flags select:
+   2^-300 to 2^300 (double), t near the subnormal range (a quarter of the
+   rays), tmin 0, positive or negative and tfar at the aimed point.  Each build takes the box test's forms its flags select:
    RAISED (the portable loop, and rays with tmin < 0), SCALED (AVX2 without
    FMA, and rays with a zero component), FUSED (FMA).  Empty slots ([+inf,
    -inf]) must never be entered.  The trees' boxes carry the build's
    widening; here the stored box is the test's box as it is, which is the
    harder case (no node widening around the aimed point). */
+#include <float.h>
 #include <gmp.h>
 #include <math.h>
 #include <stdio.h>
@@ -25,11 +26,15 @@ typedef double real;
 #define P(name) name##_d
 #define T(name) name##d
 #define SCALE_EXP 300
+#define TINY_T_EXP 1070 /* the t scale of the underflow family: near the subnormal 2^-1074 */
+#define MAX_EXP DBL_MAX_EXP
 #else
 typedef float real;
 #define P(name) name##_f
 #define T(name) name##f
 #define SCALE_EXP 40
+#define TINY_T_EXP 145 /* near the subnormal 2^-149 */
+#define MAX_EXP FLT_MAX_EXP
 #endif
 
 /* t in [lo, hi] of the exact ray on one axis, or all t / no t */
@@ -77,11 +82,11 @@ static real pow2(int e) { return (real)ldexp(1.0, e); }
 int main(void)
 {
     rtri_test_rng rng = {20261224u};
-    long trials = 200000, met = 0, tight = 0, missed = 0, empty_entered = 0, forms[3] = {0, 0, 0};
+    long trials = 200000, met = 0, tight = 0, missed = 0, empty_entered = 0, forms[3] = {0, 0, 0}, tiny_t = 0;
     long i;
     T(rtri__bvh_node) node;
     for (i = 0; i < trials; i++) {
-        real c[3], h[3], lo[3], hi[3], target[3], o[3], d[3], tmin, tfar, tnear[8];
+        real c[3], h[3], lo[3], hi[3], target[3], o[3], d[3], tmin, tfar, t_aim, tnear[8];
         T(rtri_ray) ray;
         T(rtri__bvh_ray) br;
         int a, k, scale = (int)(rtri_test_next(&rng) % (2 * SCALE_EXP + 1)) - SCALE_EXP;
@@ -119,22 +124,49 @@ int main(void)
             d[a] = rtri_test_next(&rng) & 1u ? (real)0 : -(real)0;
         }
         if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
-        /* t scale: dir times a power of two (exact) */
-        k = (int)(rtri_test_next(&rng) % 21u) - 10;
-        for (a = 0; a < 3; a++) d[a] = d[a] * pow2(k);
+        /* t scale: dir times a power of two (exact), the aimed point at
+           t_aim = 2^-k.  A quarter of the rays have t near the subnormal
+           range (the underflow family: slab parameters and the ray's
+           products that underflow, which the box test's absolute margins
+           are for), dir kept finite, and the origin moved back along the
+           ray to t_aim = 2^-k f, f in [1, 2) (rounded: the ray passes
+           within rounding of the aimed point), so that the parameters are
+           not on the subnormal grid */
+        t_aim = 0;
+        if (rtri_test_next(&rng) % 4u == 0) {
+            int e, emax = -100000;
+            for (a = 0; a < 3; a++)
+                if (d[a] != 0) {
+                    (void)frexp((double)d[a], &e);
+                    emax = e > emax ? e : emax;
+                }
+            k = TINY_T_EXP - (int)(rtri_test_next(&rng) % 40u);
+            if (k > MAX_EXP - 1 - emax) k = MAX_EXP - 1 - emax; /* dir stays finite */
+        } else {
+            k = (int)(rtri_test_next(&rng) % 21u) - 10;
+        }
+        if (k > 20) {
+            double f = 1 + rtri_test_uniform(&rng);
+            for (a = 0; a < 3; a++)
+                o[a] = (real)((double)target[a] - f * ((double)target[a] - (double)o[a]));
+            t_aim = (real)ldexp(f, -k);
+        }
+        for (a = 0; a < 3; a++) d[a] = (real)ldexp((double)d[a], k);
+        if (t_aim == 0) t_aim = pow2(-k);
         switch (rtri_test_next(&rng) % 4u) {
         case 0: tmin = 0; break;
-        case 1: tmin = -pow2(-k); break; /* -1 in units of the aimed point's t */
-        case 2: tmin = pow2(-k) * (real)0.5; break;
+        case 1: tmin = -t_aim; break; /* -1 in units of the aimed point's t */
+        case 2: tmin = t_aim * (real)0.5; break;
         default: tmin = -(real)HUGE_VAL; break;
         }
-        tfar = rtri_test_next(&rng) & 1u ? (real)HUGE_VAL : pow2(-k); /* at the aimed point */
+        tfar = rtri_test_next(&rng) & 1u ? (real)HUGE_VAL : t_aim; /* at the aimed point */
         if (!(tmin <= tfar)) continue;
         ray.org = P(rtri_vec3)(o[0], o[1], o[2]);
         ray.dir = P(rtri_vec3)(d[0], d[1], d[2]);
         ray.tmin = tmin;
         ray.tmax = tfar;
         if (!P(rtri__bvh_ray_setup)(&br, NULL, &ray)) continue;
+        if (k > 20) tiny_t++;
         forms[br.form]++;
         memset(&node, 0, sizeof node);
         for (k = 0; k < 8; k++)
@@ -170,8 +202,8 @@ int main(void)
         }
     }
     printf("%ld rays meet their box exactly, %ld of them only within 1e-3 of its extent; forms raised %ld, "
-           "scaled %ld, fused %ld\n",
-           met, tight, forms[0], forms[1], forms[2]);
+           "scaled %ld, fused %ld; %ld rays with t near the subnormal range\n",
+           met, tight, forms[0], forms[1], forms[2], tiny_t);
     CHECK(missed == 0, "%ld of %ld rays that meet a box exactly were not let in", missed, met);
     CHECK(empty_entered == 0, "an empty slot was entered by %ld rays", empty_entered);
     /* every form this build has was taken */
@@ -184,5 +216,6 @@ int main(void)
 #endif
     /* the family must reach the cases it is for */
     CHECK(tight > met / 20, "only %ld of %ld meeting rays are near-tangent", tight, met);
+    CHECK(tiny_t > trials / 8, "only %ld rays in the underflow family", tiny_t);
     return rtri_test_summary("test_boxes");
 }
