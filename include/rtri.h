@@ -5108,6 +5108,19 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *l
     }
 }
 
+/* slots a < b of a sorting network: the nearer entry distance first, by
+   selects (equal distances keep their order) */
+RTRI__KERNEL void RTRI__FN(rtri__bvh_order2)(RTRI__REAL *t, int *slot, int a, int b)
+{
+    int swap = t[a] > t[b];
+    RTRI__REAL ta = t[a], tb = t[b];
+    int sa = slot[a], sb = slot[b];
+    t[a] = swap ? tb : ta;
+    t[b] = swap ? ta : tb;
+    slot[a] = swap ? sb : sa;
+    slot[b] = swap ? sa : sb;
+}
+
 /* The scalar watertight test on the lanes of mask; the closest hit, ties at
    equal t to the lowest input index (the brute-force loop's answer).
    Returns 1 when an any-hit query is done. */
@@ -5425,16 +5438,37 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
                 nhit = 2;
             }
             /* more: all onto the stack ordered by entry distance, nearest on
-               top (insertion sort, most first) */
+               top */
             while (mask) {
-                int j = nhit++, c = rtri__lowest_bit(mask);
+                order[nhit++] = rtri__lowest_bit(mask);
                 mask &= mask - 1;
-                order[j] = c;
-                while (j > 0 && tnear[order[j - 1]] > tnear[order[j]]) {
-                    int t = order[j];
-                    order[j] = order[j - 1];
-                    order[j - 1] = t;
-                    j--;
+            }
+            if (nhit <= 4) {
+                /* three or four (most of the rest): a sorting network of
+                   selects, no branch on the distances (the insertion sort's
+                   mispredicted); three get a fourth slot at +inf, which
+                   no comparison moves (entry distances are not NaN) */
+                RTRI__REAL t4[4];
+                if (nhit == 3) order[3] = order[2];
+                t4[0] = tnear[order[0]];
+                t4[1] = tnear[order[1]];
+                t4[2] = tnear[order[2]];
+                t4[3] = nhit == 4 ? tnear[order[3]] : RTRI__REAL_INF;
+                RTRI__FN(rtri__bvh_order2)(t4, order, 0, 1);
+                RTRI__FN(rtri__bvh_order2)(t4, order, 2, 3);
+                RTRI__FN(rtri__bvh_order2)(t4, order, 0, 2);
+                RTRI__FN(rtri__bvh_order2)(t4, order, 1, 3);
+                RTRI__FN(rtri__bvh_order2)(t4, order, 1, 2);
+            } else {
+                /* insertion sort */
+                for (k = 1; k < nhit; k++) {
+                    int j = k;
+                    while (j > 0 && tnear[order[j - 1]] > tnear[order[j]]) {
+                        int t = order[j];
+                        order[j] = order[j - 1];
+                        order[j - 1] = t;
+                        j--;
+                    }
                 }
             }
             for (k = nhit - 1; k > 0; k--) {
