@@ -1967,6 +1967,7 @@ typedef struct RTRI__TYPE(rtri__wtray) {
     int flip;            /* dir[kz] < 0: the 2D frame is mirrored */
     RTRI__REAL sx, sy;     /* shear: x' = x - sx z, y' = y - sy z */
     RTRI__REAL ox, oy, oz; /* origin, permuted */
+    double dk[3];          /* dir, permuted, in double: the hit path's plane and point */
 } RTRI__TYPE(rtri__wtray);
 
 /* +-1 with the sign of x, without a branch (a data-dependent select on the
@@ -2375,6 +2376,9 @@ RTRI__API int RTRI__FN(rtri__wt_setup)(RTRI__TYPE(rtri__wtray) *r, const RTRI__T
     /* instead of swapping kx and ky to keep the winding (as the paper does),
        remember the mirror and flip the front/back verdict */
     r->flip = dz < 0;
+    r->dk[0] = RTRI__TO_DOUBLE(dx);
+    r->dk[1] = RTRI__TO_DOUBLE(dy);
+    r->dk[2] = RTRI__TO_DOUBLE(dz);
     dz = 1 / dz;
     r->sx = dx * dz;
     r->sy = dy * dz;
@@ -2387,17 +2391,14 @@ RTRI__API int RTRI__FN(rtri__wt_setup)(RTRI__TYPE(rtri__wtray) *r, const RTRI__T
    almost in the triangle's plane can pass the 2D test (its rounded shear is
    a slightly different direction) while the plane meets the exact ray far
    from the triangle: such a "hit" is no point of the triangle, a miss. */
-RTRI__API int RTRI__FN(rtri__wt_near)(const RTRI__TYPE(rtri__wtray) *r,
-                                      const RTRI__TYPE(rtri_ray) *ray, RTRI__REAL px0,
+RTRI__API int RTRI__FN(rtri__wt_near)(const RTRI__TYPE(rtri__wtray) *r, RTRI__REAL px0,
                                       RTRI__REAL py0, RTRI__REAL pz0, RTRI__REAL px1,
                                       RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
                                       RTRI__REAL py2, RTRI__REAL pz2, double t, double dt)
 {
     const RTRI__REAL v[3][3] = {{px0, py0, pz0}, {px1, py1, pz1}, {px2, py2, pz2}};
     const double o[3] = {RTRI__TO_DOUBLE(r->ox), RTRI__TO_DOUBLE(r->oy), RTRI__TO_DOUBLE(r->oz)};
-    const double d[3] = {RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kx)),
-                         RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->ky)),
-                         RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kz))};
+    const double *d = r->dk;
     double m = 0, dmax = 0, margin, lo[3], hi[3];
     int a, inside = 0;
     for (a = 0; a < 3; a++) {
@@ -2440,12 +2441,10 @@ RTRI__API int RTRI__FN(rtri__wt_finish)(const RTRI__TYPE(rtri__wtray) *r,
                        RTRI__TO_DOUBLE(px1), RTRI__TO_DOUBLE(py1), RTRI__TO_DOUBLE(pz1),
                        RTRI__TO_DOUBLE(px2), RTRI__TO_DOUBLE(py2), RTRI__TO_DOUBLE(pz2),
                        RTRI__TO_DOUBLE(r->ox), RTRI__TO_DOUBLE(r->oy), RTRI__TO_DOUBLE(r->oz),
-                       RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kx)),
-                       RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->ky)),
-                       RTRI__TO_DOUBLE(RTRI__FN(rtri__component)(ray->dir, r->kz)), &t, &dt))
+                       r->dk[0], r->dk[1], r->dk[2], &t, &dt))
         return 0; /* the plane is too uncertain to place the hit */
     if (!(t - dt > RTRI__TO_DOUBLE(ray->tmin) && t < RTRI__TO_DOUBLE(ray->tmax))) return 0;
-    if (!RTRI__FN(rtri__wt_near)(r, ray, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, t, dt))
+    if (!RTRI__FN(rtri__wt_near)(r, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, t, dt))
         return 0;
     tf = RTRI__TO_REAL(t);
     if (!(tf > ray->tmin && tf < ray->tmax)) return 0;
@@ -4641,9 +4640,6 @@ typedef struct RTRI__TYPE(rtri__bvh_ray) {
     size_t near_row[3], far_row[3];
     RTRI__REAL tmin;
     RTRI__REAL org_reach; /* the largest |org| component */
-    /* dir's (kx, ky, kz) components of the watertight frame, in double:
-       the plane test's, set by rtri_bvh_intersect */
-    double dk[3];
 } RTRI__TYPE(rtri__bvh_ray);
 
 /* nextafter(x, +inf) for a finite x, on its bits: the next admissible t
@@ -4910,7 +4906,7 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
            docs/bvh.md).  NaN or inf keeps a lane. */
         const float u = RTRI__TO_REAL(RTRI__UNIT_ROUNDOFF);
         const RTRI__BVH_L fl = RTRI__BVH_LSET(RTRI__TO_REAL(ldexp(1.0, -100)));
-        const RTRI__BVH_L k = RTRI__BVH_LSET(br->tmin * RTRI__TO_REAL(br->dk[2]));
+        const RTRI__BVH_L k = RTRI__BVH_LSET(br->tmin * RTRI__TO_REAL(r->dk[2]));
         const RTRI__BVH_L t = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(e0, c0), RTRI__BVH_LMUL(e1, c1)),
                                              RTRI__BVH_LMUL(e2, c2));
         const RTRI__BVH_L d = RTRI__BVH_LADD(RTRI__BVH_LADD(e0, e1), e2);
@@ -5003,9 +4999,9 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_plane)(const RTRI__TYPE(rtri__bvh_
     const __m256d ox = _mm256_set1_pd(RTRI__TO_DOUBLE(r->ox));
     const __m256d oy = _mm256_set1_pd(RTRI__TO_DOUBLE(r->oy));
     const __m256d oz = _mm256_set1_pd(RTRI__TO_DOUBLE(r->oz));
-    const __m256d dx = _mm256_set1_pd(br->dk[0]);
-    const __m256d dy = _mm256_set1_pd(br->dk[1]);
-    const __m256d dz = _mm256_set1_pd(br->dk[2]);
+    const __m256d dx = _mm256_set1_pd(r->dk[0]);
+    const __m256d dy = _mm256_set1_pd(r->dk[1]);
+    const __m256d dz = _mm256_set1_pd(r->dk[2]);
     __m256d p0x = RTRI__BVH_PLOAD(leaf->v[kx]), p0y = RTRI__BVH_PLOAD(leaf->v[ky]);
     __m256d p0z = RTRI__BVH_PLOAD(leaf->v[kz]);
     __m256d f1x = _mm256_sub_pd(RTRI__BVH_PLOAD(leaf->v[3 + kx]), p0x);
@@ -5262,9 +5258,9 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
         wt->ox = orgk[0];
         wt->oy = orgk[1];
         wt->oz = orgk[2];
-        br->dk[0] = RTRI__TO_DOUBLE(dk[0]);
-        br->dk[1] = RTRI__TO_DOUBLE(dk[1]);
-        br->dk[2] = RTRI__TO_DOUBLE(dk[2]);
+        wt->dk[0] = RTRI__TO_DOUBLE(dk[0]);
+        wt->dk[1] = RTRI__TO_DOUBLE(dk[1]);
+        wt->dk[2] = RTRI__TO_DOUBLE(dk[2]);
     }
     ok = RTRI__BVH_ROR(RTRI__BVH_RLE(RTRI__BVH_LABS(q), RTRI__BVH_LSET(RTRI__REAL_MAX)),
                        RTRI__BVH_REQ(d, RTRI__BVH_RZERO()));
@@ -5312,14 +5308,7 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
     }
 #else
     RTRI__REAL delta;
-    if (wt) {
-        /* indexed loads, not the selects of rtri__component */
-        const RTRI__REAL dir[3] = {ray->dir.x, ray->dir.y, ray->dir.z};
-        if (!RTRI__FN(rtri__wt_setup)(wt, ray)) return 0;
-        br->dk[0] = RTRI__TO_DOUBLE(dir[wt->kx]);
-        br->dk[1] = RTRI__TO_DOUBLE(dir[wt->ky]);
-        br->dk[2] = RTRI__TO_DOUBLE(dir[wt->kz]);
-    }
+    if (wt && !RTRI__FN(rtri__wt_setup)(wt, ray)) return 0;
     br->org[0] = ray->org.x;
     br->org[1] = ray->org.y;
     br->org[2] = ray->org.z;
