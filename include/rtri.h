@@ -2396,31 +2396,34 @@ RTRI__API int RTRI__FN(rtri__wt_near)(const RTRI__TYPE(rtri__wtray) *r, RTRI__RE
                                       RTRI__REAL py1, RTRI__REAL pz1, RTRI__REAL px2,
                                       RTRI__REAL py2, RTRI__REAL pz2, double t, double dt)
 {
-    const RTRI__REAL v[3][3] = {{px0, py0, pz0}, {px1, py1, pz1}, {px2, py2, pz2}};
+    const double v[3][3] = {{RTRI__TO_DOUBLE(px0), RTRI__TO_DOUBLE(py0), RTRI__TO_DOUBLE(pz0)},
+                            {RTRI__TO_DOUBLE(px1), RTRI__TO_DOUBLE(py1), RTRI__TO_DOUBLE(pz1)},
+                            {RTRI__TO_DOUBLE(px2), RTRI__TO_DOUBLE(py2), RTRI__TO_DOUBLE(pz2)}};
     const double o[3] = {RTRI__TO_DOUBLE(r->ox), RTRI__TO_DOUBLE(r->oy), RTRI__TO_DOUBLE(r->oz)};
     const double *d = r->dk;
-    double m = 0, dmax = 0, margin, lo[3], hi[3];
-    int a, inside = 0;
+    double m = 0, dmax = 0, margin;
+    int a, i, inside = 0;
     for (a = 0; a < 3; a++) {
-        /* the triangle's box, as selects (minss, maxss): gcc compiled the
-           comparisons to branches, which callgrind's branch simulation
-           saw mispredict on many hits.  The largest |v - o| of
-           the axis is that of its low or high end (a rounded difference is
-           monotonic in v). */
-        double l = RTRI__TO_DOUBLE(RTRI__FN(rtri__min)(RTRI__FN(rtri__min)(v[0][a], v[1][a]), v[2][a]));
-        double h = RTRI__TO_DOUBLE(RTRI__FN(rtri__max)(RTRI__FN(rtri__max)(v[0][a], v[1][a]), v[2][a]));
-        double e = fabs(l - o[a]) > fabs(h - o[a]) ? fabs(l - o[a]) : fabs(h - o[a]);
-        lo[a] = l;
-        hi[a] = h;
-        m = e > m ? e : m;
+        for (i = 0; i < 3; i++) {
+            double e = fabs(v[i][a] - o[a]);
+            m = e > m ? e : m;
+        }
         dmax = fabs(d[a]) > dmax ? fabs(d[a]) : dmax;
     }
     /* 16u m (the 2D test), t's error along dir, 4 roundings of p */
     margin = 16.0 * RTRI__UNIT_ROUNDOFF * m + dt * dmax +
              4.0 * RTRI__UNIT_ROUNDOFF_D * (m + fabs(t) * dmax);
     for (a = 0; a < 3; a++) {
+        /* p >= min_i v_i - margin as "p >= v_i - margin for some i" (the
+           rounded difference is monotonic in v_i: the same verdict), and
+           so for the high end: comparisons ORed, where the box's min and
+           max compiled to branches (gcc sinks the conversions into them)
+           that mispredicted on most hits (callgrind's branch simulation:
+           0.6 a test on fandisk's primary hits) */
         double p = o[a] + t * d[a];
-        inside += (p >= lo[a] - margin) + (p <= hi[a] + margin);
+        int above_low = (p >= v[0][a] - margin) | (p >= v[1][a] - margin) | (p >= v[2][a] - margin);
+        int below_high = (p <= v[0][a] + margin) | (p <= v[1][a] + margin) | (p <= v[2][a] + margin);
+        inside += above_low + below_high;
     }
     return inside == 6;
 }
