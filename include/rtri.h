@@ -2052,11 +2052,6 @@ RTRI__API int RTRI__FN(rtri__finite3)(RTRI__TYPE(rtri_vec3) v)
            RTRI__FN(rtri__finite)(v.z);
 }
 
-/* the smaller and the larger of two numbers, as selects (minss / maxss on
-   x86): for NaN neither rule is needed where these are used */
-RTRI__API RTRI__REAL RTRI__FN(rtri__min)(RTRI__REAL a, RTRI__REAL b) { return a < b ? a : b; }
-RTRI__API RTRI__REAL RTRI__FN(rtri__max)(RTRI__REAL a, RTRI__REAL b) { return a > b ? a : b; }
-
 /* component k (0, 1, 2) of v */
 RTRI__API RTRI__REAL RTRI__FN(rtri__component)(RTRI__TYPE(rtri_vec3) v, int k)
 {
@@ -3590,7 +3585,8 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMASK(m) (m)
 #endif
 #endif
-/* |x| of a number (no NaN rule needed where it is used) */
+/* max and |x| of numbers (no NaN rule needed where these are used) */
+RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_max)(RTRI__REAL a, RTRI__REAL b) { return a > b ? a : b; }
 RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_abs)(RTRI__REAL a) { return a < 0 ? -a : a; }
 /* the box test's margin per unit of coordinate magnitude (see rtri__bvh_boxes) */
 RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_widen)(void) { return RTRI__TO_REAL(16.0 * RTRI__UNIT_ROUNDOFF); }
@@ -4338,7 +4334,7 @@ RTRI__API int RTRI__FN(rtri__bvh_build_wide)(RTRI__TYPE(rtri__bvh_builder) *bld,
     node->reach = 0;
     for (k = 0; k < nk; k++)
         for (a = 0; a < 3; a++)
-            node->reach = RTRI__FN(rtri__max)(node->reach, RTRI__FN(rtri__max)(RTRI__FN(rtri__bvh_abs)(kids[k].box.lo[a]), RTRI__FN(rtri__bvh_abs)(kids[k].box.hi[a])));
+            node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(kids[k].box.lo[a]), RTRI__FN(rtri__bvh_abs)(kids[k].box.hi[a])));
     for (k = 0; k < nk; k++) RTRI__FN(rtri__bvh_set_box)(node, k, kids[k].box.lo, kids[k].box.hi);
     for (k = 0; k < nk; k++) {
         const RTRI__TYPE(rtri__bvh_range) *c = kids + k;
@@ -4558,7 +4554,7 @@ RTRI__API void RTRI__FN(rtri__bvh_refit_node)(RTRI__TYPE(rtri_bvh) *bvh, size_t 
             RTRI__FN(rtri__bvh_refit_node)(bvh, c, verts, vs, idx, is, clo[k], chi[k]);
         RTRI__FN(rtri__bvh_box_grow)(lo, hi, clo[k], chi[k]);
         for (a = 0; a < 3; a++)
-            node->reach = RTRI__FN(rtri__max)(node->reach, RTRI__FN(rtri__max)(RTRI__FN(rtri__bvh_abs)(clo[k][a]), RTRI__FN(rtri__bvh_abs)(chi[k][a])));
+            node->reach = RTRI__FN(rtri__bvh_max)(node->reach, RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(clo[k][a]), RTRI__FN(rtri__bvh_abs)(chi[k][a])));
     }
     for (k = 0; k < RTRI__BVH_WIDTH; k++)
         if ((node->used >> k) & 1u) RTRI__FN(rtri__bvh_set_box)(node, k, clo[k], chi[k]);
@@ -5317,8 +5313,8 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
     br->org[2] = ray->org.z;
     if (!((br->org[0] - br->org[0]) + (br->org[1] - br->org[1]) + (br->org[2] - br->org[2]) == 0))
         return 0;
-    br->org_reach = RTRI__FN(rtri__max)(
-        RTRI__FN(rtri__max)(RTRI__FN(rtri__bvh_abs)(br->org[0]), RTRI__FN(rtri__bvh_abs)(br->org[1])),
+    br->org_reach = RTRI__FN(rtri__bvh_max)(
+        RTRI__FN(rtri__bvh_max)(RTRI__FN(rtri__bvh_abs)(br->org[0]), RTRI__FN(rtri__bvh_abs)(br->org[1])),
         RTRI__FN(rtri__bvh_abs)(br->org[2]));
     delta = br->org_reach * RTRI__FN(rtri__bvh_widen)();
     RTRI__FN(rtri__bvh_axis)(br, 0, ray->dir.x, delta);
