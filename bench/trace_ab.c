@@ -10,8 +10,10 @@
        gcc -std=c99 -O3 -march=native -ffp-contract=off -DTA_OBJECT=${s%%:*} -I${s#*:} -c bench/trace_ab.c -o ${s%%:*}.o
      done
      gcc ... -DTA_BASE -Iinclude -Itools -Ibench bench/trace_ab.c cur.o base.o -o trace_ab -lembree3 -lm
-   Usage: trace_ab [--reps N] [--side R] MESH...   (R x R rays a set, 256;
-   MESH: an OBJ/PLY file or gen:noisy[:N], the bench's generated sphere)
+   Usage: trace_ab [--reps N] [--side R] [--split] MESH...   (R x R rays a
+   set, 256; MESH: an OBJ/PLY file or gen:noisy[:N], the bench's generated
+   sphere; --split: also each set's rays that hit and those that miss, by
+   rtri's answer, timed apart: where the time goes)
    Prints per mesh and set the median ns per ray and the medians [min ..
    max] of the per-repetition ratios (speed: > 1 is faster than the other)
    of rtri against Embree and against the base copy, and how many answers
@@ -145,9 +147,53 @@ static void print_ratio(const char *what, const double *q, int n)
     printf("  %s %.3f [%.3f .. %.3f]", what, median(q, n), lo, hi);
 }
 
+/* --split: the rays of s that hit (hit 1) or miss (0) by rtri's answers
+   prim, timed apart: rtri and Embree alternately, reps times */
+static void ta_split(const void *cur, RTCScene scene, const rb_rayset *s, const uint32_t *prim, int reps,
+                     const char *mesh)
+{
+    int hit;
+    for (hit = 1; hit >= 0; hit--) {
+        rb_rayset part;
+        size_t j, n = 0;
+        double tr[TA_MAXREPS], te[TA_MAXREPS], q[TA_MAXREPS];
+        uint32_t *pp;
+        float *pt;
+        int r;
+        for (j = 0; j < s->n; j++) n += (prim[j] != RB_MISS) == hit;
+        if (!n) continue;
+        rb_rays_alloc(&part, s->name, n, s->any);
+        for (j = 0, n = 0; j < s->n; j++) {
+            if ((prim[j] != RB_MISS) != hit) continue;
+            memcpy(part.rf + 6 * n, s->rf + 6 * j, 6 * sizeof *part.rf);
+            part.tmin[n] = s->tmin[j];
+            part.tmax[n] = s->tmax[j];
+            n++;
+        }
+        pp = (uint32_t *)rb_alloc(n, sizeof *pp);
+        pt = (float *)rb_alloc(n, sizeof *pt);
+        for (r = 0; r < reps; r++) {
+            double t0 = now();
+            cur_trace(cur, part.rf, part.tmin, part.tmax, n, part.any, pp, pt);
+            tr[r] = (now() - t0) * 1e9 / (double)n;
+            t0 = now();
+            ta_trace_embree(scene, &part);
+            te[r] = (now() - t0) * 1e9 / (double)n;
+            q[r] = te[r] / tr[r];
+        }
+        printf("%-28s %-8s %-4s %7zu rays  rtri %7.1f ns  embree %7.1f ns", mesh, s->name, hit ? "hit" : "miss", n,
+               median(tr, reps), median(te, reps));
+        print_ratio("x embree", q, reps);
+        printf("\n");
+        free(pp);
+        free(pt);
+        rb_rays_free(&part);
+    }
+}
+
 int main(int argc, char **argv)
 {
-    int reps = 7, side = 256, ai;
+    int reps = 7, side = 256, split = 0, ai;
     RTCDevice dev = rtcNewDevice("threads=1");
     for (ai = 1; ai < argc; ai++) {
         rtri_mesh m;
@@ -170,6 +216,7 @@ int main(int argc, char **argv)
         int r, k;
         if (!strcmp(argv[ai], "--reps") && ai + 1 < argc) { reps = atoi(argv[++ai]); continue; }
         if (!strcmp(argv[ai], "--side") && ai + 1 < argc) { side = atoi(argv[++ai]); continue; }
+        if (!strcmp(argv[ai], "--split")) { split = 1; continue; }
         if (reps < 1 || reps > TA_MAXREPS || side < 1) { fprintf(stderr, "bad --reps or --side\n"); return 2; }
         if (!strncmp(argv[ai], "gen:noisy", 9)) {
             /* the bench's generated mesh: gen:noisy[:N] */
@@ -254,6 +301,7 @@ int main(int argc, char **argv)
             }
 #endif
             printf("  hits %zu\n", nh);
+            if (split) ta_split(cur, scene, &sets[k], cprim, reps, argv[ai]);
         }
         fflush(stdout);
         for (k = 0; k < 3; k++) rb_rays_free(&sets[k]);

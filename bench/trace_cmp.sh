@@ -1,13 +1,19 @@
 #!/bin/sh
-# trace_cmp.sh - two copies of rtri.h against Embree, each in a trace_ab
-# binary of its own (bench/trace_ab.c without -DTA_BASE), the two binaries
-# run alternately ROUNDS times; prints per mesh and ray set the median over
-# the rounds of each copy's "x embree" median and their ratio (B / A: > 1,
-# B is faster).  Why not trace_ab's own "x base": two identical copies
-# linked into one binary differ by up to 4% there (code placement), a bias
-# the same copy in a binary of its own does not have; Embree, the same code
-# in both, is the yardstick.  Not part of the CMake build; needs gcc and
-# libembree3.
+# trace_cmp.sh - how much faster copy B of rtri.h traces than copy A, on the
+# bench's three ray sets (bench/trace_ab.c), measured in one process per run
+# with both copies linked in, in both slot orders: binary 1 has A as trace_ab's
+# "cur" copy and B as its "base", binary 2 the other way round.  Each run
+# gives the median over repetitions of the per-repetition ratio of the two
+# copies' times ("x base"); the binaries run alternately ROUNDS times; the
+# script prints per mesh and ray set B's speed over A (> 1: B is faster) as
+# each slot order measured it (medians over the rounds) and their geometric
+# mean.  Why both orders: a copy's speed depends on where the linker put it
+# (two identical copies in one binary differ by up to 4%); that bias flips
+# sign with the order and cancels in the mean, while the two orders agreeing
+# says the measure is sound.  Why one process: comparing each copy's ratio to
+# Embree from separate binaries (this script's first form) moved by up to 18%
+# between runs of identical copies on a VM whose speed drifts (docs/bench.md).
+# Not part of the CMake build; needs gcc and libembree3.
 #   bench/trace_cmp.sh DIR_A DIR_B [ROUNDS [MESH...]]
 # DIR_A, DIR_B: directories holding an rtri.h (e.g. include, and one with
 # `git show REV:include/rtri.h > DIR/rtri.h`); ROUNDS 3; MESH as trace_ab's
@@ -22,17 +28,19 @@ meshes=${*:-$here/data/meshes/spot.obj}
 flags=${CFLAGS:--O3 -march=native}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for side in a b; do
-    eval dir=\$$side
-    gcc -std=c99 $flags -ffp-contract=off -DTA_OBJECT=cur -I"$dir" -c "$here/bench/trace_ab.c" -o "$work/$side.o"
-    gcc -std=c99 $flags -ffp-contract=off -I"$here/include" -I"$here/tools" -I"$here/bench" \
-        "$here/bench/trace_ab.c" "$work/$side.o" -o "$work/ab_$side" -lembree3 -lm
+for order in 1 2; do
+    if [ $order = 1 ]; then cur=$a; base=$b; else cur=$b; base=$a; fi
+    gcc -std=c99 $flags -ffp-contract=off -DTA_OBJECT=cur -I"$cur" -c "$here/bench/trace_ab.c" -o "$work/cur$order.o"
+    gcc -std=c99 $flags -ffp-contract=off -DTA_OBJECT=base -I"$base" -c "$here/bench/trace_ab.c" -o "$work/base$order.o"
+    gcc -std=c99 $flags -ffp-contract=off -DTA_BASE -I"$here/include" -I"$here/tools" -I"$here/bench" \
+        "$here/bench/trace_ab.c" "$work/cur$order.o" "$work/base$order.o" -o "$work/ab$order" -lembree3 -lm
 done
 i=0
 while [ $i -lt "$rounds" ]; do
-    for side in a b; do
-        # "MESH SET rtri T ns embree T ns x embree MEDIAN [...]": field 11
-        "$work/ab_$side" --reps 11 $meshes | awk -v s=$side '{ n = split($1, p, "/"); print s, p[n], $2, $11 }' >> "$work/out"
+    for order in 1 2; do
+        # "MESH SET rtri T ns embree T ns x embree M [..] x base M [..] differ N hits N": the median after "base"
+        "$work/ab$order" --reps 7 $meshes |
+            awk -v o=$order '{ n = split($1, p, "/"); for (i = 1; i < NF; i++) if ($i == "base") print o, p[n], $2, $(i + 1) }' >> "$work/out"
     done
     i=$((i + 1))
 done
@@ -45,9 +53,10 @@ awk '
         return m % 2 ? x[(m + 1) / 2] : (x[m / 2] + x[m / 2 + 1]) / 2
     }
     END {
-        printf "%-34s %8s %8s %7s\n", "mesh set", "A", "B", "B/A"
+        # order 1: "x base" = t_B / t_A is A over B; order 2: t_A / t_B is B over A
+        printf "%-34s %9s %9s %7s\n", "mesh set", "B/A (1)", "B/A (2)", "B/A"
         for (i = 1; i <= n; i++) {
-            ma = median(order[i], "a"); mb = median(order[i], "b")
-            printf "%-34s %8.3f %8.3f %7.3f\n", order[i], ma, mb, mb / ma
+            q1 = 1 / median(order[i], 1); q2 = median(order[i], 2)
+            printf "%-34s %9.3f %9.3f %7.3f\n", order[i], q1, q2, sqrt(q1 * q2)
         }
     }' "$work/out"
