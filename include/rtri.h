@@ -3622,7 +3622,8 @@ typedef struct RTRI__TYPE(rtri_bvh) {
     size_t nnodes;
     RTRI__TYPE(rtri__bvh_leaf) *leaves; /* leaf blocks, in the order traversal meets them */
     size_t nleaves;
-    size_t *index;     /* input index of lane k of leaf j at j * RTRI__BVH_LANES + k */
+    uint32_t *index;   /* input index of lane k of leaf j at j * RTRI__BVH_LANES + k
+                          (below RTRI__BVH_MAX_TRIS: 32 bits, 4 bytes a lane less) */
     size_t ntris;      /* triangles kept (finite, nonzero area) */
     size_t nonfinite;  /* triangles left out for a non-finite coordinate */
     size_t ninput;     /* triangles given */
@@ -4472,7 +4473,7 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
         bvh->nleaves = bld.nleaves;
         off_verts = rtri__bvh_align64(bvh->nnodes * sizeof(RTRI__TYPE(rtri__bvh_node)));
         off_index = rtri__bvh_align64(off_verts + bvh->nleaves * sizeof(RTRI__TYPE(rtri__bvh_leaf)));
-        total = off_index + bvh->nleaves * RTRI__BVH_LANES * sizeof(size_t) + 63;
+        total = off_index + bvh->nleaves * RTRI__BVH_LANES * sizeof(uint32_t) + 63;
         bvh->alloc = RTRI_MALLOC(total);
         if (!bvh->alloc) {
             RTRI_FREE(bld.wide);
@@ -4484,7 +4485,7 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
         base += (64 - (RTRI__ADDRESS(base) & 63)) & 63;
         bvh->nodes = RTRI__CAST(RTRI__TYPE(rtri__bvh_node) *, RTRI__CAST(void *, base));
         bvh->leaves = RTRI__CAST(RTRI__TYPE(rtri__bvh_leaf) *, RTRI__CAST(void *, base + off_verts));
-        bvh->index = RTRI__CAST(size_t *, RTRI__CAST(void *, base + off_index));
+        bvh->index = RTRI__CAST(uint32_t *, RTRI__CAST(void *, base + off_index));
         memcpy(bvh->nodes, bld.wide, bvh->nnodes * sizeof *bvh->nodes);
         /* the leaves' own copies of the vertices, unused lanes zero */
         for (i = 0; i < bvh->nleaves; i++) {
@@ -4494,7 +4495,7 @@ RTRI__API int RTRI__FN(rtri_bvh_build)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
             int k, a;
             if (b->count < RTRI__BVH_LANES) memset(leaf, 0, sizeof *leaf);
             for (lane = 0; lane < RTRI__BVH_LANES; lane++) {
-                size_t t = lane < b->count ? bld.prims[b->first + lane].tri.u : 0;
+                uint32_t t = lane < b->count ? bld.prims[b->first + lane].tri.u : 0;
                 bvh->index[i * RTRI__BVH_LANES + lane] = t;
                 if (lane >= b->count) continue;
                 for (k = 0; k < 3; k++) {
@@ -5120,7 +5121,7 @@ RTRI__KERNEL void RTRI__FN(rtri__bvh_order2)(RTRI__REAL *t, int *slot, int a, in
    equal t to the lowest input index (the brute-force loop's answer).
    Returns 1 when an any-hit query is done. */
 RTRI__BVH_OUTLINE int RTRI__FN(rtri__bvh_confirm)(const RTRI__TYPE(rtri__bvh_leaf) *leaf,
-                                              const size_t *index, unsigned mask,
+                                              const uint32_t *index, unsigned mask,
                                               const RTRI__TYPE(rtri__wtray) *wt,
                                               RTRI__TYPE(rtri_ray) *test, unsigned flags,
                                               RTRI__TYPE(rtri_hit) *best, size_t *besti, int *found)
