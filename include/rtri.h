@@ -4720,8 +4720,8 @@ RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_cull_beyond)(RTRI__REAL t)
    and 6 products), 6 max/min and one add and compare per eight boxes, as
    Embree's; the raise's |x|, product and two sums cost up to 14% of the
    trace time (docs/bvh.md).  tests/bvh/test_boxes checks every form
-   against exact rationals, down to parameters in the subnormal range.  Returns the mask of children entered; tnear[k] their
-   entry parameters. */
+   against exact rationals, down to parameters in the subnormal range.
+   Returns the mask of children entered; tnear[k] their entry parameters. */
 RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes_k)(const RTRI__TYPE(rtri__bvh_node) *node,
                                               const RTRI__TYPE(rtri__bvh_ray) *r,
                                               RTRI__REAL tfar, RTRI__REAL *tnear, int form)
@@ -5104,8 +5104,8 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_lanes)(const RTRI__TYPE(rtri__bvh_leaf) *l
     }
 }
 
-/* slots a < b of a sorting network: the nearer entry distance first, by
-   selects (equal distances keep their order) */
+/* one comparator of a sorting network on slots a < b: the nearer entry
+   distance first, by selects (no swap on equal distances) */
 RTRI__KERNEL void RTRI__FN(rtri__bvh_order2)(RTRI__REAL *t, int *slot, int a, int b)
 {
     int swap = t[a] > t[b];
@@ -5434,9 +5434,9 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
             }
             if (nhit <= 4) {
                 /* three or four (most of the rest): a sorting network of
-                   selects, no branch on the distances (the insertion sort's
-                   mispredicted); three get a fourth slot at +inf, which
-                   no comparison moves (entry distances are not NaN) */
+                   five comparators, selects, no branch on the distances;
+                   three get a fourth slot at +inf, which no comparator
+                   moves (entry distances are not NaN) */
                 RTRI__REAL t4[4];
                 if (nhit == 3) order[3] = order[2];
                 t4[0] = tnear[order[0]];
