@@ -97,7 +97,10 @@ if(RTRI_BUILD_TESTS OR RTRI_BUILD_BENCH OR RTRI_BUILD_EXAMPLES)
       target_compile_options(rtri_dev_flags INTERFACE -Werror)
     endif()
     if(RTRI_SANITIZE)
-      target_compile_options(rtri_dev_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+      # -O1 (after the Debug preset's -O0): every check stays, and the
+      # intrinsics are inlined instead of instrumented calls; at -O0 the BVH
+      # tests alone took 15-268 s each and the suite ~10 minutes of CI
+      target_compile_options(rtri_dev_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
       target_link_options(rtri_dev_flags INTERFACE -fsanitize=address,undefined)
     endif()
   endif()

@@ -230,8 +230,10 @@ static int is_known(const acc_routine *r, int fam, const char *check)
     do {                                                                                        \
         int kn_ = is_known(r, fam, check);                                                      \
         if (kn_ && !(cond)) {                                                                   \
+            const char *why_ = known_failures[kn_ - 1].why;                                     \
+            /* (the table may hold only its end marker: never NULL for %s) */                   \
             printf("KNOWN FAILURE %s %s %s (%s): ", (r)->name, rtri_acc_family_name(fam), check, \
-                   known_failures[kn_ - 1].why);                                                \
+                   why_ ? why_ : "");                                                           \
             printf(__VA_ARGS__);                                                                \
             printf("\n");                                                                       \
             n_known++;                                                                          \
