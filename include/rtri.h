@@ -1781,6 +1781,78 @@ RTRI__API int rtri__lowest_bit(unsigned mask)
 #include <emmintrin.h>
 #define RTRI__SSE2
 #endif
+/* The watertight test's hit path in double (rtri__plane_t and the point
+   check, rtri__wt_near) on the three axes as lanes of one AVX register,
+   where the batch's AVX2 or AVX-512 path is compiled: the same operations
+   on each lane, sums in the scalar's order, so the same bits of t and dt
+   and the same verdicts (tests/core/test_hit_avx checks both against the
+   scalar forms) in about a third of the instructions: the hit path took
+   about 240 of a BVH confirmation's 466 on fandisk's primary rays
+   (callgrind, docs/bvh.md). */
+#if defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_AVX512)
+#define RTRI__HIT_AVX
+/* (x, y, z, 0) */
+RTRI__API __m256d rtri__lanes3(double x, double y, double z) { return _mm256_set_pd(0, z, y, x); }
+RTRI__API __m256d rtri__abs_avx(__m256d a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
+/* (lane 0 + lane 1) + lane 2: the scalar sum's bits */
+RTRI__API double rtri__sum3_avx(__m256d a)
+{
+    const __m128d lo = _mm256_castpd256_pd128(a), hi = _mm256_extractf128_pd(a, 1);
+    return _mm_cvtsd_f64(_mm_add_sd(_mm_add_sd(lo, _mm_unpackhi_pd(lo, lo)), hi));
+}
+/* the largest lane, of lanes that are >= 0 and not NaN (any order: exact) */
+RTRI__API double rtri__max4_avx(__m256d a)
+{
+    const __m128d m = _mm_max_pd(_mm256_castpd256_pd128(a), _mm256_extractf128_pd(a, 1));
+    return _mm_cvtsd_f64(_mm_max_sd(m, _mm_unpackhi_pd(m, m)));
+}
+/* rtri__plane_t on lanes: p0, p1, p2, o, d as (x, y, z, 0) */
+RTRI__API int rtri__plane_t_avx(__m256d p0, __m256d p1, __m256d p2, __m256d o, __m256d d,
+                                double *t, double *dt)
+{
+    const __m256d q = _mm256_sub_pd(p0, o), f1 = _mm256_sub_pd(p1, p0), f2 = _mm256_sub_pd(p2, p0);
+    /* n = f1 x f2 = f1.yzx f2.zxy - f1.zxy f2.yzx */
+    const __m256d f1_yzx = _mm256_permute4x64_pd(f1, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m256d f1_zxy = _mm256_permute4x64_pd(f1, _MM_SHUFFLE(3, 1, 0, 2));
+    const __m256d f2_yzx = _mm256_permute4x64_pd(f2, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m256d f2_zxy = _mm256_permute4x64_pd(f2, _MM_SHUFFLE(3, 1, 0, 2));
+    const __m256d pa = _mm256_mul_pd(f1_yzx, f2_zxy), pb = _mm256_mul_pd(f1_zxy, f2_yzx);
+    const __m256d n = _mm256_sub_pd(pa, pb);
+    const __m256d b = _mm256_add_pd(_mm256_add_pd(rtri__abs_avx(pa), rtri__abs_avx(pb)), rtri__abs_avx(n));
+    const double num = rtri__sum3_avx(_mm256_mul_pd(n, q));
+    const double den = rtri__sum3_avx(_mm256_mul_pd(n, d));
+    const double dnum = RTRI__GAMMA(9) * rtri__sum3_avx(_mm256_mul_pd(b, rtri__abs_avx(q)));
+    const double dden = RTRI__GAMMA(8) * rtri__sum3_avx(_mm256_mul_pd(b, rtri__abs_avx(d)));
+    if (!(fabs(den) > dden)) return 0;
+    *t = num / den;
+    *dt = (dnum + fabs(*t) * dden) / (fabs(den) - dden) * (1.0 + RTRI__GAMMA(2)) +
+          RTRI__UNIT_ROUNDOFF_D * fabs(*t);
+    return 1;
+}
+/* rtri__wt_near's verdict on lanes; unit: the 2D test's 16u of its
+   precision */
+RTRI__API int rtri__wt_near_avx(__m256d p0, __m256d p1, __m256d p2, __m256d o, __m256d d,
+                                double t, double dt, double unit)
+{
+    const __m256d zero = _mm256_setzero_pd();
+    /* max(e, m) is e > m ? e : m, the scalar's accumulation */
+    __m256d e = _mm256_max_pd(rtri__abs_avx(_mm256_sub_pd(p0, o)), zero);
+    double m, dmax, margin;
+    __m256d p, mg, above, below;
+    e = _mm256_max_pd(rtri__abs_avx(_mm256_sub_pd(p1, o)), e);
+    e = _mm256_max_pd(rtri__abs_avx(_mm256_sub_pd(p2, o)), e);
+    m = rtri__max4_avx(e);
+    dmax = rtri__max4_avx(_mm256_max_pd(rtri__abs_avx(d), zero));
+    margin = unit * m + dt * dmax + 4.0 * RTRI__UNIT_ROUNDOFF_D * (m + fabs(t) * dmax);
+    p = _mm256_add_pd(o, _mm256_mul_pd(_mm256_set1_pd(t), d));
+    mg = _mm256_set1_pd(margin);
+    /* p >= v_i - margin for some i as p >= min_i v_i - margin (the rounded
+       difference is monotonic in v_i), and so for the high end */
+    above = _mm256_cmp_pd(p, _mm256_sub_pd(_mm256_min_pd(_mm256_min_pd(p0, p1), p2), mg), _CMP_GE_OQ);
+    below = _mm256_cmp_pd(p, _mm256_add_pd(_mm256_max_pd(_mm256_max_pd(p0, p1), p2), mg), _CMP_LE_OQ);
+    return (_mm256_movemask_pd(_mm256_and_pd(above, below)) & 7) == 7;
+}
+#endif
 /* ---- BVH (the section of each precision pass below) ---- */
 #ifndef RTRI_NO_BVH
 #include <string.h>
@@ -1896,6 +1968,7 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__BVH_OUTLINE
 #undef RTRI__SIMD_NEON
 #undef RTRI__SSE2
+#undef RTRI__HIT_AVX
 #undef RTRI__EXACT_FMA
 #undef RTRI__O2_BOUND
 #undef RTRI__O3_BOUND
@@ -2433,17 +2506,32 @@ RTRI__API int RTRI__FN(rtri__wt_finish)(const RTRI__TYPE(rtri__wtray) *r,
 {
     double t, dt;
     RTRI__REAL tf;
+#if defined(RTRI__HIT_AVX)
+    const __m256d p0 = rtri__lanes3(RTRI__TO_DOUBLE(px0), RTRI__TO_DOUBLE(py0), RTRI__TO_DOUBLE(pz0));
+    const __m256d p1 = rtri__lanes3(RTRI__TO_DOUBLE(px1), RTRI__TO_DOUBLE(py1), RTRI__TO_DOUBLE(pz1));
+    const __m256d p2 = rtri__lanes3(RTRI__TO_DOUBLE(px2), RTRI__TO_DOUBLE(py2), RTRI__TO_DOUBLE(pz2));
+    const __m256d o = rtri__lanes3(RTRI__TO_DOUBLE(r->ox), RTRI__TO_DOUBLE(r->oy), RTRI__TO_DOUBLE(r->oz));
+    const __m256d d = rtri__lanes3(r->dk[0], r->dk[1], r->dk[2]);
+#endif
     /* The hit is decided.  The reported t is that of the plane through v0
        (rtri__plane_t), with its error bound: t must surely exceed tmin. */
+#if defined(RTRI__HIT_AVX)
+    if (!rtri__plane_t_avx(p0, p1, p2, o, d, &t, &dt)) return 0;
+#else
     if (!rtri__plane_t(RTRI__TO_DOUBLE(px0), RTRI__TO_DOUBLE(py0), RTRI__TO_DOUBLE(pz0),
                        RTRI__TO_DOUBLE(px1), RTRI__TO_DOUBLE(py1), RTRI__TO_DOUBLE(pz1),
                        RTRI__TO_DOUBLE(px2), RTRI__TO_DOUBLE(py2), RTRI__TO_DOUBLE(pz2),
                        RTRI__TO_DOUBLE(r->ox), RTRI__TO_DOUBLE(r->oy), RTRI__TO_DOUBLE(r->oz),
                        r->dk[0], r->dk[1], r->dk[2], &t, &dt))
         return 0; /* the plane is too uncertain to place the hit */
+#endif
     if (!(t - dt > RTRI__TO_DOUBLE(ray->tmin) && t < RTRI__TO_DOUBLE(ray->tmax))) return 0;
+#if defined(RTRI__HIT_AVX)
+    if (!rtri__wt_near_avx(p0, p1, p2, o, d, t, dt, 16.0 * RTRI__UNIT_ROUNDOFF)) return 0;
+#else
     if (!RTRI__FN(rtri__wt_near)(r, px0, py0, pz0, px1, py1, pz1, px2, py2, pz2, t, dt))
         return 0;
+#endif
     tf = RTRI__TO_REAL(t);
     if (!(tf > ray->tmin && tf < ray->tmax)) return 0;
     hit->t = tf;
@@ -3510,7 +3598,6 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_RDIV _mm256_div_pd
 #define RTRI__BVH_RSWAP2(a) _mm256_permute4x64_pd(a, 0x4E) /* lanes 2 3 0 1 */
 #define RTRI__BVH_RSWAP1(a) _mm256_permute_pd(a, 5)        /* lanes 1 0 3 2 */
-#define RTRI__BVH_RFIRST _mm256_cvtsd_f64
 #define RTRI__BVH_RLE(a, b) _mm256_cmp_pd(a, b, _CMP_LE_OQ)
 #define RTRI__BVH_REQ(a, b) _mm256_cmp_pd(a, b, _CMP_EQ_OQ)
 #define RTRI__BVH_RNE(a, b) _mm256_cmp_pd(a, b, _CMP_NEQ_UQ)
@@ -3549,7 +3636,6 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_RDIV _mm_div_ps
 #define RTRI__BVH_RSWAP2(a) _mm_shuffle_ps(a, a, 0x4E)
 #define RTRI__BVH_RSWAP1(a) _mm_shuffle_ps(a, a, 0xB1)
-#define RTRI__BVH_RFIRST _mm_cvtss_f32
 #define RTRI__BVH_RLE(a, b) _mm_cmp_ps(a, b, _CMP_LE_OQ)
 #define RTRI__BVH_REQ(a, b) _mm_cmp_ps(a, b, _CMP_EQ_OQ)
 #define RTRI__BVH_RNE(a, b) _mm_cmp_ps(a, b, _CMP_NEQ_UQ)
@@ -4625,7 +4711,7 @@ RTRI__API int RTRI__FN(rtri_bvh_refit)(RTRI__TYPE(rtri_bvh) *bvh, const RTRI__RE
 
 /* Per-ray state of the box tests. */
 typedef struct RTRI__TYPE(rtri__bvh_ray) {
-    RTRI__REAL org[3];
+    RTRI__REAL org[3]; /* (and org_reach) the portable setup's, for rtri__bvh_axis */
     /* 1/dir for the planes entered (inv) and left (ifar); NaN where |dir|
        is below 1/RTRI__REAL_MAX (see below); in the SCALED and FUSED forms
        scaled by 1 - 16u and 1 + 16u */
@@ -4743,32 +4829,35 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes_k)(const RTRI__TYPE(rtri__bvh_nod
     /* the loop below, eight lanes (float) or four (double; AVX-512: eight)
        per instruction, the mask by movemask or a mask compare */
     for (k = 0; k < RTRI__BVH_WIDTH; k += RTRI__BVH_VLANES) {
-        RTRI__BVH_V a, b, c, d, e, f, n, x;
+        RTRI__BVH_V a, b, c, n, x;
+        /* max(p, q) returns q when either is NaN: a NaN slab parameter is
+           ignored (as a > n ? a : n) or, as the first operand's partner,
+           takes the other slab with it (max(b, c) with c NaN): both leave
+           the box open, conservative.  Two levels, not a chain of three:
+           the node's latency.  The entry n before the exit's planes are
+           loaded: 12 ray registers and 3 slabs fit AVX2's 16 (six slabs
+           at once spilled) */
 #if defined(RTRI__BVH_VFMSUB)
         if (form == RTRI__BVH_FUSED) {
             a = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(ix), RTRI__BVH_VSET(onx));
             b = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(iy), RTRI__BVH_VSET(ony));
             c = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(nz + k), RTRI__BVH_VSET(iz), RTRI__BVH_VSET(onz));
-            d = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(jx), RTRI__BVH_VSET(ofx));
-            e = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(jy), RTRI__BVH_VSET(ofy));
-            f = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(jz), RTRI__BVH_VSET(ofz));
+            n = RTRI__BVH_VMAX(RTRI__BVH_VMAX(b, c), RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin)));
+            a = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(jx), RTRI__BVH_VSET(ofx));
+            b = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(jy), RTRI__BVH_VSET(ofy));
+            c = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(jz), RTRI__BVH_VSET(ofz));
         } else
 #endif
         {
             a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(onx)), RTRI__BVH_VSET(ix));
             b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(ony)), RTRI__BVH_VSET(iy));
             c = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nz + k), RTRI__BVH_VSET(onz)), RTRI__BVH_VSET(iz));
-            d = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(ofx)), RTRI__BVH_VSET(jx));
-            e = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(ofy)), RTRI__BVH_VSET(jy));
-            f = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(ofz)), RTRI__BVH_VSET(jz));
+            n = RTRI__BVH_VMAX(RTRI__BVH_VMAX(b, c), RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin)));
+            a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(ofx)), RTRI__BVH_VSET(jx));
+            b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(ofy)), RTRI__BVH_VSET(jy));
+            c = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(ofz)), RTRI__BVH_VSET(jz));
         }
-        /* max(p, q) returns q when either is NaN: a NaN slab parameter is
-           ignored (as a > n ? a : n) or, as the first operand's partner,
-           takes the other slab with it (max(b, c) with c NaN): both leave
-           the box open, conservative.  Two levels, not a chain of three:
-           the node's latency */
-        n = RTRI__BVH_VMAX(RTRI__BVH_VMAX(b, c), RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin)));
-        x = RTRI__BVH_VMIN(RTRI__BVH_VMIN(e, f), RTRI__BVH_VMIN(d, RTRI__BVH_VSET(tfar)));
+        x = RTRI__BVH_VMIN(RTRI__BVH_VMIN(b, c), RTRI__BVH_VMIN(a, RTRI__BVH_VSET(tfar)));
         if (form == RTRI__BVH_RAISED) /* rtri__bvh_raise */
             x = RTRI__BVH_VADD(RTRI__BVH_VADD(x, RTRI__BVH_VMUL(RTRI__BVH_VABS(x), RTRI__BVH_VSET(RTRI__FN(rtri__bvh_slack)()))),
                                RTRI__BVH_VSET(RTRI__FN(rtri__bvh_pad)()));
@@ -5269,7 +5358,6 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
     on = RTRI__BVH_RBLEND(RTRI__BVH_LADD(o, w), RTRI__BVH_LSUB(o, w), d);
     of = RTRI__BVH_RBLEND(RTRI__BVH_LSUB(o, w), RTRI__BVH_LADD(o, w), d);
     neg = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(d));
-    br->org_reach = RTRI__BVH_RFIRST(m);
     br->form = RTRI__BVH_RAISED;
     jq = q;
     if (ray->tmin >= 0) {
@@ -5298,7 +5386,6 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
     RTRI__BVH_RSTORE(ofar, of);
     for (a = 0; a < 3; a++) {
         size_t bit = (neg >> a) & 1u;
-        br->org[a] = RTRI__FN(rtri__component)(ray->org, a);
         br->inv[a] = inv[a];
         br->ifar[a] = ifar[a];
         br->onear[a] = onear[a];
@@ -5993,7 +6080,6 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__BVH_RDIV
 #undef RTRI__BVH_RSWAP2
 #undef RTRI__BVH_RSWAP1
-#undef RTRI__BVH_RFIRST
 #undef RTRI__BVH_RLE
 #undef RTRI__BVH_REQ
 #undef RTRI__BVH_RNE

@@ -41,7 +41,7 @@ foreach(p f d)
     # the BVH still returns the batch's answers (both confirm with the same
     # scalar test)
     if(RTRI_HAS_NATIVE_CONTRACT)
-      rtri_bvh_test(test_bvh_fma_${p} ${p} ${RTRI_NATIVE_FLAGS} -ffp-contract=fast)
+      rtri_bvh_test(test_bvh_fma_${p} ${p} ${RTRI_NATIVE_FLAGS} -ffp-contract=fast -DRTRI_TEST_CONTRACTED)
     endif()
   endif()
   if(RTRI_ISA_TESTS)

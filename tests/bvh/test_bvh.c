@@ -8,6 +8,7 @@
 #if !defined(_WIN32)
 #define _POSIX_C_SOURCE 200809L
 #endif
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,6 +28,8 @@ typedef rtri_rayf ray_t;
 typedef rtri_hitf hit_t;
 typedef rtri_bvhf bvh_t;
 typedef rtri_batchf batch_t;
+typedef rtri__wtrayf wtray_t;
+#define UNIT_ROUNDOFF (0.5 * (double)FLT_EPSILON)
 #define P(name) name##_f
 #define PRECISION "float"
 #else
@@ -36,6 +39,8 @@ typedef rtri_rayd ray_t;
 typedef rtri_hitd hit_t;
 typedef rtri_bvhd bvh_t;
 typedef rtri_batchd batch_t;
+typedef rtri__wtrayd wtray_t;
+#define UNIT_ROUNDOFF (0.5 * DBL_EPSILON)
 #define P(name) name##_d
 #define PRECISION "double"
 #endif
@@ -259,9 +264,22 @@ static int compare_one(const mesh *m, const bvh_t *bvh, const batch_t *set, ray_
 }
 
 /* every family and flag set on one mesh against a BVH of it; n rays per family */
-static void check_against(const mesh *m, const bvh_t *tree, size_t n, unsigned long long seed)
+/* Builds under a sanitizer or an emulator (CMake defines
+   RTRI_TEST_FEWER_RAYS) check a quarter of the rays against the brute
+   force: the same paths, for memory errors, UB and the emulated ISA;
+   every ray is checked in the native builds.  Instrumented, the AVX2
+   double batch took test_bvh_avx2_d to 130 s of CI's ASan suite, and
+   QEMU took test_bvh_{f,d} to 186 and 223 s. */
+#if defined(RTRI_TEST_FEWER_RAYS)
+#define RAYS(n) (((n) + 3) / 4)
+#else
+#define RAYS(n) (n)
+#endif
+
+static void check_against(const mesh *m, const bvh_t *tree, size_t n_all, unsigned long long seed)
 {
     const bvh_t bvh = *tree;
+    const size_t n = RAYS(n_all);
     batch_t set;
     int berr = P(rtri_batch_build)(&set, RTRI_BATCH_VERTS, m->pos, m->nverts, 0, m->idx, 0,
                                    m->ntris, NULL, 0);
@@ -606,6 +624,83 @@ static void check_grazing_sliver(void)
     P(rtri_bvh_free)(&bvh);
 }
 
+/* The hit path's lanes form (rtri__plane_t_avx, rtri__wt_near_avx, where
+   the AVX2 or AVX-512 batch path is compiled) against the scalar forms,
+   bit for bit: t and dt, the plane's refusal, and the point check's verdict
+   on t moved to either side of its margin, so that both verdicts occur.
+   Triangles and rays over 2^-40..2^40 in this precision, a third of the
+   rays almost in the triangle's plane. */
+static void check_hit_avx(void)
+{
+#if defined(RTRI_TEST_CONTRACTED)
+    /* gcc fuses the two forms' products differently: their bits differ
+       (the BVH and the batch still agree, one finish serves both) */
+    printf("  hit path on lanes: contracted build, no bitwise comparison: skipped\n");
+#elif !defined(RTRI_NO_SIMD) && (defined(__AVX512F__) || defined(__AVX2__))
+    /* (the header's condition for RTRI__HIT_AVX, which it undefines) */
+    rtri_test_rng g = {77};
+    long same_t = 0, refused = 0, near_in = 0, near_out = 0, differ = 0;
+    int n;
+    for (n = 0; n < 200000; n++) {
+        real c[15];
+        double dc[15], t = 0, dt = 0, ta = 0, dta = 0, tt;
+        int k, ok, oka, j;
+        wtray_t r;
+        double scale = ldexp(1.0, (int)(rtri_test_next(&g) % 81) - 40);
+        for (k = 0; k < 15; k++) c[k] = (real)(scale * (2 * rtri_test_uniform(&g) - 1));
+        if (n % 3 == 0) {
+            /* dir along the edge v0 -> v1 (rounded; every sixth), or almost:
+               in or almost in the plane */
+            double wobble = n % 6 ? scale * 1e-7 : 0;
+            for (k = 0; k < 3; k++)
+                c[12 + k] = (real)((double)c[3 + k] - (double)c[k] + wobble * (2 * rtri_test_uniform(&g) - 1));
+        }
+        for (k = 0; k < 15; k++) dc[k] = (double)c[k];
+        r.ox = c[9];
+        r.oy = c[10];
+        r.oz = c[11];
+        r.dk[0] = dc[12];
+        r.dk[1] = dc[13];
+        r.dk[2] = dc[14];
+        ok = rtri__plane_t(dc[0], dc[1], dc[2], dc[3], dc[4], dc[5], dc[6], dc[7], dc[8], dc[9], dc[10],
+                           dc[11], dc[12], dc[13], dc[14], &t, &dt);
+        oka = rtri__plane_t_avx(rtri__lanes3(dc[0], dc[1], dc[2]), rtri__lanes3(dc[3], dc[4], dc[5]),
+                                rtri__lanes3(dc[6], dc[7], dc[8]), rtri__lanes3(dc[9], dc[10], dc[11]),
+                                rtri__lanes3(dc[12], dc[13], dc[14]), &ta, &dta);
+        if (ok != oka || (ok && (memcmp(&t, &ta, sizeof t) != 0 || memcmp(&dt, &dta, sizeof dt) != 0))) {
+            differ++;
+            continue;
+        }
+        if (!ok) {
+            refused++;
+            continue;
+        }
+        same_t++;
+        /* t, and t moved so that org + t dir leaves the triangle's box by
+           about 2^-j of the box's size, on both sides */
+        for (j = -1; j < 12; j++) {
+            int vs, vv;
+            tt = j < 0 ? t : t * (1 + ldexp(j % 2 ? 1.0 : -1.0, -j));
+            vs = P(rtri__wt_near)(&r, c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], tt, dt);
+            vv = rtri__wt_near_avx(rtri__lanes3(dc[0], dc[1], dc[2]), rtri__lanes3(dc[3], dc[4], dc[5]),
+                                   rtri__lanes3(dc[6], dc[7], dc[8]), rtri__lanes3(dc[9], dc[10], dc[11]),
+                                   rtri__lanes3(dc[12], dc[13], dc[14]), tt, dt, 16.0 * UNIT_ROUNDOFF);
+            if (vs != vv) differ++;
+            if (vs) near_in++;
+            else near_out++;
+        }
+    }
+    CHECK(differ == 0, "hit path on lanes: %ld results differ from the scalar forms", differ);
+    CHECK(same_t > 100000 && refused > 0 && near_in > 100000 && near_out > 100000,
+          "hit path on lanes: every case occurs (t %ld, refused %ld, near %ld in, %ld out)", same_t,
+          refused, near_in, near_out);
+    printf("  hit path on lanes: %ld planes, %ld refused, point check %ld in / %ld out, %ld differ\n",
+           same_t, refused, near_in, near_out, differ);
+#else
+    printf("  hit path on lanes: not compiled here (no AVX2 batch path): skipped\n");
+#endif
+}
+
 /* the same input gives the same tree, bit for bit */
 static void check_deterministic(const mesh *m)
 {
@@ -725,6 +820,7 @@ int main(void)
     printf("test_bvh (%s)\n", PRECISION);
     check_small_and_bad_input();
     check_grazing_sliver();
+    check_hit_avx();
     check_next_up();
 
     rtri_gen_icosphere(&gm, 3);
