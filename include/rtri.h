@@ -1785,10 +1785,10 @@ RTRI__API int rtri__lowest_bit(unsigned mask)
    check, rtri__wt_near) on the three axes as lanes of one AVX register,
    where the batch's AVX2 or AVX-512 path is compiled: the same operations
    on each lane, sums in the scalar's order, so the same bits of t and dt
-   and the same verdicts (tests/core/test_hit_avx checks both against the
-   scalar forms) in about a third of the instructions: the hit path took
-   about 240 of a BVH confirmation's 466 on fandisk's primary rays
-   (callgrind, docs/bvh.md). */
+   and the same verdicts (check_hit_avx in tests/bvh/test_bvh.c compares
+   them with the scalar forms) in about a third of the instructions: the
+   scalar forms took about 240 of a BVH confirmation's 466 on fandisk's
+   primary rays, 335 with these (callgrind, docs/bvh.md). */
 #if defined(RTRI__SIMD_AVX2) || defined(RTRI__SIMD_AVX512)
 #define RTRI__HIT_AVX
 /* (x, y, z, 0) */
