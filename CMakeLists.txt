@@ -73,13 +73,10 @@ if(RTRI_BUILD_TESTS OR RTRI_BUILD_BENCH OR RTRI_BUILD_EXAMPLES)
   find_library(RTRI_LIBM m) # for the programs that use tools/ without rtri::rtri
   # Meshes: data/meshes (in the repository: spot.obj) and generated ones
   # (tools/gen_mesh.h) are all that any test, bench section or doc needs;
-  # RTRI_MESH_DIR, a folder of more meshes, only adds rows and checks.
+  # RTRI_MESH_DIR, a folder of more meshes, only adds rows and checks; empty
+  # unless given (no folder outside the clone is looked for)
   set(RTRI_DATA_MESHES ${PROJECT_SOURCE_DIR}/data/meshes)
-  set(_rtri_mesh_default "")
-  if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/meshes)
-    get_filename_component(_rtri_mesh_default ${PROJECT_SOURCE_DIR}/../shared/meshes ABSOLUTE)
-  endif()
-  set(RTRI_MESH_DIR "${_rtri_mesh_default}" CACHE PATH
+  set(RTRI_MESH_DIR "" CACHE PATH
       "a folder of extra meshes (fandisk.obj, stanford-bunny.obj, ...) for tests and bench; empty: none")
   if(RTRI_MESH_DIR)
     message(STATUS "rtri: extra meshes from ${RTRI_MESH_DIR}")

@@ -21,7 +21,7 @@
    an integer grid, torus (genus 1, float and integer), the 12-triangle box
    (even integers), the box with an edge split by its midpoint and a
    zero-area triangle closing it, the icosphere with a zero-area triangle on
-   two coincident vertices, spot and fandisk from ../shared/meshes when the
+   two coincident vertices, spot, and fandisk from RTRI_MESH_DIR when the
    path is given.  Families: random points in the box, points whose ray
    (along the axis under test) passes exactly through a vertex, through an
    edge point (exact midpoints on integer meshes), points 1e-6 and 1e-8 of

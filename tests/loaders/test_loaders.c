@@ -1,8 +1,8 @@
 /* Unit tests of tools/mesh.h: good OBJ and PLY files (every corner form,
    polygons, negative indices, ASCII / binary little and big endian, extra
    properties), malformed ones (missing, out-of-range and non-numeric
-   indices, truncated binary PLY, ...) and, when the folder is given, the real
-   meshes of ../shared/meshes.  Files are written by this program into the
+   indices, truncated binary PLY, ...) and, when a folder is given
+   (RTRI_MESH_DIR), the real meshes in it.  Files are written by this program into the
    folder given as argv[1].
    usage: test_loaders TMPDIR [MESHDIR...] */
 #include "../../tools/mesh.h"
