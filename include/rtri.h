@@ -2506,16 +2506,14 @@ RTRI__API int RTRI__FN(rtri__wt_finish)(const RTRI__TYPE(rtri__wtray) *r,
 {
     double t, dt;
     RTRI__REAL tf;
+    /* The hit is decided.  The reported t is that of the plane through v0
+       (rtri__plane_t), with its error bound: t must surely exceed tmin. */
 #if defined(RTRI__HIT_AVX)
     const __m256d p0 = rtri__lanes3(RTRI__TO_DOUBLE(px0), RTRI__TO_DOUBLE(py0), RTRI__TO_DOUBLE(pz0));
     const __m256d p1 = rtri__lanes3(RTRI__TO_DOUBLE(px1), RTRI__TO_DOUBLE(py1), RTRI__TO_DOUBLE(pz1));
     const __m256d p2 = rtri__lanes3(RTRI__TO_DOUBLE(px2), RTRI__TO_DOUBLE(py2), RTRI__TO_DOUBLE(pz2));
     const __m256d o = rtri__lanes3(RTRI__TO_DOUBLE(r->ox), RTRI__TO_DOUBLE(r->oy), RTRI__TO_DOUBLE(r->oz));
     const __m256d d = rtri__lanes3(r->dk[0], r->dk[1], r->dk[2]);
-#endif
-    /* The hit is decided.  The reported t is that of the plane through v0
-       (rtri__plane_t), with its error bound: t must surely exceed tmin. */
-#if defined(RTRI__HIT_AVX)
     if (!rtri__plane_t_avx(p0, p1, p2, o, d, &t, &dt)) return 0;
 #else
     if (!rtri__plane_t(RTRI__TO_DOUBLE(px0), RTRI__TO_DOUBLE(py0), RTRI__TO_DOUBLE(pz0),
@@ -4766,6 +4764,22 @@ RTRI__API RTRI__REAL RTRI__FN(rtri__bvh_cull_beyond)(RTRI__REAL t)
     return t + (t < 0 ? -t : t) / 1024;
 }
 
+#if defined(RTRI__BVH_SIMD)
+/* one slab parameter of the box test for a register of boxes (the form a
+   constant of each specialization): (plane - org) * inv, or in the FUSED
+   form plane * inv - org in one FMA (org there is already org * inv) */
+RTRI__KERNEL RTRI__BVH_V RTRI__FN(rtri__bvh_slab)(const RTRI__REAL *plane, RTRI__REAL inv,
+                                               RTRI__REAL org, int form)
+{
+#if defined(RTRI__BVH_VFMSUB)
+    if (form == RTRI__BVH_FUSED)
+        return RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(plane), RTRI__BVH_VSET(inv), RTRI__BVH_VSET(org));
+#endif
+    (void)form;
+    return RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(plane), RTRI__BVH_VSET(org)), RTRI__BVH_VSET(inv));
+}
+#endif
+
 /* The box test, for the eight children of a node.  Two margins make it
    conservative for the watertight leaf test, not only for the exact ray:
    - Position: the watertight test decides in a sheared frame whose vertex
@@ -4837,26 +4851,13 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes_k)(const RTRI__TYPE(rtri__bvh_nod
            the node's latency.  The entry n before the exit's planes are
            loaded: 12 ray registers and 3 slabs fit AVX2's 16 (six slabs
            at once spilled) */
-#if defined(RTRI__BVH_VFMSUB)
-        if (form == RTRI__BVH_FUSED) {
-            a = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(ix), RTRI__BVH_VSET(onx));
-            b = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(iy), RTRI__BVH_VSET(ony));
-            c = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(nz + k), RTRI__BVH_VSET(iz), RTRI__BVH_VSET(onz));
-            n = RTRI__BVH_VMAX(RTRI__BVH_VMAX(b, c), RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin)));
-            a = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(jx), RTRI__BVH_VSET(ofx));
-            b = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(jy), RTRI__BVH_VSET(ofy));
-            c = RTRI__BVH_VFMSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(jz), RTRI__BVH_VSET(ofz));
-        } else
-#endif
-        {
-            a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nx + k), RTRI__BVH_VSET(onx)), RTRI__BVH_VSET(ix));
-            b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(ny + k), RTRI__BVH_VSET(ony)), RTRI__BVH_VSET(iy));
-            c = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(nz + k), RTRI__BVH_VSET(onz)), RTRI__BVH_VSET(iz));
-            n = RTRI__BVH_VMAX(RTRI__BVH_VMAX(b, c), RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin)));
-            a = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fx + k), RTRI__BVH_VSET(ofx)), RTRI__BVH_VSET(jx));
-            b = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fy + k), RTRI__BVH_VSET(ofy)), RTRI__BVH_VSET(jy));
-            c = RTRI__BVH_VMUL(RTRI__BVH_VSUB(RTRI__BVH_VLOAD(fz + k), RTRI__BVH_VSET(ofz)), RTRI__BVH_VSET(jz));
-        }
+        a = RTRI__FN(rtri__bvh_slab)(nx + k, ix, onx, form);
+        b = RTRI__FN(rtri__bvh_slab)(ny + k, iy, ony, form);
+        c = RTRI__FN(rtri__bvh_slab)(nz + k, iz, onz, form);
+        n = RTRI__BVH_VMAX(RTRI__BVH_VMAX(b, c), RTRI__BVH_VMAX(a, RTRI__BVH_VSET(r->tmin)));
+        a = RTRI__FN(rtri__bvh_slab)(fx + k, jx, ofx, form);
+        b = RTRI__FN(rtri__bvh_slab)(fy + k, jy, ofy, form);
+        c = RTRI__FN(rtri__bvh_slab)(fz + k, jz, ofz, form);
         x = RTRI__BVH_VMIN(RTRI__BVH_VMIN(b, c), RTRI__BVH_VMIN(a, RTRI__BVH_VSET(tfar)));
         if (form == RTRI__BVH_RAISED) /* rtri__bvh_raise */
             x = RTRI__BVH_VADD(RTRI__BVH_VADD(x, RTRI__BVH_VMUL(RTRI__BVH_VABS(x), RTRI__BVH_VSET(RTRI__FN(rtri__bvh_slack)()))),

@@ -263,7 +263,6 @@ static int compare_one(const mesh *m, const bvh_t *bvh, const batch_t *set, ray_
            ((flags & RTRI_NO_UV) || (same_bits(hb.u, hs.u) && same_bits(hb.v, hs.v)));
 }
 
-/* every family and flag set on one mesh against a BVH of it; n rays per family */
 /* Builds under a sanitizer or an emulator (CMake defines
    RTRI_TEST_FEWER_RAYS) check a quarter of the rays against the brute
    force: the same paths, for memory errors, UB and the emulated ISA;
@@ -276,6 +275,8 @@ static int compare_one(const mesh *m, const bvh_t *bvh, const batch_t *set, ray_
 #define RAYS(n) (n)
 #endif
 
+/* every family and flag set on one mesh against a BVH of it; RAYS(n_all)
+   rays per family */
 static void check_against(const mesh *m, const bvh_t *tree, size_t n_all, unsigned long long seed)
 {
     const bvh_t bvh = *tree;
@@ -628,8 +629,8 @@ static void check_grazing_sliver(void)
    the AVX2 or AVX-512 batch path is compiled) against the scalar forms,
    bit for bit: t and dt, the plane's refusal, and the point check's verdict
    on t moved to either side of its margin, so that both verdicts occur.
-   Triangles and rays over 2^-40..2^40 in this precision, a third of the
-   rays almost in the triangle's plane. */
+   Triangles and rays over 2^-40..2^40 in this precision, a sixth of the
+   directions along an edge (in the plane, rounded) and a sixth almost. */
 static void check_hit_avx(void)
 {
 #if defined(RTRI_TEST_CONTRACTED)
@@ -646,6 +647,7 @@ static void check_hit_avx(void)
         double dc[15], t = 0, dt = 0, ta = 0, dta = 0, tt;
         int k, ok, oka, j;
         wtray_t r;
+        __m256d lane[5]; /* v0, v1, v2, org, dir */
         double scale = ldexp(1.0, (int)(rtri_test_next(&g) % 81) - 40);
         for (k = 0; k < 15; k++) c[k] = (real)(scale * (2 * rtri_test_uniform(&g) - 1));
         if (n % 3 == 0) {
@@ -662,11 +664,10 @@ static void check_hit_avx(void)
         r.dk[0] = dc[12];
         r.dk[1] = dc[13];
         r.dk[2] = dc[14];
+        for (k = 0; k < 5; k++) lane[k] = rtri__lanes3(dc[3 * k], dc[3 * k + 1], dc[3 * k + 2]);
         ok = rtri__plane_t(dc[0], dc[1], dc[2], dc[3], dc[4], dc[5], dc[6], dc[7], dc[8], dc[9], dc[10],
                            dc[11], dc[12], dc[13], dc[14], &t, &dt);
-        oka = rtri__plane_t_avx(rtri__lanes3(dc[0], dc[1], dc[2]), rtri__lanes3(dc[3], dc[4], dc[5]),
-                                rtri__lanes3(dc[6], dc[7], dc[8]), rtri__lanes3(dc[9], dc[10], dc[11]),
-                                rtri__lanes3(dc[12], dc[13], dc[14]), &ta, &dta);
+        oka = rtri__plane_t_avx(lane[0], lane[1], lane[2], lane[3], lane[4], &ta, &dta);
         if (ok != oka || (ok && (memcmp(&t, &ta, sizeof t) != 0 || memcmp(&dt, &dta, sizeof dt) != 0))) {
             differ++;
             continue;
@@ -682,9 +683,7 @@ static void check_hit_avx(void)
             int vs, vv;
             tt = j < 0 ? t : t * (1 + ldexp(j % 2 ? 1.0 : -1.0, -j));
             vs = P(rtri__wt_near)(&r, c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], tt, dt);
-            vv = rtri__wt_near_avx(rtri__lanes3(dc[0], dc[1], dc[2]), rtri__lanes3(dc[3], dc[4], dc[5]),
-                                   rtri__lanes3(dc[6], dc[7], dc[8]), rtri__lanes3(dc[9], dc[10], dc[11]),
-                                   rtri__lanes3(dc[12], dc[13], dc[14]), tt, dt, 16.0 * UNIT_ROUNDOFF);
+            vv = rtri__wt_near_avx(lane[0], lane[1], lane[2], lane[3], lane[4], tt, dt, 16.0 * UNIT_ROUNDOFF);
             if (vs != vv) differ++;
             if (vs) near_in++;
             else near_out++;
