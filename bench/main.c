@@ -1379,9 +1379,12 @@ static int rb_write_csv(const char *path)
     return 1;
 }
 
+static void rb_huge_pages(char *out, size_t n);
+
 static int rb_write_json(const char *path, const rb_opts *o, const char *machine)
 {
     FILE *f = fopen(path, "w");
+    char thp[128];
     size_t i;
     if (!f) { fprintf(stderr, "rtri_bench: cannot write %s: %s\n", path, strerror(errno)); return 0; }
     fprintf(f, "{\n  \"rtri_version\": \"%d.%d.%d\",\n  \"machine\": ", RTRI_VERSION_MAJOR, RTRI_VERSION_MINOR,
@@ -1391,6 +1394,9 @@ static int rb_write_json(const char *path, const rb_opts *o, const char *machine
     rb_json_str(f, RB_COMPILER);
     fprintf(f, ",\n  \"flags\": ");
     rb_json_str(f, RB_FLAGS);
+    rb_huge_pages(thp, sizeof thp);
+    fprintf(f, ",\n  \"transparent_huge_pages\": ");
+    rb_json_str(f, thp);
     fprintf(f, ",\n  \"reps\": %d,\n  \"seed\": %llu,\n  \"rows\": [\n", o->reps, o->seed);
     for (i = 0; i < g_nrows; i++) {
         const rb_row *r = &g_rows[i];
@@ -1541,6 +1547,22 @@ static void rb_machine(char *out, size_t n)
     fclose(f);
 }
 
+/* Linux's transparent huge page mode, e.g. "always [madvise] never", or ""
+   where there is none.  The BVH section's times depend on it: with 4 KiB
+   pages the physical placement of each BVH varies from run to run, and with
+   it the conflicts in the physically indexed L2; huge pages ("always", for
+   rtri's and Embree's allocations alike) make runs repeatable
+   (docs/bench.md, "Memory placement"). */
+static void rb_huge_pages(char *out, size_t n)
+{
+    FILE *f = fopen("/sys/kernel/mm/transparent_hugepage/enabled", "r");
+    out[0] = '\0';
+    if (!f) return;
+    if (fgets(out, (int)n, f)) out[strcspn(out, "\n")] = '\0';
+    else out[0] = '\0';
+    fclose(f);
+}
+
 /* a wrong kernel, to show that the checks can fail: Moller-Trumbore that
    reports a miss for every fifth ray */
 static void rb_broken_run(const rb_scene *s, const void *prep, size_t r0, size_t r1, rb_hit *out)
@@ -1616,6 +1638,11 @@ int main(int argc, char **argv)
     rb_machine(machine, sizeof machine);
     printf("rtri_bench %d.%d.%d on %s (%ld CPUs), %s, %s\n", RTRI_VERSION_MAJOR, RTRI_VERSION_MINOR,
            RTRI_VERSION_PATCH, machine, ncpu, RB_COMPILER, RB_FLAGS);
+    {
+        char thp[128];
+        rb_huge_pages(thp, sizeof thp);
+        if (thp[0]) printf("transparent huge pages: %s\n", thp);
+    }
     printf("kernels:\n");
     for (i = 0; i < nk; i++) printf("  %-28s %-5s %2d-bit  %s\n", ks[i]->name, ks[i]->group, ks[i]->precision,
                                     ks[i]->note ? ks[i]->note : "");
