@@ -3661,6 +3661,22 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMASK _mm_movemask_ps
 #endif
 #endif
+/* the leaf filter's multiply-adds, c - a b, a b - c and a b + c: one FMA
+   each where the target has it (its bound holds either way, see
+   rtri__bvh_leaf_filter_k), else the two rounded operations */
+#if defined(__FMA__) && RTRI__DOUBLE
+#define RTRI__BVH_LFNMADD _mm256_fnmadd_pd
+#define RTRI__BVH_LFMSUB _mm256_fmsub_pd
+#define RTRI__BVH_LFMADD _mm256_fmadd_pd
+#elif defined(__FMA__)
+#define RTRI__BVH_LFNMADD _mm_fnmadd_ps
+#define RTRI__BVH_LFMSUB _mm_fmsub_ps
+#define RTRI__BVH_LFMADD _mm_fmadd_ps
+#else
+#define RTRI__BVH_LFNMADD(a, b, c) RTRI__BVH_LSUB(c, RTRI__BVH_LMUL(a, b))
+#define RTRI__BVH_LFMSUB(a, b, c) RTRI__BVH_LSUB(RTRI__BVH_LMUL(a, b), c)
+#define RTRI__BVH_LFMADD(a, b, c) RTRI__BVH_LADD(RTRI__BVH_LMUL(a, b), c)
+#endif
 #if defined(RTRI__BVH_VL)
 /* the leaf's comparisons: four bits of a mask register */
 #define RTRI__BVH_M __mmask8
@@ -4913,12 +4929,14 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_boxes)(const RTRI__TYPE(rtri__bvh_node)
    bound is in terms of the sheared coordinates, which are small for the
    triangles near the ray.  a, b, c (vertex - origin) are the scalar's
    bits, and so is x = a - sx c unless one of the two fuses it into an FMA
-   (gcc may, in either): the two then differ by d <= u |sx c| +
+   (the filter does where the target has FMA, RTRI__BVH_LFNMADD; the scalar
+   may under contraction): the two then differ by d <= u |sx c| +
    1.01 u (|x_s| + |x_l|) <= 1.02 u C + 2.03 u s, C = max |c|, s = max
    |x|, |y| of the lane (|sx|, |sy| <= 1 + 2u, |x_s| <= s + d).  The
    scalar's exact edge and the lane's exact edge differ by <= 4 s d + 2 d^2
    <= 4.08 u C s + 8.12 u s^2 + 2.08 u^2 C^2 + (u^2 s^2, u^2 C s terms),
-   and the lane's rounding adds <= 4.02 u s^2: the constants 13, 5 and 5
+   and the lane's rounding adds <= 4.02 u s^2 (3.01 u s^2 with the FMA
+   form, one product rounded): the constants 13, 5 and 5
    below cover that (with room for the u^2 terms) and the
    bound's own 5 roundings; 16 subnormal steps cover products that
    underflow (an overflow makes the bound inf, a NaN the edges uncertain:
@@ -4947,24 +4965,21 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
     RTRI__BVH_L b1 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Y1), voy), c1 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Z1), voz);
     RTRI__BVH_L a2 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(X2), vox), b2 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Y2), voy);
     RTRI__BVH_L c2 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Z2), voz);
-    RTRI__BVH_L x0 = RTRI__BVH_LSUB(a0, RTRI__BVH_LMUL(vsx, c0)), y0 = RTRI__BVH_LSUB(b0, RTRI__BVH_LMUL(vsy, c0));
-    RTRI__BVH_L x1 = RTRI__BVH_LSUB(a1, RTRI__BVH_LMUL(vsx, c1)), y1 = RTRI__BVH_LSUB(b1, RTRI__BVH_LMUL(vsy, c1));
-    RTRI__BVH_L x2 = RTRI__BVH_LSUB(a2, RTRI__BVH_LMUL(vsx, c2)), y2 = RTRI__BVH_LSUB(b2, RTRI__BVH_LMUL(vsy, c2));
-    RTRI__BVH_L e0 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x2, y1), RTRI__BVH_LMUL(y2, x1));
-    RTRI__BVH_L e1 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x0, y2), RTRI__BVH_LMUL(y0, x2));
-    RTRI__BVH_L e2 = RTRI__BVH_LSUB(RTRI__BVH_LMUL(x1, y0), RTRI__BVH_LMUL(y1, x0));
+    RTRI__BVH_L x0 = RTRI__BVH_LFNMADD(vsx, c0, a0), y0 = RTRI__BVH_LFNMADD(vsy, c0, b0);
+    RTRI__BVH_L x1 = RTRI__BVH_LFNMADD(vsx, c1, a1), y1 = RTRI__BVH_LFNMADD(vsy, c1, b1);
+    RTRI__BVH_L x2 = RTRI__BVH_LFNMADD(vsx, c2, a2), y2 = RTRI__BVH_LFNMADD(vsy, c2, b2);
+    RTRI__BVH_L e0 = RTRI__BVH_LFMSUB(x2, y1, RTRI__BVH_LMUL(y2, x1));
+    RTRI__BVH_L e1 = RTRI__BVH_LFMSUB(x0, y2, RTRI__BVH_LMUL(y0, x2));
+    RTRI__BVH_L e2 = RTRI__BVH_LFMSUB(x1, y0, RTRI__BVH_LMUL(y1, x0));
     RTRI__BVH_L cm = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(c1)), RTRI__BVH_LABS(c2));
     RTRI__BVH_L sh = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(x0), RTRI__BVH_LABS(y0)),
                                     RTRI__BVH_LMAX(RTRI__BVH_LABS(x1), RTRI__BVH_LABS(y1)));
     RTRI__BVH_L bound, nbound;
     RTRI__BVH_M pos, neg, fail;
     sh = RTRI__BVH_LMAX(sh, RTRI__BVH_LMAX(RTRI__BVH_LABS(x2), RTRI__BVH_LABS(y2)));
-    /* s (gam_ss s + gam_cs C) + gam_cc C C + tiny */
-    bound = RTRI__BVH_LADD(
-        RTRI__BVH_LADD(RTRI__BVH_LMUL(sh, RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_ss), sh),
-                                                         RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_cs), cm))),
-                       RTRI__BVH_LMUL(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_cc), cm), cm)),
-        RTRI__BVH_LSET(tiny));
+    /* s (gam_ss s + gam_cs C) + (gam_cc C C + tiny) */
+    bound = RTRI__BVH_LFMADD(sh, RTRI__BVH_LFMADD(RTRI__BVH_LSET(gam_ss), sh, RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_cs), cm)),
+                             RTRI__BVH_LFMADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_cc), cm), cm, RTRI__BVH_LSET(tiny)));
     nbound = RTRI__BVH_LNEG(bound);
     pos = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LGT(e0, bound), RTRI__BVH_LGT(e1, bound)), RTRI__BVH_LGT(e2, bound));
     neg = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LLT(e0, nbound), RTRI__BVH_LLT(e1, nbound)), RTRI__BVH_LLT(e2, nbound));
@@ -4993,32 +5008,29 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
            2.02u |d|) + 1.01u |g| of T - K D; 1 + 8u for the bounds' own
            roundings, F = 2^-100 for products that underflow (a normal
            number: subnormal bound terms cost a microcode assist each,
-           docs/bvh.md).  NaN or inf keeps a lane. */
+           docs/bvh.md).  Where the target has FMA the products and
+           sums are fused (RTRI__BVH_LFMADD): fewer roundings, each bound
+           above still holds.  NaN or inf keeps a lane. */
         const float u = RTRI__TO_REAL(RTRI__UNIT_ROUNDOFF);
         const RTRI__BVH_L fl = RTRI__BVH_LSET(RTRI__TO_REAL(ldexp(1.0, -100)));
         const RTRI__BVH_L k = RTRI__BVH_LSET(br->tmin * RTRI__TO_REAL(r->dk[2]));
-        const RTRI__BVH_L t = RTRI__BVH_LADD(RTRI__BVH_LADD(RTRI__BVH_LMUL(e0, c0), RTRI__BVH_LMUL(e1, c1)),
-                                             RTRI__BVH_LMUL(e2, c2));
+        const RTRI__BVH_L t = RTRI__BVH_LFMADD(e2, c2, RTRI__BVH_LFMADD(e1, c1, RTRI__BVH_LMUL(e0, c0)));
         const RTRI__BVH_L d = RTRI__BVH_LADD(RTRI__BVH_LADD(e0, e1), e2);
-        const RTRI__BVH_L g = RTRI__BVH_LSUB(t, RTRI__BVH_LMUL(k, d));
+        const RTRI__BVH_L g = RTRI__BVH_LFNMADD(k, d, t);
         const RTRI__BVH_L cc = RTRI__BVH_LMUL(RTRI__BVH_LSET(320 * u * u), RTRI__BVH_LMUL(cm, cm));
-        const RTRI__BVH_L dd = RTRI__BVH_LADD(
-            RTRI__BVH_LADD(RTRI__BVH_LMUL(sh, RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(52 * u), sh),
-                                                             RTRI__BVH_LMUL(RTRI__BVH_LSET(64 * u), cm))),
-                           cc),
-            fl);
+        const RTRI__BVH_L dd = RTRI__BVH_LFMADD(
+            sh, RTRI__BVH_LFMADD(RTRI__BVH_LSET(52 * u), sh, RTRI__BVH_LMUL(RTRI__BVH_LSET(64 * u), cm)),
+            RTRI__BVH_LADD(cc, fl));
         const RTRI__BVH_L dt = RTRI__BVH_LMUL(
-            cm, RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LMUL(RTRI__BVH_LSET(64 * u), sh), RTRI__BVH_LADD(sh, cm)), cc));
-        const RTRI__BVH_L dg = RTRI__BVH_LADD(
-            RTRI__BVH_LMUL(
-                RTRI__BVH_LADD(
-                    RTRI__BVH_LADD(dt, RTRI__BVH_LMUL(RTRI__BVH_LABS(k),
-                                                      RTRI__BVH_LADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(1.01f), dd),
-                                                                     RTRI__BVH_LMUL(RTRI__BVH_LSET(2.02f * u),
-                                                                                    RTRI__BVH_LABS(d))))),
-                    RTRI__BVH_LMUL(RTRI__BVH_LSET(1.01f * u), RTRI__BVH_LABS(g))),
-                RTRI__BVH_LSET(1 + 8 * u)),
-            fl);
+            cm, RTRI__BVH_LFMADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(64 * u), sh), RTRI__BVH_LADD(sh, cm), cc));
+        const RTRI__BVH_L dg = RTRI__BVH_LFMADD(
+            RTRI__BVH_LFMADD(
+                RTRI__BVH_LSET(1.01f * u), RTRI__BVH_LABS(g),
+                RTRI__BVH_LFMADD(RTRI__BVH_LABS(k),
+                                 RTRI__BVH_LFMADD(RTRI__BVH_LSET(1.01f), dd,
+                                                  RTRI__BVH_LMUL(RTRI__BVH_LSET(2.02f * u), RTRI__BVH_LABS(d))),
+                                 dt)),
+            RTRI__BVH_LSET(1 + 8 * u), fl);
         /* g sign(dz D): d's sign bit, flipped where dz < 0 */
         const RTRI__BVH_L q = RTRI__BVH_LXOR(RTRI__BVH_LXOR(g, RTRI__BVH_LSIGNBIT(d)),
                                              RTRI__BVH_LSET(r->flip ? -0.0f : 0.0f));
@@ -6065,6 +6077,9 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__BVH_LSUB
 #undef RTRI__BVH_LMUL
 #undef RTRI__BVH_LADD
+#undef RTRI__BVH_LFNMADD
+#undef RTRI__BVH_LFMSUB
+#undef RTRI__BVH_LFMADD
 #undef RTRI__BVH_LMAX
 #undef RTRI__BVH_LOR
 #undef RTRI__BVH_LAND
