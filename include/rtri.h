@@ -3589,6 +3589,7 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMUL _mm256_mul_pd
 #define RTRI__BVH_LADD _mm256_add_pd
 #define RTRI__BVH_LMAX _mm256_max_pd
+#define RTRI__BVH_LMIN _mm256_min_pd
 /* the ray setup's: x, y, z and a spare lane; compares as all-ones lanes
    on every path (blend reads their sign bit, as it reads a number's) */
 #define RTRI__BVH_RSETR _mm256_setr_pd
@@ -3629,6 +3630,7 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMUL _mm_mul_ps
 #define RTRI__BVH_LADD _mm_add_ps
 #define RTRI__BVH_LMAX _mm_max_ps
+#define RTRI__BVH_LMIN _mm_min_ps
 #define RTRI__BVH_RSETR _mm_setr_ps
 #define RTRI__BVH_RSTORE _mm_storeu_ps
 #define RTRI__BVH_RDIV _mm_div_ps
@@ -4974,17 +4976,20 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
     RTRI__BVH_L cm = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(c0), RTRI__BVH_LABS(c1)), RTRI__BVH_LABS(c2));
     RTRI__BVH_L sh = RTRI__BVH_LMAX(RTRI__BVH_LMAX(RTRI__BVH_LABS(x0), RTRI__BVH_LABS(y0)),
                                     RTRI__BVH_LMAX(RTRI__BVH_LABS(x1), RTRI__BVH_LABS(y1)));
-    RTRI__BVH_L bound, nbound;
-    RTRI__BVH_M pos, neg, fail;
+    RTRI__BVH_L bound, emax, emin;
+    RTRI__BVH_M fail;
     sh = RTRI__BVH_LMAX(sh, RTRI__BVH_LMAX(RTRI__BVH_LABS(x2), RTRI__BVH_LABS(y2)));
     /* s (gam_ss s + gam_cs C) + (gam_cc C C + tiny) */
     bound = RTRI__BVH_LFMADD(sh, RTRI__BVH_LFMADD(RTRI__BVH_LSET(gam_ss), sh, RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_cs), cm)),
                              RTRI__BVH_LFMADD(RTRI__BVH_LMUL(RTRI__BVH_LSET(gam_cc), cm), cm, RTRI__BVH_LSET(tiny)));
-    nbound = RTRI__BVH_LNEG(bound);
-    pos = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LGT(e0, bound), RTRI__BVH_LGT(e1, bound)), RTRI__BVH_LGT(e2, bound));
-    neg = RTRI__BVH_LOR(RTRI__BVH_LOR(RTRI__BVH_LLT(e0, nbound), RTRI__BVH_LLT(e1, nbound)), RTRI__BVH_LLT(e2, nbound));
-    /* a lane fails when it surely has edge functions of both signs */
-    fail = RTRI__BVH_LAND(pos, neg);
+    /* A lane fails when it surely has edge functions of both signs: its
+       largest above the bound and its smallest below minus the bound
+       (max and min drop a NaN edge or pass it on, making that comparison
+       false: the lane is judged by its other edges or kept; the scalar
+       rejects a NaN edge anyway) */
+    emax = RTRI__BVH_LMAX(RTRI__BVH_LMAX(e0, e1), e2);
+    emin = RTRI__BVH_LMIN(RTRI__BVH_LMIN(e0, e1), e2);
+    fail = RTRI__BVH_LAND(RTRI__BVH_LGT(emax, bound), RTRI__BVH_LLT(emin, RTRI__BVH_LNEG(bound)));
 #if !RTRI__DOUBLE
     if (t_test) {
         /* The float BVH's plane test, from these registers (the double
@@ -6081,6 +6086,7 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__BVH_LFMSUB
 #undef RTRI__BVH_LFMADD
 #undef RTRI__BVH_LMAX
+#undef RTRI__BVH_LMIN
 #undef RTRI__BVH_LOR
 #undef RTRI__BVH_LAND
 #undef RTRI__BVH_LGT
