@@ -1548,11 +1548,10 @@ static void rb_machine(char *out, size_t n)
 }
 
 /* Linux's transparent huge page mode, e.g. "always [madvise] never", or ""
-   where there is none.  The BVH section's times depend on it: with 4 KiB
-   pages the physical placement of each BVH varies from run to run, and with
-   it the conflicts in the physically indexed L2; huge pages ("always", for
-   rtri's and Embree's allocations alike) make runs repeatable
-   (docs/bench.md, "Memory placement"). */
+   where there is none: recorded with each run because it decides whether
+   large allocations (rtri's and Embree's BVHs) get 2 MiB pages.  On
+   2026-12-25 it did not explain this VM's run-to-run spread of the BVH
+   section (docs/bench.md, "Slow phases"). */
 static void rb_huge_pages(char *out, size_t n)
 {
     FILE *f = fopen("/sys/kernel/mm/transparent_hugepage/enabled", "r");
