@@ -1379,7 +1379,20 @@ static int rb_write_csv(const char *path)
     return 1;
 }
 
-static void rb_huge_pages(char *out, size_t n);
+/* Linux's transparent huge page mode, e.g. "always [madvise] never", or ""
+   where there is none: it decides whether large allocations (rtri's and
+   Embree's BVHs) get 2 MiB pages, so each run records it (docs/bench.md,
+   "Slow phases") */
+static void rb_huge_pages(char *out, size_t n)
+{
+    FILE *f = fopen("/sys/kernel/mm/transparent_hugepage/enabled", "r");
+    out[0] = '\0';
+    if (!f) return;
+    /* after a read error fgets leaves the buffer indeterminate */
+    if (fgets(out, (int)n, f)) out[strcspn(out, "\n")] = '\0';
+    else out[0] = '\0';
+    fclose(f);
+}
 
 static int rb_write_json(const char *path, const rb_opts *o, const char *machine)
 {
@@ -1544,21 +1557,6 @@ static void rb_machine(char *out, size_t n)
             break;
         }
     }
-    fclose(f);
-}
-
-/* Linux's transparent huge page mode, e.g. "always [madvise] never", or ""
-   where there is none: recorded with each run because it decides whether
-   large allocations (rtri's and Embree's BVHs) get 2 MiB pages.  On
-   2026-12-25 it did not explain this VM's run-to-run spread of the BVH
-   section (docs/bench.md, "Slow phases"). */
-static void rb_huge_pages(char *out, size_t n)
-{
-    FILE *f = fopen("/sys/kernel/mm/transparent_hugepage/enabled", "r");
-    out[0] = '\0';
-    if (!f) return;
-    if (fgets(out, (int)n, f)) out[strcspn(out, "\n")] = '\0';
-    else out[0] = '\0';
     fclose(f);
 }
 
