@@ -1862,14 +1862,19 @@ RTRI__API int rtri__wt_near_avx(__m256d p0, __m256d p1, __m256d p2, __m256d o, _
 #define RTRI_BVH_ENOMEM RTRI_BATCH_ENOMEM /* RTRI_MALLOC returned NULL */
 /* children per node: one AVX2 register of floats tests all eight boxes */
 #define RTRI__BVH_WIDTH 8
-/* triangles per leaf: one block of lanes tested together */
-#define RTRI__BVH_LANES 4
+/* triangles per leaf: one block of lanes tested together, one AVX register
+   of the leaf filter: eight floats or four doubles (the float tree's leaves
+   of eight took 0.87-0.93x the time of leaves of four, docs/bvh.md) */
+#define RTRI__BVH_LANES (RTRI__DOUBLE ? 4 : 8)
 /* a child reference: 0 an empty slot (the root is nobody's child), an
    inner node's index, or RTRI__BVH_LEAF | leaf << 3 | (count - 1) */
 #define RTRI__BVH_LEAF 0x80000000u
 #define RTRI__BVH_MAX_TRIS (RTRI__CAST(size_t, 1) << 28) /* leaves fit in 28 bits */
 /* the SAH's cost of a node visit, in triangle tests (docs/bvh.md) */
 #define RTRI__BVH_NODE_COST 3.0
+/* and of a leaf: a fixed part and a part per triangle (rtri__bvh_cost) */
+#define RTRI__BVH_LEAF_COST_FIXED 2.0
+#define RTRI__BVH_LEAF_COST_LANE 0.25
 #define RTRI__BVH_BINS 16 /* SAH bins per axis */
 /* ranges of at most this many prims get the exact SAH sweep */
 #define RTRI__BVH_SMALL 8
@@ -1894,11 +1899,12 @@ RTRI__API int rtri__wt_near_avx(__m256d p0, __m256d p1, __m256d p2, __m256d o, _
 #define RTRI__BVH_OUTLINE static
 #endif
 
-/* the bits set in m, 0 <= m < 16 (a table in a constant: no popcount
-   instruction at the x86-64 baseline) */
-RTRI__API int rtri__bvh_count4(unsigned m)
+/* the bits set in m, 0 <= m < 256 (a leaf's lanes): a table of each
+   nibble's in a constant (no popcount instruction at the x86-64 baseline) */
+RTRI__API int rtri__bvh_count8(unsigned m)
 {
-    return RTRI__CAST(int, (0x4332322132212110ull >> (4 * m)) & 15u);
+    const unsigned long long nibble_bits = 0x4332322132212110ull;
+    return RTRI__CAST(int, ((nibble_bits >> (4 * (m & 15u))) & 15u) + ((nibble_bits >> (4 * (m >> 4 & 15u))) & 15u));
 }
 
 /* x rounded up to a multiple of 64 (cache lines) */
@@ -1960,6 +1966,8 @@ RTRI__API size_t rtri__bvh_align64(size_t x) { return (x + 63) & ~RTRI__CAST(siz
 #undef RTRI__BVH_FUSED
 #undef RTRI__BVH_MAX_TRIS
 #undef RTRI__BVH_NODE_COST
+#undef RTRI__BVH_LEAF_COST_FIXED
+#undef RTRI__BVH_LEAF_COST_LANE
 #undef RTRI__BVH_BINS
 #undef RTRI__BVH_SMALL
 #undef RTRI__BVH_BUILD_SSE2
@@ -3512,9 +3520,10 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 /* ---------------- BVH: one ray against a whole mesh ---------------- */
 #ifndef RTRI_NO_BVH
 /* The box and leaf tests' vector operations: V, a node's eight boxes in one
-   or two steps; L, a leaf's four lanes; M, the type of their comparisons.
-   AVX2: V eight floats or four doubles, L SSE (float) or AVX (double),
-   comparisons as all-ones lanes read by movemask.  AVX-512 (RTRI__BVH_512):
+   or two steps; L, a leaf's lanes (eight floats or four doubles); M, the
+   type of their comparisons; R, the ray setup's x, y, z.  AVX2: V and L
+   AVX registers, R SSE (float) or AVX (double), comparisons as all-ones
+   lanes read by movemask.  AVX-512 (RTRI__BVH_512):
    V one __m512d for the double node (AVX-512F), and with AVX-512VL the
    float node's __m256 and every leaf compare into mask registers
    (RTRI__BVH_VL); without VL those keep their AVX2 forms.  Every form runs
@@ -3592,6 +3601,13 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMIN _mm256_min_pd
 /* the ray setup's: x, y, z and a spare lane; compares as all-ones lanes
    on every path (blend reads their sign bit, as it reads a number's) */
+#define RTRI__BVH_R __m256d
+#define RTRI__BVH_RSET _mm256_set1_pd
+#define RTRI__BVH_RSUB _mm256_sub_pd
+#define RTRI__BVH_RMUL _mm256_mul_pd
+#define RTRI__BVH_RADD _mm256_add_pd
+#define RTRI__BVH_RMAX _mm256_max_pd
+#define RTRI__BVH_RABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
 #define RTRI__BVH_RSETR _mm256_setr_pd
 #define RTRI__BVH_RSTORE _mm256_storeu_pd
 #define RTRI__BVH_RDIV _mm256_div_pd
@@ -3623,14 +3639,22 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LMASK _mm256_movemask_pd
 #endif
 #else
-#define RTRI__BVH_L __m128
-#define RTRI__BVH_LLOAD _mm_loadu_ps
-#define RTRI__BVH_LSET _mm_set1_ps
-#define RTRI__BVH_LSUB _mm_sub_ps
-#define RTRI__BVH_LMUL _mm_mul_ps
-#define RTRI__BVH_LADD _mm_add_ps
-#define RTRI__BVH_LMAX _mm_max_ps
-#define RTRI__BVH_LMIN _mm_min_ps
+#define RTRI__BVH_L __m256
+#define RTRI__BVH_LLOAD _mm256_loadu_ps
+#define RTRI__BVH_LSET _mm256_set1_ps
+#define RTRI__BVH_LSUB _mm256_sub_ps
+#define RTRI__BVH_LMUL _mm256_mul_ps
+#define RTRI__BVH_LADD _mm256_add_ps
+#define RTRI__BVH_LMAX _mm256_max_ps
+#define RTRI__BVH_LMIN _mm256_min_ps
+/* the ray setup's: x, y, z and a spare lane in SSE */
+#define RTRI__BVH_R __m128
+#define RTRI__BVH_RSET _mm_set1_ps
+#define RTRI__BVH_RSUB _mm_sub_ps
+#define RTRI__BVH_RMUL _mm_mul_ps
+#define RTRI__BVH_RADD _mm_add_ps
+#define RTRI__BVH_RMAX _mm_max_ps
+#define RTRI__BVH_RABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
 #define RTRI__BVH_RSETR _mm_setr_ps
 #define RTRI__BVH_RSTORE _mm_storeu_ps
 #define RTRI__BVH_RDIV _mm_div_ps
@@ -3647,20 +3671,20 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_RSHUF(a, imm) _mm_shuffle_ps(a, a, imm)
 #define RTRI__BVH_RCTL __m128i
 #define RTRI__BVH_RPERMV(a, ctl) _mm_permutevar_ps(a, ctl)
-#define RTRI__BVH_LABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
-#define RTRI__BVH_LNEG(a) _mm_xor_ps(_mm_set1_ps(-0.0f), a)
-#define RTRI__BVH_LXOR _mm_xor_ps
-#define RTRI__BVH_LSIGNBIT(a) _mm_and_ps(_mm_set1_ps(-0.0f), a)
+#define RTRI__BVH_LABS(a) _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a)
+#define RTRI__BVH_LNEG(a) _mm256_xor_ps(_mm256_set1_ps(-0.0f), a)
+#define RTRI__BVH_LXOR _mm256_xor_ps
+#define RTRI__BVH_LSIGNBIT(a) _mm256_and_ps(_mm256_set1_ps(-0.0f), a)
 #if defined(RTRI__BVH_VL)
-#define RTRI__BVH_LGT(a, b) _mm_cmp_ps_mask(a, b, _CMP_GT_OQ)
-#define RTRI__BVH_LLT(a, b) _mm_cmp_ps_mask(a, b, _CMP_LT_OQ)
+#define RTRI__BVH_LGT(a, b) _mm256_cmp_ps_mask(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm256_cmp_ps_mask(a, b, _CMP_LT_OQ)
 #else
-#define RTRI__BVH_M __m128
-#define RTRI__BVH_LOR _mm_or_ps
-#define RTRI__BVH_LAND _mm_and_ps
-#define RTRI__BVH_LGT(a, b) _mm_cmp_ps(a, b, _CMP_GT_OQ)
-#define RTRI__BVH_LLT(a, b) _mm_cmp_ps(a, b, _CMP_LT_OQ)
-#define RTRI__BVH_LMASK _mm_movemask_ps
+#define RTRI__BVH_M __m256
+#define RTRI__BVH_LOR _mm256_or_ps
+#define RTRI__BVH_LAND _mm256_and_ps
+#define RTRI__BVH_LGT(a, b) _mm256_cmp_ps(a, b, _CMP_GT_OQ)
+#define RTRI__BVH_LLT(a, b) _mm256_cmp_ps(a, b, _CMP_LT_OQ)
+#define RTRI__BVH_LMASK _mm256_movemask_ps
 #endif
 #endif
 /* the leaf filter's multiply-adds, c - a b, a b - c and a b + c: one FMA
@@ -3671,16 +3695,16 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_LFMSUB _mm256_fmsub_pd
 #define RTRI__BVH_LFMADD _mm256_fmadd_pd
 #elif defined(__FMA__)
-#define RTRI__BVH_LFNMADD _mm_fnmadd_ps
-#define RTRI__BVH_LFMSUB _mm_fmsub_ps
-#define RTRI__BVH_LFMADD _mm_fmadd_ps
+#define RTRI__BVH_LFNMADD _mm256_fnmadd_ps
+#define RTRI__BVH_LFMSUB _mm256_fmsub_ps
+#define RTRI__BVH_LFMADD _mm256_fmadd_ps
 #else
 #define RTRI__BVH_LFNMADD(a, b, c) RTRI__BVH_LSUB(c, RTRI__BVH_LMUL(a, b))
 #define RTRI__BVH_LFMSUB(a, b, c) RTRI__BVH_LSUB(RTRI__BVH_LMUL(a, b), c)
 #define RTRI__BVH_LFMADD(a, b, c) RTRI__BVH_LADD(RTRI__BVH_LMUL(a, b), c)
 #endif
 #if defined(RTRI__BVH_VL)
-/* the leaf's comparisons: four bits of a mask register */
+/* the leaf's comparisons: a bit per lane of a mask register */
 #define RTRI__BVH_M __mmask8
 #define RTRI__BVH_LOR(a, b) RTRI__CAST(__mmask8, (a) | (b))
 #define RTRI__BVH_LAND(a, b) RTRI__CAST(__mmask8, (a) & (b))
@@ -4199,14 +4223,29 @@ RTRI__API void RTRI__FN(rtri__bvh_median)(RTRI__TYPE(rtri__bvh_builder) *bld,
     RTRI__FN(rtri__bvh_range_fit)(bld, rgt);
 }
 
+/* The SAH's cost of n triangles below a box, in triangle tests: n for a
+   subtree, and for a leaf (n <= RTRI__BVH_LANES) a fixed part, the one
+   vector filter of all its lanes, plus a part per triangle, the scalar
+   confirmations the filter lets through, never more than n (a leaf of one
+   or two is cheaper).  Costs 2 + n/4 against the n of the leaves of four
+   took the float tree's trace time to 0.85-0.93x on spot, the bunny, the
+   dragon and the teapot, with fandisk's bounce rays at 0.99x; the costs
+   alone, on leaves of four, to 0.99-1.01x (docs/bvh.md). */
+RTRI__API double RTRI__FN(rtri__bvh_cost)(size_t n)
+{
+    double per_triangle = RTRI__CAST(double, n);
+    double leaf = RTRI__BVH_LEAF_COST_FIXED + RTRI__BVH_LEAF_COST_LANE * per_triangle;
+    return n <= RTRI__BVH_LANES && leaf < per_triangle ? leaf : per_triangle;
+}
+
 /* The SAH split of range r: the axis and bin boundary of least cost over
    bins of the centres on each axis (all three binned in one pass over the
    prims), then the prims partitioned in place by it.  RTRI__BVH_BINS bins
    from 64 prims, half as many below: the bins' setup and sweeps cost per
    node, and the trees change little (docs/bvh.md).  In
-   units of one triangle test a leaf costs area * count, a split area *
-   RTRI__BVH_NODE_COST plus its sides' area * count.  Returns 1 with the two
-   sides, 0 when no split beats a leaf. */
+   units of one triangle test a leaf costs area * rtri__bvh_cost(count), a
+   split area * RTRI__BVH_NODE_COST plus its sides' area * rtri__bvh_cost.
+   Returns 1 with the two sides, 0 when no split beats a leaf. */
 RTRI__API int RTRI__FN(rtri__bvh_sah)(RTRI__TYPE(rtri__bvh_builder) *bld,
                                   const RTRI__TYPE(rtri__bvh_range) *r,
                                   RTRI__TYPE(rtri__bvh_range) *lft,
@@ -4215,7 +4254,7 @@ RTRI__API int RTRI__FN(rtri__bvh_sah)(RTRI__TYPE(rtri__bvh_builder) *bld,
     RTRI__TYPE(rtri__bvh_box) bins[3][RTRI__BVH_BINS];
     uint32_t bn[3][RTRI__BVH_BINS];
     RTRI__REAL base[4] = {0, 0, 0, 0}, scale[4] = {0, 0, 0, 0};
-    double best_cost = (r->count <= RTRI__BVH_LANES ? r->area * RTRI__CAST(double, r->count) : HUGE_VAL) -
+    double best_cost = (r->count <= RTRI__BVH_LANES ? r->area * RTRI__FN(rtri__bvh_cost)(r->count) : HUGE_VAL) -
                        r->area * RTRI__BVH_NODE_COST;
     size_t nl;
     int nbins = r->count < 64 ? RTRI__BVH_BINS / 2 : RTRI__BVH_BINS;
@@ -4259,7 +4298,7 @@ RTRI__API int RTRI__FN(rtri__bvh_sah)(RTRI__TYPE(rtri__bvh_builder) *bld,
                 area = RTRI__FN(rtri__bvh_area)(s.lo, s.hi);
             }
             if (!n || !right_n[b]) continue;
-            cost = area * RTRI__CAST(double, n) + right_area[b] * RTRI__CAST(double, right_n[b]);
+            cost = area * RTRI__FN(rtri__bvh_cost)(n) + right_area[b] * RTRI__FN(rtri__bvh_cost)(right_n[b]);
             if (cost < best_cost) {
                 best_cost = cost;
                 best_axis = a;
@@ -4298,7 +4337,7 @@ RTRI__API int RTRI__FN(rtri__bvh_sah_small)(RTRI__TYPE(rtri__bvh_builder) *bld,
     RTRI__REAL key[RTRI__BVH_SMALL];
     unsigned char order[3][RTRI__BVH_SMALL];
     double right_area[RTRI__BVH_SMALL];
-    double best_cost = (r->count <= RTRI__BVH_LANES ? r->area * RTRI__CAST(double, r->count) : HUGE_VAL) -
+    double best_cost = (r->count <= RTRI__BVH_LANES ? r->area * RTRI__FN(rtri__bvh_cost)(r->count) : HUGE_VAL) -
                        r->area * RTRI__BVH_NODE_COST;
     int n = RTRI__CAST(int, r->count), best_axis = -1, best_k = 0, a, i, j;
     /* no split beats a leaf when a node costs as much as its triangles
@@ -4328,7 +4367,8 @@ RTRI__API int RTRI__FN(rtri__bvh_sah_small)(RTRI__TYPE(rtri__bvh_builder) *bld,
         for (i = 1; i < n; i++) {
             double cost;
             if (i > 1) RTRI__FN(rtri__bvh_box_union)(&s, box + o[i - 1]);
-            cost = RTRI__FN(rtri__bvh_area)(s.lo, s.hi) * i + right_area[i] * (n - i);
+            cost = RTRI__FN(rtri__bvh_area)(s.lo, s.hi) * RTRI__FN(rtri__bvh_cost)(RTRI__CAST(size_t, i)) +
+                   right_area[i] * RTRI__FN(rtri__bvh_cost)(RTRI__CAST(size_t, n - i));
             if (cost < best_cost) {
                 best_cost = cost;
                 best_axis = a;
@@ -4959,7 +4999,7 @@ RTRI__KERNEL unsigned RTRI__FN(rtri__bvh_leaf_filter_k)(const RTRI__TYPE(rtri__b
     const RTRI__REAL *X2 = leaf->v[6 + kx], *Y2 = leaf->v[6 + ky], *Z2 = leaf->v[6 + kz];
     const RTRI__REAL ox = r->ox, oy = r->oy, oz = r->oz, sx = r->sx, sy = r->sy;
 #if defined(RTRI__BVH_SIMD)
-    /* the loop below, all four lanes per instruction */
+    /* the loop below, all of the leaf's lanes per instruction */
     RTRI__BVH_L vox = RTRI__BVH_LSET(ox), voy = RTRI__BVH_LSET(oy), voz = RTRI__BVH_LSET(oz);
     RTRI__BVH_L vsx = RTRI__BVH_LSET(sx), vsy = RTRI__BVH_LSET(sy);
     RTRI__BVH_L a0 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(X0), vox), b0 = RTRI__BVH_LSUB(RTRI__BVH_LLOAD(Y0), voy);
@@ -5309,18 +5349,18 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
        the same operations on each lane, so the same bits, but for the sign
        of a zero reach (a zero delta: the same boxes) */
     const RTRI__REAL not_a_number = RTRI__MATH(nan)("");
-    const RTRI__BVH_L d = RTRI__BVH_RSETR(ray->dir.x, ray->dir.y, ray->dir.z, 1);
-    const RTRI__BVH_L o = RTRI__BVH_RSETR(ray->org.x, ray->org.y, ray->org.z, 0);
-    const RTRI__BVH_L ao = RTRI__BVH_LABS(o);
-    RTRI__BVH_L m = RTRI__BVH_LMAX(ao, RTRI__BVH_RSWAP2(ao)), w, q, jq, on, of, ok;
+    const RTRI__BVH_R d = RTRI__BVH_RSETR(ray->dir.x, ray->dir.y, ray->dir.z, 1);
+    const RTRI__BVH_R o = RTRI__BVH_RSETR(ray->org.x, ray->org.y, ray->org.z, 0);
+    const RTRI__BVH_R ao = RTRI__BVH_RABS(o);
+    RTRI__BVH_R m = RTRI__BVH_RMAX(ao, RTRI__BVH_RSWAP2(ao)), w, q, jq, on, of, ok;
     RTRI__REAL inv[4], ifar[4], onear[4], ofar[4];
     unsigned neg;
     int a;
     /* o - o is 0 exactly when o is finite */
-    if (RTRI__BVH_RSIGNS(RTRI__BVH_RNE(RTRI__BVH_LSUB(o, o), RTRI__BVH_RZERO()))) return 0;
-    m = RTRI__BVH_LMAX(m, RTRI__BVH_RSWAP1(m));
-    w = RTRI__BVH_LMUL(m, RTRI__BVH_LSET(RTRI__FN(rtri__bvh_widen)()));
-    q = RTRI__BVH_RDIV(RTRI__BVH_LSET(1), d);
+    if (RTRI__BVH_RSIGNS(RTRI__BVH_RNE(RTRI__BVH_RSUB(o, o), RTRI__BVH_RZERO()))) return 0;
+    m = RTRI__BVH_RMAX(m, RTRI__BVH_RSWAP1(m));
+    w = RTRI__BVH_RMUL(m, RTRI__BVH_RSET(RTRI__FN(rtri__bvh_widen)()));
+    q = RTRI__BVH_RDIV(RTRI__BVH_RSET(1), d);
     if (wt) {
         /* The watertight frame from these registers, without a branch on
            the direction: a bounce ray's dominant axis is random, and
@@ -5338,13 +5378,13 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
 #else
         static const int32_t order[3][4] = {{1, 2, 0, 3}, {2, 0, 1, 3}, {0, 1, 2, 3}};
 #endif
-        const RTRI__BVH_L ad = RTRI__BVH_LABS(d);
+        const RTRI__BVH_R ad = RTRI__BVH_RABS(d);
         /* lanes x, y, z against y, z, x and against z, x, y */
         const unsigned beats_next = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(RTRI__BVH_RGT(ad, RTRI__BVH_RSHUF(ad, 0xC9))));
         const unsigned beats_prev = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(RTRI__BVH_RGT(ad, RTRI__BVH_RSHUF(ad, 0xD2))));
         const unsigned kz = kz_of[(beats_next & 1u) | (beats_prev & 1u) << 1 | (beats_next & 2u) << 1];
         RTRI__BVH_RCTL ctl;
-        RTRI__BVH_L dirk;
+        RTRI__BVH_R dirk;
         RTRI__REAL dk[4], orgk[4], shear[4];
         memcpy(&ctl, order[kz], sizeof ctl); /* one vector load */
         dirk = RTRI__BVH_RPERMV(d, ctl);     /* dir's (kx, ky, kz, 1) */
@@ -5353,7 +5393,7 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
         if (!(RTRI__FN(rtri__bvh_abs)(dk[2]) > 0 && RTRI__FN(rtri__bvh_abs)(dk[2]) <= RTRI__REAL_MAX)) return 0;
         RTRI__BVH_RSTORE(orgk, RTRI__BVH_RPERMV(o, ctl));
         /* (dx, dy) * (1 / dz) */
-        RTRI__BVH_RSTORE(shear, RTRI__BVH_LMUL(dirk, RTRI__BVH_RSHUF(RTRI__BVH_RPERMV(q, ctl), 0xAA)));
+        RTRI__BVH_RSTORE(shear, RTRI__BVH_RMUL(dirk, RTRI__BVH_RSHUF(RTRI__BVH_RPERMV(q, ctl), 0xAA)));
         wt->kz = RTRI__CAST(int, kz);
         /* kx, ky for kz = 0, 1, 2: (1, 2), (2, 0), (0, 1), from 2-bit
            fields (a select compiled to a branch) */
@@ -5369,27 +5409,27 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
         wt->dk[1] = RTRI__TO_DOUBLE(dk[1]);
         wt->dk[2] = RTRI__TO_DOUBLE(dk[2]);
     }
-    ok = RTRI__BVH_ROR(RTRI__BVH_RLE(RTRI__BVH_LABS(q), RTRI__BVH_LSET(RTRI__REAL_MAX)),
+    ok = RTRI__BVH_ROR(RTRI__BVH_RLE(RTRI__BVH_RABS(q), RTRI__BVH_RSET(RTRI__REAL_MAX)),
                        RTRI__BVH_REQ(d, RTRI__BVH_RZERO()));
-    q = RTRI__BVH_RBLEND(RTRI__BVH_LSET(not_a_number), q, ok);
+    q = RTRI__BVH_RBLEND(RTRI__BVH_RSET(not_a_number), q, ok);
     /* blend selects by the sign bit of dir, as copysign does (-0 too) */
-    on = RTRI__BVH_RBLEND(RTRI__BVH_LADD(o, w), RTRI__BVH_LSUB(o, w), d);
-    of = RTRI__BVH_RBLEND(RTRI__BVH_LSUB(o, w), RTRI__BVH_LADD(o, w), d);
+    on = RTRI__BVH_RBLEND(RTRI__BVH_RADD(o, w), RTRI__BVH_RSUB(o, w), d);
+    of = RTRI__BVH_RBLEND(RTRI__BVH_RSUB(o, w), RTRI__BVH_RADD(o, w), d);
     neg = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(d));
     br->form = RTRI__BVH_RAISED;
     jq = q;
     if (ray->tmin >= 0) {
         /* the scaled forms (rtri__bvh_boxes); 1 -+ 16u are exact */
         const RTRI__REAL s = RTRI__TO_REAL(16.0 * RTRI__UNIT_ROUNDOFF);
-        q = RTRI__BVH_LMUL(q, RTRI__BVH_LSET(1 - s));
-        jq = RTRI__BVH_LMUL(jq, RTRI__BVH_LSET(1 + s));
+        q = RTRI__BVH_RMUL(q, RTRI__BVH_RSET(1 - s));
+        jq = RTRI__BVH_RMUL(jq, RTRI__BVH_RSET(1 + s));
         br->form = RTRI__BVH_SCALED;
 #if defined(RTRI__BVH_VFMSUB)
         {
             /* FUSED where the products are finite: not for a zero
                component (inf * org') or one whose 1/dir is NaN */
-            RTRI__BVH_L pn = RTRI__BVH_LMUL(on, q), pf = RTRI__BVH_LMUL(of, jq);
-            RTRI__BVH_L z = RTRI__BVH_LADD(RTRI__BVH_LSUB(pn, pn), RTRI__BVH_LSUB(pf, pf));
+            RTRI__BVH_R pn = RTRI__BVH_RMUL(on, q), pf = RTRI__BVH_RMUL(of, jq);
+            RTRI__BVH_R z = RTRI__BVH_RADD(RTRI__BVH_RSUB(pn, pn), RTRI__BVH_RSUB(pf, pf));
             if (!RTRI__BVH_RSIGNS(RTRI__BVH_RNE(z, RTRI__BVH_RZERO()))) {
                 on = pn;
                 of = pf;
@@ -5792,10 +5832,10 @@ RTRI__API unsigned RTRI__FN(rtri__bvh_axis_boxes)(const RTRI__TYPE(rtri__bvh_nod
     return mask & node->used;
 }
 
-/* A leaf block against the ray, four bit fields of its lanes: bits 0..3
-   the lanes the exact test (rtri__cross_axis_tie_d, its box test
-   included) must decide, bits 4..7 which of them are wholly ahead of p;
-   bits 8..11 and 12..15 the lanes decided here to be crossed (p strictly
+/* A leaf block against the ray, four bit fields of its L = RTRI__BVH_LANES
+   lanes: bits 0..L-1 the lanes the exact test (rtri__cross_axis_tie_d, its
+   box test included) must decide, bits L..2L-1 which of them are wholly
+   ahead of p; the next two fields the lanes decided here to be crossed (p strictly
    inside the triangle's projection, the triangle wholly ahead:
    rtri__cross_core_d's first case, without orient3d), with positive and
    negative edge functions.  The SIMD path decides lanes with
@@ -5919,10 +5959,13 @@ RTRI__API int RTRI__FN(rtri__bvh_cross_axis)(const RTRI__TYPE(rtri_bvh) *bvh,
             if (ref & RTRI__BVH_LEAF) {
                 size_t block = (ref & ~RTRI__BVH_LEAF) >> 3, count1 = (ref & 7u) + 1, j;
                 const RTRI__TYPE(rtri__bvh_leaf) *leaf = bvh->leaves + block;
-                unsigned got = RTRI__FN(rtri__bvh_axis_lanes)(leaf, &ray) &
-                               ((1u << count1) - 1u) * 0x1111u;
-                unsigned lanes = got & 15u, ahead = (got >> 4) & 15u;
-                int up = rtri__bvh_count4((got >> 8) & 15u), down = rtri__bvh_count4(got >> 12);
+                /* the lane test's four fields of RTRI__BVH_LANES bits,
+                   each cut to the leaf's count */
+                const unsigned used = (1u << count1) - 1u;
+                unsigned got = RTRI__FN(rtri__bvh_axis_lanes)(leaf, &ray);
+                unsigned lanes = got & used, ahead = (got >> RTRI__BVH_LANES) & used;
+                int up = rtri__bvh_count8((got >> (2 * RTRI__BVH_LANES)) & used);
+                int down = rtri__bvh_count8((got >> (3 * RTRI__BVH_LANES)) & used);
                 /* the crossings decided in the lane test, without branches
                    (facing flips along -e_k, as in rtri__cross_core_d) */
                 count += up + down;
@@ -6098,6 +6141,13 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__BVH_LSIGNBIT
 #undef RTRI__BVH_VFMSUB
 #undef RTRI__BVH_RSETR
+#undef RTRI__BVH_R
+#undef RTRI__BVH_RMAX
+#undef RTRI__BVH_RABS
+#undef RTRI__BVH_RMUL
+#undef RTRI__BVH_RSET
+#undef RTRI__BVH_RSUB
+#undef RTRI__BVH_RADD
 #undef RTRI__BVH_RSTORE
 #undef RTRI__BVH_RDIV
 #undef RTRI__BVH_RSWAP2

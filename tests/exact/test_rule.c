@@ -544,14 +544,17 @@ static void test_lanes(void)
     for (iter = 0; iter < 20000; iter++) {
         int prec = (int)(iter & 1), axis = (int)(rtri_test_next(&g) % 6), k = axis % 3;
         int i = (k + 1) % 3, j = (k + 2) % 3, n, c, sgn = axis >= 3 ? -1 : 1;
-        double tri[4][9], p[3];
         rtri__bvh_leaff lf;
         rtri__bvh_leafd ld;
+        /* a leaf's lanes: eight floats, four doubles */
+        const int lanes = prec == 0 ? (int)(sizeof lf.v[0] / sizeof lf.v[0][0])
+                                    : (int)(sizeof ld.v[0] / sizeof ld.v[0][0]);
+        double tri[8][9], p[3];
         rtri__axis_rayf rf;
         rtri__axis_rayd rd;
         float pf[3];
         unsigned got;
-        for (n = 0; n < 4; n++) {
+        for (n = 0; n < lanes; n++) {
             for (c = 0; c < 9; c++) {
                 double x = 2 * rtri_test_uniform(&g) - 1;
                 if (n < 3 && iter % 3 == 0 && c < 3) x *= 1e-3; /* a vertex near the origin */
@@ -559,15 +562,15 @@ static void test_lanes(void)
                 tri[n][c] = prec == 0 ? (double)(float)x : x;
             }
         }
-        /* p beside an edge of lane iter % 4 (edge a -> b, b -> c or c -> a) */
-        n = (int)(iter % 4);
+        /* p beside an edge of lane iter % lanes (edge a -> b, b -> c or c -> a) */
+        n = (int)(iter % lanes);
         c = (int)(rtri_test_next(&g) % 3);
         lane_point(&g, tri[n] + 3 * c, tri[n] + 3 * ((c + 1) % 3), i, j, &p[i], &p[j], prec);
         p[k] = 0;
-        for (n = 0; n < 4; n++)
+        for (n = 0; n < lanes; n++)
             for (c = 0; c < 9; c++) {
-                lf.v[c][n] = (float)tri[n][c];
-                ld.v[c][n] = tri[n][c];
+                if (prec == 0) lf.v[c][n] = (float)tri[n][c];
+                else ld.v[c][n] = tri[n][c];
             }
         pf[0] = (float)p[0];
         pf[1] = (float)p[1];
@@ -579,11 +582,13 @@ static void test_lanes(void)
             rtri__axis_ray_setup_d(&rd, p, axis);
             got = rtri__bvh_axis_lanes_d(&ld, &rd);
         }
-        for (n = 0; n < 4; n++) {
+        for (n = 0; n < lanes; n++) {
             int tie = 0, want = rtri__cross_axis_tie_d(p, axis, tri[n], tri[n] + 3, tri[n] + 6, &tie);
             int kept = rtri__cross_bbox_d(p, axis, tri[n], tri[n] + 3, tri[n] + 6);
             unsigned bit = 1u << n;
-            int up = (got >> 8) & bit ? 1 : 0, down = (got >> 12) & bit ? 1 : 0, rest = got & bit ? 1 : 0;
+            /* the masks' fields: kept, ahead, all positive, all negative */
+            int up = (got >> (2 * lanes)) & bit ? 1 : 0, down = (got >> (3 * lanes)) & bit ? 1 : 0;
+            int rest = got & bit ? 1 : 0;
             if (up || down) {
                 decided++;
                 CHECK(!rest && !(up && down) && tie == 0 && want == (up ? sgn : -sgn),
