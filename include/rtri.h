@@ -1872,9 +1872,10 @@ RTRI__API int rtri__wt_near_avx(__m256d p0, __m256d p1, __m256d p2, __m256d o, _
 #define RTRI__BVH_MAX_TRIS (RTRI__CAST(size_t, 1) << 28) /* leaves fit in 28 bits */
 /* the SAH's cost of a node visit, in triangle tests (docs/bvh.md) */
 #define RTRI__BVH_NODE_COST 3.0
-/* and of a leaf: a fixed part and a part per triangle (rtri__bvh_cost) */
-#define RTRI__BVH_LEAF_COST_FIXED 2.0
-#define RTRI__BVH_LEAF_COST_LANE 0.25
+/* and of a leaf: a fixed part and a part per triangle (rtri__bvh_cost); the
+   double tree's leaves of four keep the cost of a test per triangle */
+#define RTRI__BVH_LEAF_COST_FIXED (RTRI__DOUBLE ? 0.0 : 2.0)
+#define RTRI__BVH_LEAF_COST_LANE (RTRI__DOUBLE ? 1.0 : 0.25)
 #define RTRI__BVH_BINS 16 /* SAH bins per axis */
 /* ranges of at most this many prims get the exact SAH sweep */
 #define RTRI__BVH_SMALL 8
@@ -4227,10 +4228,11 @@ RTRI__API void RTRI__FN(rtri__bvh_median)(RTRI__TYPE(rtri__bvh_builder) *bld,
    subtree, and for a leaf (n <= RTRI__BVH_LANES) a fixed part, the one
    vector filter of all its lanes, plus a part per triangle, the scalar
    confirmations the filter lets through, never more than n (a leaf of one
-   or two is cheaper).  Costs 2 + n/4 against the n of the leaves of four
-   took the float tree's trace time to 0.85-0.93x on spot, the bunny, the
-   dragon and the teapot, with fandisk's bounce rays at 0.99x; the costs
-   alone, on leaves of four, to 0.99-1.01x (docs/bvh.md). */
+   or two is cheaper).  The float tree's 2 + n/4 with leaves of eight
+   against n with leaves of four took its trace time to 0.85-0.93x on spot,
+   the bunny, the dragon and the teapot, with fandisk's bounce rays at
+   0.99x; the costs alone, on leaves of four, to 0.99-1.01x (docs/bvh.md).
+   The double tree keeps n (leaves of four). */
 RTRI__API double RTRI__FN(rtri__bvh_cost)(size_t n)
 {
     double per_triangle = RTRI__CAST(double, n);
