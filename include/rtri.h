@@ -3610,6 +3610,7 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_RMAX _mm256_max_pd
 #define RTRI__BVH_RABS(a) _mm256_andnot_pd(_mm256_set1_pd(-0.0), a)
 #define RTRI__BVH_RSETR _mm256_setr_pd
+#define RTRI__BVH_RLOAD _mm256_loadu_pd
 #define RTRI__BVH_RSTORE _mm256_storeu_pd
 #define RTRI__BVH_RDIV _mm256_div_pd
 #define RTRI__BVH_RSWAP2(a) _mm256_permute4x64_pd(a, 0x4E) /* lanes 2 3 0 1 */
@@ -3657,6 +3658,7 @@ RTRI__API int RTRI__FN(rtri_batch_watertight)(const RTRI__TYPE(rtri_batch) *set,
 #define RTRI__BVH_RMAX _mm_max_ps
 #define RTRI__BVH_RABS(a) _mm_andnot_ps(_mm_set1_ps(-0.0f), a)
 #define RTRI__BVH_RSETR _mm_setr_ps
+#define RTRI__BVH_RLOAD _mm_loadu_ps
 #define RTRI__BVH_RSTORE _mm_storeu_ps
 #define RTRI__BVH_RDIV _mm_div_ps
 #define RTRI__BVH_RSWAP2(a) _mm_shuffle_ps(a, a, 0x4E)
@@ -4784,6 +4786,7 @@ typedef struct RTRI__TYPE(rtri__bvh_ray) {
     size_t near_row[3], far_row[3];
     RTRI__REAL tmin;
     RTRI__REAL org_reach; /* the largest |org| component */
+    RTRI__REAL rcp[4]; /* 1/dir and a spare lane, unscaled: the frame's (rtri__bvh_frame) */
 } RTRI__TYPE(rtri__bvh_ray);
 
 /* nextafter(x, +inf) for a finite x, on its bits: the next admissible t
@@ -5338,11 +5341,75 @@ RTRI__API void RTRI__FN(rtri__bvh_axis)(RTRI__TYPE(rtri__bvh_ray) *br, int axis,
     br->far_row[axis] = RTRI__CAST(size_t, 2 * axis + 1) - neg;
 }
 
-/* The box tests' ray, and with wt the watertight test's frame
-   (rtri__wt_setup's bits) and dk.  Returns 0 for a NaN or infinite origin
-   and, with wt, for a zero, NaN or infinite direction (without wt the
-   caller has refused those). */
-RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI__TYPE(rtri__wtray) *wt,
+/* The watertight test's frame (rtri__wt_setup's bits) and dk, for a ray
+   whose setup (rtri__bvh_ray_setup) accepted its direction.  Set up at the
+   ray's first leaf, not with the box tests' ray: most primary rays of a
+   camera framing a mesh, and bounce rays leaving a convex part, reach no
+   leaf (primary rays 1.02-1.05x as fast, fandisk's bounce rays 1.15-1.22x,
+   other bounce rays 0.98-1.02x; docs/bvh.md). */
+RTRI__KERNEL void RTRI__FN(rtri__bvh_frame)(RTRI__TYPE(rtri__wtray) *wt, const RTRI__TYPE(rtri_ray) *ray,
+                                            const RTRI__TYPE(rtri__bvh_ray) *br)
+{
+#if defined(RTRI__BVH_SIMD)
+    const RTRI__BVH_R d = RTRI__BVH_RSETR(ray->dir.x, ray->dir.y, ray->dir.z, 1);
+    const RTRI__BVH_R o = RTRI__BVH_RSETR(ray->org.x, ray->org.y, ray->org.z, 0);
+    const RTRI__BVH_R q = RTRI__BVH_RLOAD(br->rcp);
+    /* The watertight frame from these registers, without a branch on
+       the direction: a bounce ray's dominant axis is random, and
+       rtri__wt_setup's two branches on it mispredicted on most such
+       rays (fandisk's bounce rays, most of which leave at the root
+       box: 33 ns a ray, 19 ns with the rays sorted by dominant axis;
+       docs/bvh.md).  kz for (x > y) + 2 (x > z) + 4 (y > z) of the
+       magnitudes, as rtri__wt_setup picks it: x when it beats both, else
+       y when it beats z, else z; the lanes permuted to (kx, ky, kz);
+       1/dz is q's lane, the setup's division. */
+    static const unsigned char kz_of[8] = {2, 2, 2, 0, 1, 1, 1, 0};
+#if RTRI__DOUBLE
+    static const int32_t order[3][8] = {{2, 3, 4, 5, 0, 1, 6, 7}, {4, 5, 0, 1, 2, 3, 6, 7},
+                                        {0, 1, 2, 3, 4, 5, 6, 7}};
+#else
+    static const int32_t order[3][4] = {{1, 2, 0, 3}, {2, 0, 1, 3}, {0, 1, 2, 3}};
+#endif
+    const RTRI__BVH_R ad = RTRI__BVH_RABS(d);
+    /* lanes x, y, z against y, z, x and against z, x, y */
+    const unsigned beats_next = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(RTRI__BVH_RGT(ad, RTRI__BVH_RSHUF(ad, 0xC9))));
+    const unsigned beats_prev = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(RTRI__BVH_RGT(ad, RTRI__BVH_RSHUF(ad, 0xD2))));
+    const unsigned kz = kz_of[(beats_next & 1u) | (beats_prev & 1u) << 1 | (beats_next & 2u) << 1];
+    RTRI__BVH_RCTL ctl;
+    RTRI__BVH_R dirk;
+    RTRI__REAL dk[4], orgk[4], shear[4];
+    memcpy(&ctl, order[kz], sizeof ctl); /* one vector load */
+    dirk = RTRI__BVH_RPERMV(d, ctl);     /* dir's (kx, ky, kz, 1) */
+    RTRI__BVH_RSTORE(dk, dirk);
+    RTRI__BVH_RSTORE(orgk, RTRI__BVH_RPERMV(o, ctl));
+    /* (dx, dy) * (1 / dz) */
+    RTRI__BVH_RSTORE(shear, RTRI__BVH_RMUL(dirk, RTRI__BVH_RSHUF(RTRI__BVH_RPERMV(q, ctl), 0xAA)));
+    wt->kz = RTRI__CAST(int, kz);
+    /* kx, ky for kz = 0, 1, 2: (1, 2), (2, 0), (0, 1), from 2-bit
+       fields (a select compiled to a branch) */
+    wt->kx = RTRI__CAST(int, (0x09u >> (2 * kz)) & 3u);
+    wt->ky = RTRI__CAST(int, (0x12u >> (2 * kz)) & 3u);
+    wt->flip = dk[2] < 0;
+    wt->sx = shear[0];
+    wt->sy = shear[1];
+    wt->ox = orgk[0];
+    wt->oy = orgk[1];
+    wt->oz = orgk[2];
+    wt->dk[0] = RTRI__TO_DOUBLE(dk[0]);
+    wt->dk[1] = RTRI__TO_DOUBLE(dk[1]);
+    wt->dk[2] = RTRI__TO_DOUBLE(dk[2]);
+#else
+    (void)br;
+    (void)RTRI__FN(rtri__wt_setup)(wt, ray); /* 1: the direction was checked */
+#endif
+}
+
+/* The box tests' ray.  Returns 0 for a NaN or infinite origin and, with
+   check_dir, for a direction with a NaN or infinite component or none
+   nonzero (a miss; without check_dir the caller has refused those; the
+   watertight test refuses a zero, NaN or infinite dominant component, a
+   NaN beside a finite one misses there) */
+RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, int check_dir,
                                          const RTRI__TYPE(rtri_ray) *ray)
 {
 #if defined(RTRI__BVH_SIMD)
@@ -5363,54 +5430,12 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
     m = RTRI__BVH_RMAX(m, RTRI__BVH_RSWAP1(m));
     w = RTRI__BVH_RMUL(m, RTRI__BVH_RSET(RTRI__FN(rtri__bvh_widen)()));
     q = RTRI__BVH_RDIV(RTRI__BVH_RSET(1), d);
-    if (wt) {
-        /* The watertight frame from these registers, without a branch on
-           the direction: a bounce ray's dominant axis is random, and
-           rtri__wt_setup's two branches on it mispredicted on most such
-           rays (fandisk's bounce rays, most of which leave at the root
-           box: 33 ns a ray, 19 ns with the rays sorted by dominant axis;
-           docs/bvh.md).  kz for (x > y) + 2 (x > z) + 4 (y > z) of the
-           magnitudes, as rtri__wt_setup picks it: x when it beats both, else
-           y when it beats z, else z; the lanes permuted to (kx, ky, kz);
-           1/dz is q's lane, the same division. */
-        static const unsigned char kz_of[8] = {2, 2, 2, 0, 1, 1, 1, 0};
-#if RTRI__DOUBLE
-        static const int32_t order[3][8] = {{2, 3, 4, 5, 0, 1, 6, 7}, {4, 5, 0, 1, 2, 3, 6, 7},
-                                            {0, 1, 2, 3, 4, 5, 6, 7}};
-#else
-        static const int32_t order[3][4] = {{1, 2, 0, 3}, {2, 0, 1, 3}, {0, 1, 2, 3}};
-#endif
-        const RTRI__BVH_R ad = RTRI__BVH_RABS(d);
-        /* lanes x, y, z against y, z, x and against z, x, y */
-        const unsigned beats_next = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(RTRI__BVH_RGT(ad, RTRI__BVH_RSHUF(ad, 0xC9))));
-        const unsigned beats_prev = RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(RTRI__BVH_RGT(ad, RTRI__BVH_RSHUF(ad, 0xD2))));
-        const unsigned kz = kz_of[(beats_next & 1u) | (beats_prev & 1u) << 1 | (beats_next & 2u) << 1];
-        RTRI__BVH_RCTL ctl;
-        RTRI__BVH_R dirk;
-        RTRI__REAL dk[4], orgk[4], shear[4];
-        memcpy(&ctl, order[kz], sizeof ctl); /* one vector load */
-        dirk = RTRI__BVH_RPERMV(d, ctl);     /* dir's (kx, ky, kz, 1) */
-        RTRI__BVH_RSTORE(dk, dirk);
-        /* zero, NaN or infinite dominant component */
-        if (!(RTRI__FN(rtri__bvh_abs)(dk[2]) > 0 && RTRI__FN(rtri__bvh_abs)(dk[2]) <= RTRI__REAL_MAX)) return 0;
-        RTRI__BVH_RSTORE(orgk, RTRI__BVH_RPERMV(o, ctl));
-        /* (dx, dy) * (1 / dz) */
-        RTRI__BVH_RSTORE(shear, RTRI__BVH_RMUL(dirk, RTRI__BVH_RSHUF(RTRI__BVH_RPERMV(q, ctl), 0xAA)));
-        wt->kz = RTRI__CAST(int, kz);
-        /* kx, ky for kz = 0, 1, 2: (1, 2), (2, 0), (0, 1), from 2-bit
-           fields (a select compiled to a branch) */
-        wt->kx = RTRI__CAST(int, (0x09u >> (2 * kz)) & 3u);
-        wt->ky = RTRI__CAST(int, (0x12u >> (2 * kz)) & 3u);
-        wt->flip = dk[2] < 0;
-        wt->sx = shear[0];
-        wt->sy = shear[1];
-        wt->ox = orgk[0];
-        wt->oy = orgk[1];
-        wt->oz = orgk[2];
-        wt->dk[0] = RTRI__TO_DOUBLE(dk[0]);
-        wt->dk[1] = RTRI__TO_DOUBLE(dk[1]);
-        wt->dk[2] = RTRI__TO_DOUBLE(dk[2]);
-    }
+    RTRI__BVH_RSTORE(br->rcp, q);
+    /* d - d is 0 in every lane when d is finite; some |d| > 0 in x, y, z
+       (the spare lane holds 1) */
+    if (check_dir && (RTRI__BVH_RSIGNS(RTRI__BVH_RNE(RTRI__BVH_RSUB(d, d), RTRI__BVH_RZERO())) ||
+                      !(RTRI__BVH_RSIGNS(RTRI__BVH_RGT(RTRI__BVH_RABS(d), RTRI__BVH_RZERO())) & 7u)))
+        return 0;
     ok = RTRI__BVH_ROR(RTRI__BVH_RLE(RTRI__BVH_RABS(q), RTRI__BVH_RSET(RTRI__REAL_MAX)),
                        RTRI__BVH_REQ(d, RTRI__BVH_RZERO()));
     q = RTRI__BVH_RBLEND(RTRI__BVH_RSET(not_a_number), q, ok);
@@ -5455,7 +5480,10 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, RTRI_
     }
 #else
     RTRI__REAL delta;
-    if (wt && !RTRI__FN(rtri__wt_setup)(wt, ray)) return 0;
+    if (check_dir) {
+        const RTRI__REAL dx = ray->dir.x, dy = ray->dir.y, dz = ray->dir.z;
+        if (!((dx - dx) + (dy - dy) + (dz - dz) == 0) || (dx == 0 && dy == 0 && dz == 0)) return 0;
+    }
     br->org[0] = ray->org.x;
     br->org[1] = ray->org.y;
     br->org[2] = ray->org.z;
@@ -5486,11 +5514,11 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
     RTRI__REAL stack_t[RTRI__BVH_STACK];
     size_t sp = 0, besti = 0;
     RTRI__REAL cull = ray->tmax; /* boxes entered beyond this are skipped */
-    int found = 0;
+    int found = 0, framed = 0;
     if (!bvh || !ray || !hit || !bvh->nodes) return 0;
     if (!(ray->tmin <= ray->tmax)) return 0; /* also NaN */
     /* NaN or infinite origin, zero, NaN or infinite direction: a miss */
-    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, &wt, ray)) return 0;
+    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, 1, ray)) return 0;
     test = *ray;
     best.t = best.u = best.v = 0;
     best.front = 0;
@@ -5511,6 +5539,10 @@ RTRI__API int RTRI__FN(rtri_bvh_intersect)(const RTRI__TYPE(rtri_bvh) *bvh,
             int k, nhit = 0, order[RTRI__BVH_WIDTH];
             const RTRI__TYPE(rtri__bvh_node) *node;
             if (ref & RTRI__BVH_LEAF) {
+                if (!framed) { /* the watertight frame, at the first leaf */
+                    RTRI__FN(rtri__bvh_frame)(&wt, ray, &br);
+                    framed = 1;
+                }
                 if (RTRI__FN(rtri__bvh_leaf)(bvh, ref, tn, &wt, &br, &test, flags, &best,
                                              &besti, &found))
                     goto done;
@@ -5660,7 +5692,7 @@ RTRI__API int RTRI__FN(rtri_bvh_crossings)(const RTRI__TYPE(rtri_bvh) *bvh,
         return RTRI_BVH_EARG;
     if (!(ray->tmin <= ray->tmax)) return RTRI_BVH_EARG;
     if (!bvh->nodes) return 0;
-    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, NULL, ray)) return RTRI_BVH_EARG; /* (checked above) */
+    if (!RTRI__FN(rtri__bvh_ray_setup)(&br, 0, ray)) return RTRI_BVH_EARG; /* (checked above) */
     stack[sp++] = 0;
     while (sp) {
         uint32_t ref = stack[--sp];
@@ -6143,6 +6175,7 @@ RTRI__API int RTRI__FN(rtri_bvh_inside)(const RTRI__TYPE(rtri_bvh) *bvh, const R
 #undef RTRI__BVH_LSIGNBIT
 #undef RTRI__BVH_VFMSUB
 #undef RTRI__BVH_RSETR
+#undef RTRI__BVH_RLOAD
 #undef RTRI__BVH_R
 #undef RTRI__BVH_RMAX
 #undef RTRI__BVH_RABS

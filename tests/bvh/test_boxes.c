@@ -165,7 +165,7 @@ int main(void)
         ray.dir = P(rtri_vec3)(d[0], d[1], d[2]);
         ray.tmin = tmin;
         ray.tmax = tfar;
-        if (!P(rtri__bvh_ray_setup)(&br, NULL, &ray)) continue;
+        if (!P(rtri__bvh_ray_setup)(&br, 0, &ray)) continue;
         if (k > 20) tiny_t++;
         forms[br.form]++;
         memset(&node, 0, sizeof node);

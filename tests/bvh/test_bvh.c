@@ -29,6 +29,7 @@ typedef rtri_hitf hit_t;
 typedef rtri_bvhf bvh_t;
 typedef rtri_batchf batch_t;
 typedef rtri__wtrayf wtray_t;
+typedef rtri__bvh_rayf bvh_ray_t;
 #define UNIT_ROUNDOFF (0.5 * (double)FLT_EPSILON)
 #define P(name) name##_f
 #define PRECISION "float"
@@ -40,6 +41,7 @@ typedef rtri_hitd hit_t;
 typedef rtri_bvhd bvh_t;
 typedef rtri_batchd batch_t;
 typedef rtri__wtrayd wtray_t;
+typedef rtri__bvh_rayd bvh_ray_t;
 #define UNIT_ROUNDOFF (0.5 * DBL_EPSILON)
 #define P(name) name##_d
 #define PRECISION "double"
@@ -808,6 +810,62 @@ static void check_next_up(void)
     CHECK(bad == 0, "rtri__bvh_next_up differs from nextafter on %d values", bad);
 }
 
+/* The traversal's watertight frame (rtri__bvh_frame, built at a ray's first
+   leaf from the box setup's division) has rtri__wt_setup's bits, field by
+   field, and the box setup refuses a direction exactly when it has a NaN
+   or infinite component or none nonzero (where rtri__wt_setup refuses a
+   zero, NaN or infinite dominant one).  Directions with components of
+   equal magnitude (the dominant axis's ties), zeros of both signs, NaN,
+   infinities, subnormals and scales 2^-100 .. 2^100. */
+static void check_frame(void)
+{
+    const real big = sizeof(real) == 4 ? (real)FLT_MAX : (real)DBL_MAX;
+    const real sub = sizeof(real) == 4 ? (real)(FLT_MIN / 8) : (real)(DBL_MIN / 8);
+    rtri_test_rng g = {4242};
+    long accepted = 0, bad = 0, bad_verdict = 0;
+    int n;
+    for (n = 0; n < 200000; n++) {
+        real c[6];
+        ray_t ray;
+        wtray_t want, got;
+        bvh_ray_t br;
+        int k, ok, finite = 1, nonzero = 0;
+        double scale = ldexp(1.0, (int)(rtri_test_next(&g) % 201) - 100);
+        for (k = 0; k < 6; k++) c[k] = (real)(scale * (2 * rtri_test_uniform(&g) - 1));
+        for (k = 3; k < 6; k++) {
+            switch (rtri_test_next(&g) % 12) {
+            case 0: c[k] = (real)0.0; break;
+            case 1: c[k] = (real)-0.0; break;
+            case 2: c[k] = c[3 + (k - 2) % 3]; break;  /* a tie in magnitude */
+            case 3: c[k] = -c[3 + (k - 2) % 3]; break; /* (before or after it) */
+            case 4: c[k] = sub; break;
+            case 5: if (n % 50 == 0) c[k] = (real)NAN; break;
+            case 6: if (n % 50 == 1) c[k] = (rtri_test_next(&g) & 1) ? big * 2 : -big * 2; break;
+            default: break;
+            }
+        }
+        ray.org = P(rtri_vec3)(c[0], c[1], c[2]);
+        ray.dir = P(rtri_vec3)(c[3], c[4], c[5]);
+        ray.tmin = 0;
+        ray.tmax = (real)HUGE_VAL;
+        for (k = 3; k < 6; k++) {
+            finite &= c[k] - c[k] == 0;
+            nonzero |= c[k] != 0;
+        }
+        ok = P(rtri__bvh_ray_setup)(&br, 1, &ray);
+        bad_verdict += ok != (finite && nonzero);
+        if (!ok) continue;
+        accepted++;
+        memset(&want, 0, sizeof want);
+        memset(&got, 0, sizeof got);
+        bad_verdict += !P(rtri__wt_setup)(&want, &ray);
+        P(rtri__bvh_frame)(&got, &ray, &br);
+        bad += memcmp(&want, &got, sizeof want) != 0;
+    }
+    CHECK(bad_verdict == 0 && bad == 0 && accepted > 100000,
+          "frame: %ld verdicts differ, %ld of %ld frames differ from rtri__wt_setup", bad_verdict, bad, accepted);
+}
+
 int main(void)
 {
     rtri_mesh gm;
@@ -821,6 +879,7 @@ int main(void)
     check_grazing_sliver();
     check_hit_avx();
     check_next_up();
+    check_frame();
 
     rtri_gen_icosphere(&gm, 3);
     sphere = mesh_from(&gm, "icosphere(3)");
