@@ -5434,7 +5434,7 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, int c
     /* d - d is 0 in every lane when d is finite; some |d| > 0 in x, y, z
        (the spare lane holds 1) */
     if (check_dir && (RTRI__BVH_RSIGNS(RTRI__BVH_RNE(RTRI__BVH_RSUB(d, d), RTRI__BVH_RZERO())) ||
-                      !(RTRI__BVH_RSIGNS(RTRI__BVH_RGT(RTRI__BVH_RABS(d), RTRI__BVH_RZERO())) & 7u)))
+                      !(RTRI__CAST(unsigned, RTRI__BVH_RSIGNS(RTRI__BVH_RGT(RTRI__BVH_RABS(d), RTRI__BVH_RZERO()))) & 7u)))
         return 0;
     ok = RTRI__BVH_ROR(RTRI__BVH_RLE(RTRI__BVH_RABS(q), RTRI__BVH_RSET(RTRI__REAL_MAX)),
                        RTRI__BVH_REQ(d, RTRI__BVH_RZERO()));
