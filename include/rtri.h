@@ -4774,12 +4774,15 @@ typedef struct RTRI__TYPE(rtri__bvh_ray) {
     RTRI__REAL org[3]; /* (and org_reach) the portable setup's, for rtri__bvh_axis */
     /* 1/dir for the planes entered (inv) and left (ifar); NaN where |dir|
        is below 1/RTRI__REAL_MAX (see below); in the SCALED and FUSED forms
-       scaled by 1 - 16u and 1 + 16u */
-    RTRI__REAL inv[3], ifar[3];
+       scaled by 1 - 16u and 1 + 16u.  These four rows have a fourth, spare
+       lane: the setup stores its registers whole (a copy of three lanes
+       each through a local array took 3-5% of a primary ray's time and 16%
+       of fandisk's bounce rays', docs/bvh.md) */
+    RTRI__REAL inv[4], ifar[4];
     /* org moved by the ray's part of the box widening (see rtri__bvh_boxes)
        against dir (onear, for the planes entered) and along it (ofar); in
        the FUSED form times inv and ifar */
-    RTRI__REAL onear[3], ofar[3];
+    RTRI__REAL onear[4], ofar[4];
     int form; /* RTRI__BVH_RAISED, _SCALED or _FUSED */
     /* the rows of bounds[][] of the planes entered and left on each axis
        (the low row for a positive dir) */
@@ -5422,7 +5425,6 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, int c
     const RTRI__BVH_R o = RTRI__BVH_RSETR(ray->org.x, ray->org.y, ray->org.z, 0);
     const RTRI__BVH_R ao = RTRI__BVH_RABS(o);
     RTRI__BVH_R m = RTRI__BVH_RMAX(ao, RTRI__BVH_RSWAP2(ao)), w, q, jq, on, of, ok;
-    RTRI__REAL inv[4], ifar[4], onear[4], ofar[4];
     unsigned neg;
     int a;
     /* o - o is 0 exactly when o is finite */
@@ -5465,16 +5467,12 @@ RTRI__API int RTRI__FN(rtri__bvh_ray_setup)(RTRI__TYPE(rtri__bvh_ray) *br, int c
         }
 #endif
     }
-    RTRI__BVH_RSTORE(inv, q);
-    RTRI__BVH_RSTORE(ifar, jq);
-    RTRI__BVH_RSTORE(onear, on);
-    RTRI__BVH_RSTORE(ofar, of);
+    RTRI__BVH_RSTORE(br->inv, q);
+    RTRI__BVH_RSTORE(br->ifar, jq);
+    RTRI__BVH_RSTORE(br->onear, on);
+    RTRI__BVH_RSTORE(br->ofar, of);
     for (a = 0; a < 3; a++) {
         size_t bit = (neg >> a) & 1u;
-        br->inv[a] = inv[a];
-        br->ifar[a] = ifar[a];
-        br->onear[a] = onear[a];
-        br->ofar[a] = ofar[a];
         br->near_row[a] = RTRI__CAST(size_t, 2 * a) + bit;
         br->far_row[a] = RTRI__CAST(size_t, 2 * a + 1) - bit;
     }
