@@ -206,6 +206,18 @@ if(RTRI_BUILD_TESTS)
   # force (bit for bit, a sample) and the leak rays; no timing is judged
   add_test(NAME bench_bvh_spot
            COMMAND rtri_bench --only bvh --mesh ${RTRI_DATA_MESHES}/spot.obj --bvh-rays 64 --bvh-sample 500 --reps 1)
+  # bench/bvh_runs.sh: the medians over runs are printed, and a failing run stops it with its status
+  if(UNIX AND NOT CMAKE_CROSSCOMPILING)
+    add_test(NAME bench_bvh_runs
+             COMMAND ${CMAKE_COMMAND} -DCMD=sh
+                     -DARGS=${CMAKE_CURRENT_SOURCE_DIR}/bvh_runs.sh|2|--mesh|gen:icosphere:2|--bvh-rays|16|--bvh-sample|50|--reps|1
+                     -DRC=0 "-DMATCH=gen:icosphere:2 shadow " -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+    add_test(NAME bench_bvh_runs_failing_run
+             COMMAND ${CMAKE_COMMAND} -DCMD=sh -DARGS=${CMAKE_CURRENT_SOURCE_DIR}/bvh_runs.sh|2|--bvh-rays|0
+                     -DRC=2 "-DMATCH=run 1 exited with status 2" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+    set_tests_properties(bench_bvh_runs bench_bvh_runs_failing_run PROPERTIES
+                         ENVIRONMENT "RTRI_BENCH=$<TARGET_FILE:rtri_bench>;OUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/bvh_runs")
+  endif()
   add_test(NAME bench_crosscheck_generated
            COMMAND rtri_bench --only mesh --mesh gen:torus --mesh gen:icosphere:4 --mesh-rays 16,256)
   # the checks can fail: a deliberately wrong kernel must be caught (exit 1)
