@@ -283,8 +283,9 @@
        non-finite coordinate or an exactly zero cross product of their
        edges are left out (bvh->ntris of bvh->ninput kept) and never hit.
        The tree: 8 children per node (their boxes as structure of arrays,
-       256 bytes a node in float, 448 in double), leaves of at most 4
-       triangles (one block of lanes), built top-down by the surface area
+       256 bytes a node in float, 448 in double), leaves of at most 8
+       triangles in float, 4 in double (one block of lanes, one AVX
+       register of the leaf filter), built top-down by the surface area
        heuristic over 16 bins per axis on every axis (8 below 64
        triangles, every boundary below 9), each node's children found by
        splitting its largest child, O(n log n), deterministic: the same
@@ -375,7 +376,7 @@
        tend to meet many), and each triangle is decided by exact
        orientation predicates (float vertices convert to double exactly;
        adaptive filters, then expansion arithmetic; a triangle wholly ahead
-       of p along the ray needs no orient3d; on x86-64 a leaf's four
+       of p along the ray needs no orient3d; on x86-64 a leaf's
        triangles first get the edge functions' filter in SIMD, in the
        tree's precision with that precision's error bound, which settles
        the surely crossed and surely missed ones) with the symbolic perturbation
