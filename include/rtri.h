@@ -1865,7 +1865,8 @@ RTRI__API int rtri__wt_near_avx(__m256d p0, __m256d p1, __m256d p2, __m256d o, _
 #define RTRI__BVH_WIDTH 8
 /* triangles per leaf: one block of lanes tested together, one AVX register
    of the leaf filter: eight floats or four doubles (the float tree's leaves
-   of eight took 0.87-0.93x the time of leaves of four, docs/bvh.md) */
+   of eight, with rtri__bvh_cost, took 0.84-0.93x the time of leaves of
+   four, docs/bvh.md) */
 #define RTRI__BVH_LANES (RTRI__DOUBLE ? 4 : 8)
 /* a child reference: 0 an empty slot (the root is nobody's child), an
    inner node's index, or RTRI__BVH_LEAF | leaf << 3 | (count - 1) */
@@ -4232,7 +4233,7 @@ RTRI__API void RTRI__FN(rtri__bvh_median)(RTRI__TYPE(rtri__bvh_builder) *bld,
    vector filter of all its lanes, plus a part per triangle, the scalar
    confirmations the filter lets through, never more than n (a leaf of one
    or two is cheaper).  The float tree's 2 + n/4 with leaves of eight
-   against n with leaves of four took its trace time to 0.85-0.93x on spot,
+   against n with leaves of four took its trace time to 0.84-0.93x on spot,
    the bunny, the dragon and the teapot, with fandisk's bounce rays at
    0.99x; the costs alone, on leaves of four, to 0.99-1.01x (docs/bvh.md).
    The double tree keeps n (leaves of four). */
@@ -4775,8 +4776,8 @@ typedef struct RTRI__TYPE(rtri__bvh_ray) {
     RTRI__REAL org[3]; /* (and org_reach) the portable setup's, for rtri__bvh_axis */
     /* 1/dir for the planes entered (inv) and left (ifar); NaN where |dir|
        is below 1/RTRI__REAL_MAX (see below); in the SCALED and FUSED forms
-       scaled by 1 - 16u and 1 + 16u.  These four rows have a fourth, spare
-       lane: the setup stores its registers whole (a copy of three lanes
+       scaled by 1 - 16u and 1 + 16u.  inv, ifar, onear and ofar have a
+       spare fourth lane: the SIMD setup stores its registers whole (a copy of three lanes
        each through a local array took 3-5% of a primary ray's time and 16%
        of fandisk's bounce rays', docs/bvh.md) */
     RTRI__REAL inv[4], ifar[4];
@@ -4790,7 +4791,7 @@ typedef struct RTRI__TYPE(rtri__bvh_ray) {
     size_t near_row[3], far_row[3];
     RTRI__REAL tmin;
     RTRI__REAL org_reach; /* the largest |org| component */
-    RTRI__REAL rcp[4]; /* 1/dir and a spare lane, unscaled: the frame's (rtri__bvh_frame) */
+    RTRI__REAL rcp[4]; /* 1/dir and a spare lane, unscaled (SIMD builds): the frame's, rtri__bvh_frame */
 } RTRI__TYPE(rtri__bvh_ray);
 
 /* nextafter(x, +inf) for a finite x, on its bits: the next admissible t
